@@ -1,0 +1,5 @@
+# app/: executables and the support libraries only executables (and tests) use.
+add_subdirectory(common)
+add_subdirectory(config)
+add_subdirectory(ssl_detect)
+add_subdirectory(ssl_target)

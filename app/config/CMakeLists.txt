@@ -1,0 +1,7 @@
+# ssl::config: YAML configuration loaders (target description; camera calibration later).
+add_library(ssl_config
+  target_yaml.cpp
+)
+add_library(ssl::config ALIAS ssl_config)
+target_include_directories(ssl_config PUBLIC ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(ssl_config PUBLIC ssl::ssl ssl::base PRIVATE yaml-cpp ssl::warnings)

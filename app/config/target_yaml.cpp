@@ -1,0 +1,221 @@
+// Target YAML loader: strict schema (unknown keys, missing fields, wrong types) then
+// validateTarget.
+#include "config/target_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+namespace ssl::config {
+namespace {
+
+// A parse failure: the 1-based line and "field: message"; the file name is added at the top.
+struct Failure {
+  int line = 1;
+  std::string message;
+};
+
+int lineOf(const YAML::Node& node, int fallback) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? mark.line + 1 : fallback;
+}
+
+std::string describe(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "nothing";
+}
+
+std::string join(std::initializer_list<const char*> keys) {
+  std::string s;
+  for (const char* k : keys) s += (s.empty() ? "" : ", ") + std::string(k);
+  return s;
+}
+
+class Parser {
+ public:
+  // Field path ("patterns[1].radius_m") -> line, so validateTarget's messages get a line.
+  std::map<std::string, int> lines;
+
+  // Checks that `node` is a map with only `allowed` keys and all `required` ones present;
+  // returns its entries by key.
+  std::optional<Failure> entries(const YAML::Node& node, const std::string& path, int parent_line,
+                                 std::initializer_list<const char*> allowed,
+                                 std::initializer_list<const char*> required,
+                                 std::map<std::string, YAML::Node>* out) {
+    const int line = lineOf(node, parent_line);
+    if (!node.IsMap()) {
+      return Failure{line, label(path) + "expected a map with keys " + join(allowed) + ", got " +
+                               describe(node)};
+    }
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const YAML::Node key = it->first;
+      const int key_line = lineOf(key, line);
+      if (!key.IsScalar()) return Failure{key_line, label(path) + "keys must be plain names"};
+      const std::string& k = key.Scalar();
+      bool known = false;
+      for (const char* a : allowed) known = known || k == a;
+      const std::string field = path.empty() ? k : path + "." + k;
+      if (!known) {
+        return Failure{key_line, field + ": unknown key (expected one of: " + join(allowed) + ")"};
+      }
+      if (out->count(k) != 0) return Failure{key_line, field + ": duplicate key"};
+      (*out)[k] = it->second;
+      lines[field] = key_line;
+    }
+    for (const char* r : required) {
+      if (out->count(r) == 0) {
+        return Failure{
+            line, (path.empty() ? std::string(r) : path + "." + r) + ": missing required field"};
+      }
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Failure> number(const YAML::Node& node, const std::string& field, int fallback,
+                                double* out) const {
+    double v = 0.0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, v) || !std::isfinite(v)) {
+      return Failure{lineOf(node, fallback),
+                     field + ": expected a finite number, got " + describe(node)};
+    }
+    *out = v;
+    return std::nullopt;
+  }
+
+  std::optional<Failure> point(const YAML::Node& node, const std::string& field, int fallback,
+                               Eigen::Vector2d* out) const {
+    const int line = lineOf(node, fallback);
+    if (!node.IsSequence() || node.size() != 2) {
+      return Failure{line, field + ": expected a list of 2 numbers [x, y], got " +
+                               (node.IsSequence() ? std::to_string(node.size()) + " elements"
+                                                  : describe(node))};
+    }
+    for (std::size_t i = 0; i < 2; ++i) {
+      double v = 0.0;
+      if (auto f = number(node[i], field + "[" + std::to_string(i) + "]", line, &v)) return f;
+      (*out)[static_cast<Eigen::Index>(i)] = v;
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Failure> target(const YAML::Node& root, TargetGeometry* t) {
+    if (root.IsNull() || !root.IsDefined()) return Failure{1, "empty document"};
+    std::map<std::string, YAML::Node> top;
+    if (auto f = entries(root, "", 1, {"name", "p", "sheet", "patterns"},
+                         {"p", "sheet", "patterns"}, &top)) {
+      return f;
+    }
+    if (top.count("name") != 0) {
+      const YAML::Node& n = top["name"];
+      if (!n.IsScalar())
+        return Failure{lineOf(n, 1), "name: expected a string, got " + describe(n)};
+      t->name = n.Scalar();
+    }
+    if (auto f = number(top["p"], "p", 1, &t->p)) return f;
+
+    const YAML::Node& sheet_node = top["sheet"];
+    std::map<std::string, YAML::Node> sheet;
+    const int sheet_line = lines["sheet"];
+    if (auto f = entries(sheet_node, "sheet", sheet_line, {"width_m", "height_m", "centre_m"},
+                         {"width_m", "height_m", "centre_m"}, &sheet)) {
+      return f;
+    }
+    if (auto f = number(sheet["width_m"], "sheet.width_m", sheet_line, &t->sheet.width_m)) return f;
+    if (auto f = number(sheet["height_m"], "sheet.height_m", sheet_line, &t->sheet.height_m)) {
+      return f;
+    }
+    if (auto f = point(sheet["centre_m"], "sheet.centre_m", sheet_line, &t->sheet.centre_m)) {
+      return f;
+    }
+
+    const YAML::Node& pats = top["patterns"];
+    const int pats_line = lines["patterns"];
+    if (!pats.IsSequence()) {
+      return Failure{pats_line, "patterns: expected a list of patterns, got " + describe(pats)};
+    }
+    t->patterns.clear();
+    for (std::size_t i = 0; i < pats.size(); ++i) {
+      const std::string path = "patterns[" + std::to_string(i) + "]";
+      const YAML::Node pat_node = pats[i];
+      const int pat_line = lineOf(pat_node, pats_line);
+      lines[path] = pat_line;
+      std::map<std::string, YAML::Node> pat;
+      if (auto f = entries(pat_node, path, pat_line, {"role", "radius_m", "centre_m"},
+                           {"role", "radius_m", "centre_m"}, &pat)) {
+        return f;
+      }
+      Pattern p;
+      const YAML::Node& role = pat["role"];
+      const std::string role_text = role.IsScalar() ? role.Scalar() : std::string();
+      if (role_text == "large") {
+        p.role = PatternRole::kLarge;
+      } else if (role_text == "small") {
+        p.role = PatternRole::kSmall;
+      } else {
+        return Failure{lineOf(role, pat_line),
+                       path + ".role: must be 'large' or 'small', got " + describe(role)};
+      }
+      if (auto f = number(pat["radius_m"], path + ".radius_m", pat_line, &p.radius_m)) return f;
+      if (auto f = point(pat["centre_m"], path + ".centre_m", pat_line, &p.centre_m)) return f;
+      t->patterns.push_back(p);
+    }
+    return std::nullopt;
+  }
+
+  // The line of the field a validateTarget message starts with ("patterns[1].radius_m: ..."),
+  // falling back to its parents ("patterns[1]", "patterns") and then to line 1.
+  [[nodiscard]] int lineForMessage(const std::string& message) const {
+    std::string field = message.substr(0, message.find(':'));
+    while (!field.empty()) {
+      if (auto it = lines.find(field); it != lines.end()) return it->second;
+      const std::size_t cut = field.find_last_of(".[");
+      if (cut == std::string::npos) break;
+      field.resize(cut);
+    }
+    return 1;
+  }
+
+ private:
+  static std::string label(const std::string& path) { return path.empty() ? "" : path + ": "; }
+};
+
+Error located(const std::string& name, int line, const std::string& message) {
+  return Error{name + ":" + std::to_string(line) + ": " + message};
+}
+
+}  // namespace
+
+Result<TargetGeometry> parseTargetYaml(const std::string& text, const std::string& name) {
+  Parser parser;
+  TargetGeometry t;
+  t.name.clear();
+  // yaml-cpp reports errors by throwing; nothing escapes this function.
+  try {
+    const YAML::Node root = YAML::Load(text);
+    if (auto f = parser.target(root, &t)) return located(name, f->line, f->message);
+  } catch (const YAML::Exception& e) {
+    return located(name, e.mark.line >= 0 ? e.mark.line + 1 : 1, "YAML syntax error: " + e.msg);
+  }
+  if (auto err = validateTarget(t)) return located(name, parser.lineForMessage(*err), *err);
+  return t;
+}
+
+Result<TargetGeometry> loadTargetYaml(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path + ": cannot open"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return Error{path + ": read error"};
+  return parseTargetYaml(text.str(), path);
+}
+
+}  // namespace ssl::config

@@ -1,0 +1,1 @@
+# ssl-detect: added with the detector

@@ -1,0 +1,4 @@
+# core/: pure libraries. Standard library and Eigen only: no OS headers, no I/O, no threads.
+add_subdirectory(base)
+add_subdirectory(ssl)
+add_subdirectory(render)

@@ -1,0 +1,113 @@
+// Detector: the per-frame detection pipeline.
+#include "ssl/detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "ssl/match_kernel.hpp"
+
+namespace ssl {
+
+Detector::Detector(const DetectorConfig& config, const TargetGeometry& target, int max_width,
+                   int max_height)
+    : config_(config),
+      target_(target),
+      frame_(max_width, max_height),
+      score_(max_width, max_height, 0.0F),
+      scale_(max_width, max_height, kNoScale),
+      radius_(target.p) {}
+
+Result<Detector> Detector::create(const DetectorConfig& config, const TargetGeometry& target,
+                                  int max_width, int max_height) {
+  if (auto err = validateTarget(target)) return Error{"target: " + *err};
+  if (max_width <= 0 || max_height <= 0 || max_width > 16384 || max_height > 16384) {
+    return Error{"detector: bad maximum frame size " + std::to_string(max_width) + "x" +
+                 std::to_string(max_height)};
+  }
+  DetectorConfig c = config;
+  c.response.p = target.p;
+  c.paper.p = target.p;
+  if (Status s = validate(c.response); !s) return s.error().withContext("detector");
+  if (Status s = validate(c.paper); !s) return s.error().withContext("detector");
+  if (c.max_candidates < 1 || c.max_candidates > 64) {
+    return Error{"detector: max_candidates must be in [1, 64]"};
+  }
+  if (c.peak_radius < 1 || c.peak_radius > 20)
+    return Error{"detector: peak_radius must be in [1, 20]"};
+  return Detector(c, target, max_width, max_height);
+}
+
+Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rect> rois,
+                        LandmarkList& out) {
+  out.clear();
+  rejected_ = 0;
+  if (frame.empty()) return Error{"detector: empty frame"};
+  if (frame.width > frame_.maxWidth() || frame.height > frame_.maxHeight()) {
+    return Error{"detector: frame " + std::to_string(frame.width) + "x" +
+                 std::to_string(frame.height) + " larger than configured " +
+                 std::to_string(frame_.maxWidth()) + "x" + std::to_string(frame_.maxHeight())};
+  }
+  const Rect full{0, 0, frame.width, frame.height};
+  const std::span<const Rect> regions = rois.empty() ? std::span<const Rect>(&full, 1) : rois;
+
+  // The kernel reads up to the largest window around each ROI pixel, the profile check up to
+  // 1.25 radii: load each ROI with a margin, and let the profile see only what was loaded.
+  const int margin = PaddedFrame::kMargin;
+  for (const Rect& r : regions) {
+    if (Status s = frame_.load(frame, r.grownBy(margin)); !s) return s;
+  }
+  ImageView<float> score = score_.view().sub(0, 0, frame.width, frame.height);
+  ImageView<std::uint8_t> scale = scale_.view().sub(0, 0, frame.width, frame.height);
+  if (config_.paper_mode) {
+    if (Status s = computeMatch(frame_, regions, config_.paper, score); !s) return s;
+  } else {
+    if (Status s = computeResponse(frame_, regions, config_.response, score, scale); !s) return s;
+  }
+
+  const float threshold = config_.paper_mode ? config_.paper_threshold : config_.threshold;
+  const auto cap = static_cast<std::size_t>(config_.max_candidates);
+  for (const Rect& roi : regions) {
+    const Rect r = roi.clippedTo(full);
+    if (r.empty()) continue;
+    const int found =
+        findPeaks(score, r, threshold, config_.peak_radius, std::span<Peak>(peaks_.data(), cap));
+    const int n = std::min(found, config_.max_candidates);
+    const Rect valid = r.grownBy(margin).clippedTo(full);
+    for (int i = 0; i < n; ++i) {
+      const Peak& pk = peaks_[static_cast<std::size_t>(i)];
+      // The same pattern seen from two overlapping ROIs, or a second peak on one pattern.
+      bool duplicate = false;
+      for (const Landmark& l : out) {
+        const float reach =
+            std::max(2.0F * static_cast<float>(config_.peak_radius), 0.5F * l.radius_px);
+        if (std::hypot(l.x - pk.x, l.y - pk.y) < reach) duplicate = true;
+      }
+      if (duplicate) continue;
+      const RadiusEstimate re =
+          radius_.estimate(frame_.view(), valid, pk.x, pk.y, config_.max_radius_px);
+      if (!config_.paper_mode && re.fit < config_.min_profile_fit) {
+        ++rejected_;
+        continue;
+      }
+      Landmark l;
+      l.x = pk.x;
+      l.y = pk.y;
+      l.score = pk.value;
+      l.radius_px = re.radius_px;
+      l.profile_fit = re.fit;
+      const std::uint8_t s = scale.at(pk.ix, pk.iy);
+      l.window = static_cast<std::uint8_t>(config_.paper_mode
+                                               ? config_.paper.window
+                                               : (s == kNoScale ? 0 : config_.response.windows[s]));
+      out.push(l);
+    }
+    out.overflow += std::max(0, found - n);
+  }
+  std::sort(out.items.begin(), out.items.begin() + out.count,
+            [](const Landmark& a, const Landmark& b) { return a.score > b.score; });
+  assignRoles(target_, out);
+  return {};
+}
+
+}  // namespace ssl

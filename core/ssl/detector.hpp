@@ -1,0 +1,78 @@
+// Detector: frame in, landmarks out (response kernel, peaks, radius and verification, roles).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "base/image.hpp"
+#include "base/image_view.hpp"
+#include "base/result.hpp"
+#include "ssl/landmark.hpp"
+#include "ssl/match_params.hpp"
+#include "ssl/padded_frame.hpp"
+#include "ssl/peaks.hpp"
+#include "ssl/radius_estimator.hpp"
+#include "ssl/rect.hpp"
+#include "ssl/role_assigner.hpp"
+#include "ssl/target.hpp"
+
+namespace ssl {
+
+struct DetectorConfig {
+  // Multi-scale, 8-direction, contrast-normalised response (the default; match_params.hpp).
+  // p is taken from the target.
+  ResponseParams response{};
+  // Peaks of the normalised score below this are ignored. The score is contrast-free, so one
+  // value works from bright to dim water.
+  float threshold = 0.25F;
+  // A candidate is kept only if its radial profile fits the self-similar pattern at least
+  // this well (RadiusEstimate::fit): what rejects circles, rings, corners and texture.
+  float min_profile_fit = 0.70F;
+  // Local-maximum neighbourhood (pixels) for peaks.
+  int peak_radius = 3;
+  // At most this many peaks per frame are verified (the strongest).
+  int max_candidates = 24;
+  // Largest apparent radius searched (pixels).
+  float max_radius_px = 240.0F;
+
+  // The paper's detector instead: M with one window (MatchParams), 4 directions, peaks of the
+  // raw M above `paper_threshold` (grey levels), no profile verification. For reference runs.
+  bool paper_mode = false;
+  MatchParams paper{};
+  float paper_threshold = 20.0F;
+};
+
+// Owns every buffer it needs, sized at create() for the largest frame: detect() allocates
+// nothing and returns errors as values.
+class Detector {
+ public:
+  static Result<Detector> create(const DetectorConfig& config, const TargetGeometry& target,
+                                 int max_width, int max_height);
+
+  // Detects landmarks in `frame`, in the whole frame when `rois` is empty, else only inside
+  // the ROIs (clipped to the frame; overlapping ROIs are fine). Fills `out` strongest first,
+  // with roles assigned over all landmarks found.
+  Status detect(ImageView<const std::uint8_t> frame, std::span<const Rect> rois, LandmarkList& out);
+
+  // The response map of the last detect() (score, or M in paper mode), for debugging.
+  [[nodiscard]] ImageView<const float> response() const { return score_.view(); }
+  [[nodiscard]] const DetectorConfig& config() const { return config_; }
+  // Peaks rejected by the profile check in the last detect() (diagnostics).
+  [[nodiscard]] int rejectedCandidates() const { return rejected_; }
+
+ private:
+  Detector(const DetectorConfig& config, const TargetGeometry& target, int max_width,
+           int max_height);
+
+  DetectorConfig config_;
+  TargetGeometry target_;
+  PaddedFrame frame_;
+  Image<float> score_;
+  Image<std::uint8_t> scale_;
+  RadiusEstimator radius_;
+  std::array<Peak, 64> peaks_{};
+  int rejected_ = 0;
+};
+
+}  // namespace ssl
