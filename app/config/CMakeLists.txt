@@ -1,6 +1,7 @@
-# ssl::config: YAML configuration loaders (target description; camera calibration later).
+# ssl::config: YAML configuration loaders (target description, camera calibration).
 add_library(ssl_config
   target_yaml.cpp
+  camera_info_yaml.cpp
 )
 add_library(ssl::config ALIAS ssl_config)
 target_include_directories(ssl_config PUBLIC ${PROJECT_SOURCE_DIR}/app)

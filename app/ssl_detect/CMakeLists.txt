@@ -1,1 +1,17 @@
-# ssl-detect: added with the detector
+# ssl-detect: detects the target's landmarks in PGM/PNG images and prints JSON Lines.
+# ssl_detectapp holds everything but main() so the tests can link it.
+add_library(ssl_detectapp
+  detect_options.cpp
+  landmark_json.cpp
+  debug_overlay.cpp
+)
+add_library(ssl::detectapp ALIAS ssl_detectapp)
+target_include_directories(ssl_detectapp PUBLIC ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(ssl_detectapp PUBLIC ssl::ssl ssl::base PRIVATE ssl::warnings)
+
+add_executable(ssl-detect
+  main.cpp
+)
+target_link_libraries(ssl-detect PRIVATE ssl::detectapp ssl::ssl ssl::render ssl::config
+  ssl::appcommon ssl::warnings)
+target_compile_definitions(ssl-detect PRIVATE SSL_VERSION="${PROJECT_VERSION}")

@@ -86,7 +86,9 @@ Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rec
       if (duplicate) continue;
       const RadiusEstimate re =
           radius_.estimate(frame_.view(), valid, pk.x, pk.y, config_.max_radius_px);
-      if (!config_.paper_mode && re.fit < config_.min_profile_fit) {
+      if (!config_.paper_mode &&
+          (re.fit < config_.min_profile_fit ||
+           std::abs(re.inner_level - 0.5F) > config_.max_inner_level_offset)) {
         ++rejected_;
         continue;
       }

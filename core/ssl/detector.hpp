@@ -25,10 +25,14 @@ struct DetectorConfig {
   ResponseParams response{};
   // Peaks of the normalised score below this are ignored. The score is contrast-free, so one
   // value works from bright to dim water.
-  float threshold = 0.25F;
+  float threshold = 0.12F;
   // A candidate is kept only if its radial profile fits the self-similar pattern at least
   // this well (RadiusEstimate::fit): what rejects circles, rings, corners and texture.
-  float min_profile_fit = 0.70F;
+  float min_profile_fit = 0.60F;
+  // ... and its interior averages between ink and paper (RadiusEstimate::inner_level) within
+  // this distance of one half: a self-similar pattern keeps its bands all the way in, a
+  // nested shape or a disc does not.
+  float max_inner_level_offset = 0.3F;
   // Local-maximum neighbourhood (pixels) for peaks.
   int peak_radius = 3;
   // At most this many peaks per frame are verified (the strongest).

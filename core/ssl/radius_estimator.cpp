@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#ifdef SSL_RADIUS_DEBUG
+#include <cstdio>
+#endif
 
 namespace ssl {
 namespace {
@@ -51,8 +54,10 @@ RadiusEstimate RadiusEstimator::estimate(ImageView<const float> image, const Rec
 
   for (int r = 0; r < kRays; ++r) {
     const auto ru = static_cast<std::size_t>(r);
+    auto& s0 = s0_[ru];
     auto& s1 = s1_[ru];
     auto& s2 = s2_[ru];
+    s0[0] = 0.0;
     s1[0] = 0.0;
     s2[0] = 0.0;
     int n = 0;
@@ -61,39 +66,40 @@ RadiusEstimate RadiusEstimator::estimate(ImageView<const float> image, const Rec
       const float v = sampleBilinear(image, valid, cx + rho * cos_[ru], cy + rho * sin_[ru]);
       if (std::isnan(v)) break;
       const auto nu = static_cast<std::size_t>(n);
-      s1[nu + 1] = s1[nu] + double{v};
-      s2[nu + 1] = s2[nu] + double{v} * double{v};
+      // Weight rho^kWeightPower: the log-polar grid puts as many samples on the thin inner
+      // bands (the first to blur away) as on the wide outer ones; weighting by rho restores
+      // a uniform weight per pixel of radius.
+      const double w = std::pow(double{rho}, kWeightPower);
+      s0[nu + 1] = s0[nu] + w;
+      s1[nu + 1] = s1[nu] + w * double{v};
+      s2[nu + 1] = s2[nu] + w * double{v} * double{v};
     }
     n_valid_[ru] = n;
   }
 
-  // Per ray: the correlation of its profile with the ideal one for every candidate radius
-  // index m, then the ray's own radius (the largest m whose correlation is within 15% of the
-  // ray's best: R, not R p -- see the header). Per ray, because a tilted pattern is an
-  // ellipse: every ray through the centre is still self-similar, with its own radius.
+  auto sum = [](const std::array<double, kMaxSamples + 1>& acc, int a, int b) {
+    return acc[static_cast<std::size_t>(b + 1)] - acc[static_cast<std::size_t>(a)];
+  };
+  // Pass 1, per ray: the correlation of its profile with the ideal one for every candidate
+  // radius index m (kNoFit where the ray is too short).
   const int m_min = -lo;
-  std::array<float, kRays> ray_radius{};
-  std::array<float, kRays> ray_fit{};
-  int rays = 0;
+  int m_end = m_min;  // one past the last candidate any ray reaches
   for (int r = 0; r < kRays; ++r) {
     const auto ru = static_cast<std::size_t>(r);
+    const auto& s0 = s0_[ru];
     const auto& s1 = s1_[ru];
     const auto& s2 = s2_[ru];
-    auto sum = [&](const std::array<double, kMaxSamples + 1>& s, int a, int b) {
-      return s[static_cast<std::size_t>(b + 1)] - s[static_cast<std::size_t>(a)];
-    };
-    std::array<float, kMaxSamples> corr{};
-    float best = -1.0F;
-    int m_last = m_min - 1;
+    auto& corr = corr_[ru];
+    corr.fill(kNoFit);
     for (int m = m_min; m + hi < n_valid_[ru]; ++m) {
       const int a = m + lo;
       const int b = m + hi;
-      const double n = b - a + 1;
+      const double n = sum(s0, a, b);
       const double sp = sum(s1, a, b);
       const double spp = sum(s2, a, b);
       // Paper (1) outside R and on alternate bands inwards: (m, b], then every other band.
       double spt = sum(s1, m + 1, b);
-      double n1 = b - m;
+      double n1 = sum(s0, m + 1, b);
       bool paper = false;
       int upper = m;  // inclusive top of the current band
       for (int j = 1; upper >= a; ++j) {
@@ -101,40 +107,91 @@ RadiusEstimate RadiusEstimator::estimate(ImageView<const float> image, const Rec
             std::max(a, static_cast<int>(std::lround(static_cast<double>(m) - j * double{h})) + 1);
         if (paper && lower <= upper) {
           spt += sum(s1, lower, upper);
-          n1 += upper - lower + 1;
+          n1 += sum(s0, lower, upper);
         }
         paper = !paper;
         upper = lower - 1;
       }
       const double var_p = n * spp - sp * sp;
       const double var_t = n * n1 - n1 * n1;
-      const double c =
-          var_p > 1e-9 && var_t > 0.0 ? (n * spt - sp * n1) / std::sqrt(var_p * var_t) : 0.0;
+      const double c = var_p > 1e-9 * n * n && var_t > 0.0
+                           ? (n * spt - sp * n1) / std::sqrt(var_p * var_t)
+                           : 0.0;
       corr[static_cast<std::size_t>(m)] = static_cast<float>(c);
-      best = std::max(best, static_cast<float>(c));
-      m_last = m;
+      m_end = std::max(m_end, m + 1);
     }
-    if (m_last < m_min || best <= 0.0F) continue;
-    int m = m_last;
-    while (m > m_min && corr[static_cast<std::size_t>(m)] < 0.85F * best) --m;
+  }
+#ifdef SSL_RADIUS_DEBUG
+  for (int r = 0; r < kRays; ++r) {
+    std::fprintf(stderr, "ray %d:", r);
+    for (int mm = m_min; mm < m_end; mm += 4) {
+      std::fprintf(stderr, " %.0f:%.2f", double{kRho0 * std::pow(kQ, static_cast<float>(mm))},
+                   double{corr_[static_cast<std::size_t>(r)][static_cast<std::size_t>(mm)]});
+    }
+    std::fprintf(stderr, "\n");
+  }
+#endif
+
+  // Pass 2, per ray: its own radius, the largest whose fit is within 15% of the ray's best
+  // (R, not R p: see the header), climbed to its local maximum. Per ray, because a tilted
+  // pattern is an ellipse, and every ray through its centre is still self-similar with its
+  // own radius.
+  std::array<float, kRays> ray_radius{};  // by ray index, 0 = not measured
+  std::array<float, kRays> ray_fit{};
+  std::array<float, kRays> ray_level{};
+  const int lo_inner = static_cast<int>(std::lround(std::log(0.1) / log_q));
+  int rays = 0;
+  for (int r = 0; r < kRays; ++r) {
+    const auto ru = static_cast<std::size_t>(r);
+    const auto& s0 = s0_[ru];
+    const auto& s1 = s1_[ru];
+    const auto& corr = corr_[ru];
+    float best = kNoFit;
+    int m = -1;
+    for (int k = m_min; k < m_end; ++k) best = std::max(best, corr[static_cast<std::size_t>(k)]);
+    if (best <= 0.0F) continue;
+    for (int k = m_end - 1; k >= m_min && m < 0; --k) {
+      if (corr[static_cast<std::size_t>(k)] >= 0.85F * best) m = k;
+    }
     while (m > m_min && corr[static_cast<std::size_t>(m - 1)] > corr[static_cast<std::size_t>(m)]) {
       --m;
     }
+    const int a_m = m_min;
+    const int b_m = m_end - 1;
     float delta = 0.0F;
-    if (m > m_min && m < m_last) {
+    if (m > a_m && m < b_m && corr[static_cast<std::size_t>(m + 1)] != kNoFit) {
       const float ca = corr[static_cast<std::size_t>(m - 1)];
       const float cb = corr[static_cast<std::size_t>(m)];
       const float cc = corr[static_cast<std::size_t>(m + 1)];
       const float denom = ca - 2.0F * cb + cc;
       if (denom < 0.0F) delta = std::clamp(0.5F * (ca - cc) / denom, -0.5F, 0.5F);
     }
-    ray_radius[static_cast<std::size_t>(rays)] =
-        kRho0 * std::pow(kQ, static_cast<float>(m) + delta);
+    ray_radius[ru] = kRho0 * std::pow(kQ, static_cast<float>(m) + delta);
     ray_fit[static_cast<std::size_t>(rays)] = corr[static_cast<std::size_t>(m)];
+    // Inner level: where the mean of rho in [0.1 R, 0.3 R] sits between the ink level
+    // (outer band, [sqrt(p) R, R]) and the paper level ([R, 1.25 R]). A self-similar pattern
+    // keeps alternating bands all the way in, so its interior averages to about half way
+    // (still true once blur has merged the bands into grey); a nested shape (a dark blob in
+    // a ring, an icon) fits the outer bands just as well but its interior is solid.
+    const int inner_end = m + lo - 1;
+    const int inner_begin = std::max(0, m + lo_inner);
+    float level = 0.5F;
+    if (inner_end - inner_begin >= 4) {
+      const double n_in = sum(s0, inner_begin, inner_end);
+      const int ink_begin = static_cast<int>(std::lround(static_cast<double>(m) - double{h})) + 1;
+      const double ink = sum(s1, ink_begin, m) / sum(s0, ink_begin, m);
+      const double paper = sum(s1, m + 1, m + hi) / sum(s0, m + 1, m + hi);
+      if (paper - ink > 1e-6) {
+        level = static_cast<float>((sum(s1, inner_begin, inner_end) / n_in - ink) / (paper - ink));
+      } else {
+        level = 0.0F;  // no contrast between paper and ink: not our pattern
+      }
+    }
+    ray_level[static_cast<std::size_t>(rays)] = level;
     ++rays;
   }
   if (rays < kRays / 2) return {};
-  // Missing rays (cut by the valid region) count as failed fits for the median.
+  // Missing rays (cut by the valid region) count as failed fits.
   for (int r = rays; r < kRays; ++r) ray_fit[static_cast<std::size_t>(r)] = -1.0F;
   RadiusEstimate out;
   // The fit is the lower quartile over rays: on a real pattern nearly every ray fits (the
@@ -142,14 +199,30 @@ RadiusEstimate RadiusEstimator::estimate(ImageView<const float> image, const Rec
   // few directions only.
   std::sort(ray_fit.begin(), ray_fit.end());
   out.fit = ray_fit[kRays / 4];
-  // Radius: the upper quartile of the rays' radii, i.e. the major axis of a tilted pattern
-  // (what gives the range), robust to a few rays caught by a neighbour or an alias.
-  std::sort(ray_radius.begin(), ray_radius.begin() + rays);
-  out.radius_px = ray_radius[static_cast<std::size_t>((3 * rays) / 4)];
-  // A projected circle is an ellipse: the rays' radii stay within the axis ratio (2 at a
-  // tilt of 60 degrees). Far more spread means the rays found unrelated structure.
-  const float r_low = ray_radius[static_cast<std::size_t>(rays / 4)];
-  if (r_low <= 0.0F || out.radius_px / r_low > kMaxAxisRatio) out.fit = -1.0F;
+  auto level_mid = ray_level.begin() + rays / 2;
+  std::nth_element(ray_level.begin(), level_mid, ray_level.begin() + rays);
+  out.inner_level = *level_mid;
+  // A projected circle is an ellipse, symmetric about its centre: opposite rays see the same
+  // radius. A ray that runs into a neighbouring pattern may fit its rings too (at ~2 R), but
+  // the opposite ray does not, so each diameter takes the smaller of its two radii. The
+  // radius is the longest diameter (the major axis: what gives the range).
+  float longest = 0.0F;
+  float shortest = 0.0F;
+  int diameters = 0;
+  for (int r = 0; r < kRays / 2; ++r) {
+    const float a = ray_radius[static_cast<std::size_t>(r)];
+    const float b = ray_radius[static_cast<std::size_t>(r + kRays / 2)];
+    if (a <= 0.0F || b <= 0.0F) continue;
+    const float d = std::min(a, b);
+    longest = diameters == 0 ? d : std::max(longest, d);
+    shortest = diameters == 0 ? d : std::min(shortest, d);
+    ++diameters;
+  }
+  if (diameters < kRays / 4) return {};
+  out.radius_px = longest;
+  // The diameters stay within the ellipse's axis ratio (2 at a tilt of 60 degrees); far more
+  // spread means the rays found unrelated structure (stripes, corners).
+  if (longest / shortest > kMaxAxisRatio) out.fit = -1.0F;
   return out;
 }
 

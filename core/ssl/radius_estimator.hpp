@@ -15,6 +15,10 @@ struct RadiusEstimate {
   // pattern at that ray's radius, in [-1, 1]: ~0.9 on a clean pattern, low on things that
   // merely excite the kernel (-1 when the rays' radii are not those of an ellipse).
   float fit = -1.0F;
+  // Median over rays of the mean intensity inside 0.3 R, as a fraction of the way from the
+  // ink level to the paper level: ~0.5 for a self-similar pattern, sharp or blurred; near 0
+  // for a solid interior (a disc, a nested icon), near 1 for an empty one (a ring).
+  float inner_level = 0.5F;
 };
 
 // The idea. Sampled along rays on a geometric grid rho_k = rho_0 q^k, the self-similar
@@ -36,6 +40,8 @@ class RadiusEstimator {
   static constexpr int kMaxSamples = 320;  // rho up to ~ 430 px
   // Largest spread (upper / lower quartile) of the rays' radii still taken for an ellipse.
   static constexpr float kMaxAxisRatio = 2.5F;
+  // Samples are weighted by rho^kWeightPower in the correlation (1: uniform in radius).
+  static constexpr double kWeightPower = 0.0;
 
   explicit RadiusEstimator(double p);
 
@@ -50,11 +56,15 @@ class RadiusEstimator {
   float half_period_k_;  // samples per half period: log(sqrt p) / log(q) (negative p -> abs)
   std::array<float, kRays> cos_{};
   std::array<float, kRays> sin_{};
-  // Per ray: prefix sums of the profile and its square (index k holds the sum of samples
+  // Per ray: prefix sums of the sample weights, the weighted profile and its square (index k holds the sum of samples
   // 0..k-1), and the number of valid samples.
+  std::array<std::array<double, kMaxSamples + 1>, kRays> s0_{};
   std::array<std::array<double, kMaxSamples + 1>, kRays> s1_{};
   std::array<std::array<double, kMaxSamples + 1>, kRays> s2_{};
   std::array<int, kRays> n_valid_{};
+  // Per ray and candidate radius index: correlation with the ideal profile.
+  static constexpr float kNoFit = -2.0F;
+  std::array<std::array<float, kMaxSamples>, kRays> corr_{};
 };
 
 }  // namespace ssl

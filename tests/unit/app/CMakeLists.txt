@@ -1,4 +1,4 @@
-# tests/unit/app: image I/O, the target YAML loader and ssl-target (library and binary).
+# tests/unit/app: image I/O, the YAML loaders, ssl-target and ssl-detect (libraries and binaries).
 ssl_add_test(ssl_image_io_test
   SOURCES image_io_test.cpp
   LIBS ssl::appcommon
@@ -16,3 +16,21 @@ ssl_add_test(ssl_target_tool_test
 # The test also runs the built binary.
 target_compile_definitions(ssl_target_tool_test PRIVATE SSL_TARGET_EXE="$<TARGET_FILE:ssl-target>")
 add_dependencies(ssl_target_tool_test ssl-target)
+
+ssl_add_test(ssl_camera_info_yaml_test
+  SOURCES camera_info_yaml_test.cpp
+  LIBS ssl::config
+  LABELS unit)
+
+ssl_add_test(ssl_detect_app_test
+  SOURCES detect_app_test.cpp
+  LIBS ssl::detectapp
+  LABELS unit)
+
+ssl_add_test(ssl_detect_tool_test
+  SOURCES ssl_detect_test.cpp
+  LIBS ssl::render ssl::appcommon
+  LABELS unit)
+# The test runs the built binary.
+target_compile_definitions(ssl_detect_tool_test PRIVATE SSL_DETECT_EXE="$<TARGET_FILE:ssl-detect>")
+add_dependencies(ssl_detect_tool_test ssl-detect)

@@ -1,0 +1,184 @@
+// ssl-detect's command line parser and usage text.
+#include "ssl_detect/detect_options.hpp"
+
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "ssl/match_params.hpp"
+
+namespace ssl::app {
+
+namespace {
+
+constexpr const char* kUsage =
+    "Usage: ssl-detect [options] IMAGE...\n"
+    "       ssl-detect [options] --sample OUT.pgm [IMAGE...]\n"
+    "\n"
+    "Detects the self-similar landmarks of the target in each 8-bit image (PGM P5 or PNG;\n"
+    "colour PNGs are converted to grey) and prints one JSON object per image per line:\n"
+    "  {\"image\": \"a.pgm\", \"width\": 640, \"height\": 480, \"landmarks\": [{\"x\": 320.012,\n"
+    "   \"y\": 205.397, \"score\": 0.8123, \"radius_px\": 41.6, \"profile_fit\": 0.9512,\n"
+    "   \"window\": 28, \"role\": \"large\"}, ...]}\n"
+    "Landmarks are sorted by score, strongest first; (x, y) in pixels, (0, 0) the centre of\n"
+    "the top-left pixel; role is large, small or unknown. An image that cannot be read gets an\n"
+    "error line on stderr and the others are still processed.\n"
+    "\n"
+    "Options:\n"
+    "  --camera CAM.yaml   ROS camera_info calibration (see data/cameras/); images whose size\n"
+    "                      differs from it are refused. Default: none (any size). The pose\n"
+    "                      output that uses it comes with a later issue.\n"
+    "  --target T.yaml     target geometry (see data/targets/). Default: the built-in A3\n"
+    "                      target (data/targets/a3-default.yaml).\n"
+    "  --single-scale      use the paper's detector: one window, 4 directions, raw M score,\n"
+    "                      no profile check. Default: multi-scale normalised score (windows\n"
+    "                      7 10 14 20 28 40, 8 directions, profile check).\n"
+    "  --window W          window length in pixels, 2..47. With --single-scale: the paper's\n"
+    "                      w (default 40); without: the multi-scale response uses only W.\n"
+    "  --threshold T       peak threshold (>= 0): normalised score in (0, 1] (default 0.25),\n"
+    "                      or with --single-scale the paper's M in grey levels (default 20).\n"
+    "  --roi x,y,w,h       detect only inside this rectangle (pixels; clipped to the image).\n"
+    "                      Repeatable. Default: the whole image.\n"
+    "  --debug-out DIR     for each image write DIR/NAME.response.pgm (response map, 0..255:\n"
+    "                      score 0..1, or M scaled by its maximum) and DIR/NAME.overlay.png\n"
+    "                      (landmarks: circle of the radius and a cross, red large, green\n"
+    "                      small, yellow unknown); NAME is the image file name without its\n"
+    "                      extension. DIR is created if missing. Default: none.\n"
+    "  --sample OUT.pgm    render a sample frame (the target at 1.5 m, rolled and tilted, with\n"
+    "                      noise and backscatter; 640x480 default camera, or the --camera\n"
+    "                      intrinsics) to OUT.pgm and process it first, like an IMAGE.\n"
+    "  --help              this text\n"
+    "  --version           print the version\n"
+    "  --                  end of options (for file names starting with '-')\n"
+    "\n"
+    "Exit status: 0 all images processed, 1 an image or input file failed, 2 bad command line.\n";
+
+// Whole-string integer (no sign for non-negative fields, no spaces).
+std::optional<int> parseInt(std::string_view s) {
+  int v = 0;
+  const char* end = s.data() + s.size();
+  const auto [ptr, ec] = std::from_chars(s.data(), end, v);
+  if (s.empty() || ec != std::errc{} || ptr != end) return std::nullopt;
+  return v;
+}
+
+std::optional<float> parseFloat(const std::string& s) {
+  char* end = nullptr;
+  errno = 0;
+  const float v = std::strtof(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || errno != 0 || !std::isfinite(v)) {
+    return std::nullopt;
+  }
+  return v;
+}
+
+Error usageError(const std::string& message) { return Error{message}; }
+
+}  // namespace
+
+const char* detectUsage() { return kUsage; }
+
+std::optional<Rect> parseRoi(std::string_view text) {
+  std::array<int, 4> v{};
+  std::size_t pos = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::size_t comma = i + 1 < v.size() ? text.find(',', pos) : text.size();
+    if (comma == std::string_view::npos) return std::nullopt;
+    const std::optional<int> n = parseInt(text.substr(pos, comma - pos));
+    if (!n) return std::nullopt;
+    v[i] = *n;
+    pos = comma + 1;
+  }
+  const Rect r{v[0], v[1], v[2], v[3]};
+  if (r.x < 0 || r.y < 0 || r.width <= 0 || r.height <= 0) return std::nullopt;
+  return r;
+}
+
+Result<DetectOptions> parseDetectOptions(std::span<const std::string_view> args) {
+  DetectOptions opt;
+  bool options_done = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    if (options_done || a.empty() || a[0] != '-' || a == "-") {
+      opt.images.emplace_back(a);
+      continue;
+    }
+    if (a == "--") {
+      options_done = true;
+      continue;
+    }
+    if (a == "--help" || a == "-h") {
+      opt.help = true;
+      continue;
+    }
+    if (a == "--version") {
+      opt.version = true;
+      continue;
+    }
+    if (a == "--single-scale") {
+      opt.single_scale = true;
+      continue;
+    }
+    std::optional<std::string>* slot = nullptr;
+    if (a == "--camera") slot = &opt.camera_file;
+    if (a == "--target") slot = &opt.target_file;
+    if (a == "--debug-out") slot = &opt.debug_dir;
+    if (a == "--sample") slot = &opt.sample_path;
+    const bool takes_value =
+        slot != nullptr || a == "--window" || a == "--threshold" || a == "--roi";
+    if (!takes_value) return usageError("unknown option '" + std::string(a) + "'");
+    if (i + 1 >= args.size()) return usageError(std::string(a) + " needs a value");
+    const std::string value(args[++i]);
+    if (slot != nullptr) {
+      if (slot->has_value()) return usageError(std::string(a) + " given twice");
+      if (value.empty()) return usageError(std::string(a) + ": empty file name");
+      *slot = value;
+    } else if (a == "--window") {
+      const std::optional<int> w = parseInt(value);
+      if (!w || *w < 2 || *w > kMaxWindow) {
+        return usageError("--window '" + value + "': expected an integer in [2, " +
+                          std::to_string(kMaxWindow) + "]");
+      }
+      opt.window = *w;
+    } else if (a == "--threshold") {
+      const std::optional<float> t = parseFloat(value);
+      if (!t || *t < 0.0F) {
+        return usageError("--threshold '" + value + "': expected a number >= 0");
+      }
+      opt.threshold = *t;
+    } else {
+      const std::optional<Rect> r = parseRoi(value);
+      if (!r) {
+        return usageError("--roi '" + value +
+                          "': expected x,y,w,h (integers, x, y >= 0, w, h > 0)");
+      }
+      opt.rois.push_back(*r);
+    }
+  }
+  if (opt.help || opt.version) return opt;
+  if (opt.images.empty() && !opt.sample_path) {
+    return usageError("nothing to do: give at least one IMAGE or --sample OUT.pgm");
+  }
+  return opt;
+}
+
+DetectorConfig detectorConfig(const DetectOptions& options) {
+  DetectorConfig config{};
+  if (options.single_scale) {
+    config.paper_mode = true;
+    config.paper.window = options.window.value_or(40);
+    if (options.threshold) config.paper_threshold = *options.threshold;
+  } else {
+    if (options.window) {
+      config.response.windows = {*options.window};
+      config.response.num_windows = 1;
+    }
+    if (options.threshold) config.threshold = *options.threshold;
+  }
+  return config;
+}
+
+}  // namespace ssl::app

@@ -1,0 +1,5 @@
+# tests/quality: detection acceptance figures on rendered targets and real photographs.
+ssl_add_test(ssl_detection_quality_test
+  SOURCES detection_quality_test.cpp
+  LIBS ssl::ssl ssl::render
+  LABELS quality)
