@@ -38,6 +38,38 @@ Result<Detector> Detector::create(const DetectorConfig& config, const TargetGeom
   return Detector(c, target, max_width, max_height);
 }
 
+// Sensor noise sigma from the median absolute difference of horizontal neighbours (on a
+// sparse grid of the regions): texture and edges only raise a minority of differences, so the
+// median tracks the noise. For Gaussian noise, |I1 - I2| has median 0.954 sigma.
+float Detector::estimateNoise(ImageView<const std::uint8_t> frame,
+                              std::span<const Rect> regions) {
+  std::array<int, 256> hist{};
+  int n = 0;
+  const Rect full{0, 0, frame.width, frame.height};
+  for (const Rect& roi : regions) {
+    const Rect r = roi.clippedTo(full);
+    for (int y = r.y; y < r.bottom(); y += kNoiseSampleStep) {
+      const std::uint8_t* row = frame.row(y);
+      for (int x = r.x; x + 1 < r.right(); x += kNoiseSampleStep) {
+        ++hist[static_cast<std::size_t>(std::abs(row[x + 1] - row[x]))];
+        ++n;
+      }
+    }
+  }
+  if (n == 0) return 0.0F;
+  int acc = 0;
+  int median = 0;
+  while (median < 255 && (acc += hist[static_cast<std::size_t>(median)]) * 2 < n) ++median;
+  // The histogram is of integers: interpolate inside the median's bin so small sigmas are
+  // not all rounded to 0 or 1.
+  const int below = acc - hist[static_cast<std::size_t>(median)];
+  const float frac = hist[static_cast<std::size_t>(median)] > 0
+                         ? (0.5F * static_cast<float>(n) - static_cast<float>(below)) /
+                               static_cast<float>(hist[static_cast<std::size_t>(median)])
+                         : 0.5F;
+  return (static_cast<float>(median) - 0.5F + frac) / 0.954F;
+}
+
 Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rect> rois,
                         LandmarkList& out) {
   out.clear();
@@ -62,7 +94,12 @@ Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rec
   if (config_.paper_mode) {
     if (Status s = computeMatch(frame_, regions, config_.paper, score); !s) return s;
   } else {
-    if (Status s = computeResponse(frame_, regions, config_.response, score, scale); !s) return s;
+    // In noisy frames, noise alone makes many weak local maxima; a noise floor that follows
+    // the measured noise keeps their scores down (and the candidates few).
+    noise_sigma_ = estimateNoise(frame, regions);
+    ResponseParams rp = config_.response;
+    rp.noise_floor_dn = std::max(rp.noise_floor_dn, config_.noise_floor_per_sigma * noise_sigma_);
+    if (Status s = computeResponse(frame_, regions, rp, score, scale); !s) return s;
   }
 
   const float threshold = config_.paper_mode ? config_.paper_threshold : config_.threshold;

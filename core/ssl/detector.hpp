@@ -36,7 +36,10 @@ struct DetectorConfig {
   // Local-maximum neighbourhood (pixels) for peaks.
   int peak_radius = 3;
   // At most this many peaks per frame are verified (the strongest).
-  int max_candidates = 24;
+  int max_candidates = 64;
+  // The response's noise floor (match_params.hpp) is at least this many times the noise
+  // sigma measured in the frame (0 disables the adaptation).
+  float noise_floor_per_sigma = 2.5F;
   // Largest apparent radius searched (pixels).
   float max_radius_px = 240.0F;
 
@@ -64,6 +67,8 @@ class Detector {
   [[nodiscard]] const DetectorConfig& config() const { return config_; }
   // Peaks rejected by the profile check in the last detect() (diagnostics).
   [[nodiscard]] int rejectedCandidates() const { return rejected_; }
+  // Noise sigma (grey levels) measured in the last detect().
+  [[nodiscard]] float noiseSigma() const { return noise_sigma_; }
 
  private:
   Detector(const DetectorConfig& config, const TargetGeometry& target, int max_width,
@@ -77,6 +82,10 @@ class Detector {
   RadiusEstimator radius_;
   std::array<Peak, 64> peaks_{};
   int rejected_ = 0;
+  float noise_sigma_ = 0.0F;
+
+  static constexpr int kNoiseSampleStep = 3;
+  static float estimateNoise(ImageView<const std::uint8_t> frame, std::span<const Rect> regions);
 };
 
 }  // namespace ssl

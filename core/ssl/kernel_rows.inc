@@ -3,6 +3,11 @@
 // Included with SSL_KERNEL_NS (namespace name) and SSL_KERNEL_LANES (floats per native
 // vector) defined; the including file is compiled with that ISA's flags. See
 // match_kernel.cpp for the idea. No intrinsics: GCC/Clang vector extensions only.
+//
+// Each kernel exists for two element types with one template: float (the reference
+// arithmetic of the design) and int16 (exact for 8-bit input: |a - b| <= 255 summed over at
+// most 47 taps stays below 2^15, and float sums of such integers are exact too, so both give
+// identical scores; int16 does twice the pixels per instruction and per load).
 
 #include <algorithm>
 #include <bit>
@@ -14,131 +19,206 @@
 namespace ssl::detail::SSL_KERNEL_NS {
 namespace {
 
-constexpr int kLanes = SSL_KERNEL_LANES;
-// Two to four independent vectors per block keep enough sums in flight to hide the add
-// latency without running out of registers (16 on SSE2/AVX2, 32 on AVX-512/NEON).
-constexpr int kVecs = kLanes >= 16 ? 2 : 4;
-constexpr int kBlock = kLanes * kVecs;
-static_assert(PaddedFrame::kRightSlack >= kBlock, "block overrun stays in the padding");
-static_assert(PaddedFrame::kMargin > kMaxWindow, "windows stay in the padding");
-
-using VF = float __attribute__((vector_size(kLanes * sizeof(float))));
-using VI = std::int32_t __attribute__((vector_size(kLanes * sizeof(std::int32_t))));
+constexpr int kLanes = SSL_KERNEL_LANES;  // floats per native vector
 
 #define SSL_INLINE inline __attribute__((always_inline))
 
-SSL_INLINE VF loadu(const float* p) {
-  VF v;
+// Native float vectors, and double-width ones (the int16 path converts a native int16
+// vector, i.e. 2 * kLanes values, to floats at each window end; GCC splits the wide type).
+using VF = float __attribute__((vector_size(kLanes * 4)));
+using VI = std::int32_t __attribute__((vector_size(kLanes * 4)));
+using VF2 = float __attribute__((vector_size(kLanes * 8)));
+using VI2 = std::int32_t __attribute__((vector_size(kLanes * 8)));
+using VS = std::int16_t __attribute__((vector_size(kLanes * 4)));
+using VU = std::uint16_t __attribute__((vector_size(kLanes * 4)));
+using VB = std::int8_t __attribute__((vector_size(kLanes)));
+using VB2 = std::int8_t __attribute__((vector_size(kLanes * 2)));
+
+template <typename V, typename T>
+SSL_INLINE V loadu(const T* p) {
+  V v;
   std::memcpy(&v, p, sizeof(v));
   return v;
 }
-SSL_INLINE void storeu(float* p, VF v) { std::memcpy(p, &v, sizeof(v)); }
-SSL_INLINE VF vabs(VF v) { return std::bit_cast<VF>(std::bit_cast<VI>(v) & 0x7fffffff); }
-SSL_INLINE VF splat(float f) { return VF{} + f; }
-SSL_INLINE VI splati(std::int32_t i) { return VI{} + i; }
-SSL_INLINE VI iota() {
-  VI v{};
-  for (int i = 0; i < kLanes; ++i) v[i] = i;
-  return v;
+
+// Per element type: the vector of the hot loop, its lane count, |a - b|, and the float
+// (and int32) vectors of the same lane count used once per window end.
+struct FloatPath {
+  using Elem = float;
+  using V = VF;
+  using Float = VF;
+  using Int = VI;
+  using Bytes = VB;
+  static constexpr int kN = kLanes;
+  static SSL_INLINE V absDiff(V a, V b) {
+    return std::bit_cast<VF>(std::bit_cast<VI>(a - b) & 0x7fffffff);
+  }
+  static SSL_INLINE Float toFloat(V v) { return v; }
+  static SSL_INLINE Float toFloatUnsigned(V v) { return v; }
+};
+
+struct Int16Path {
+  using Elem = std::int16_t;
+  using V = VS;
+  using Float = VF2;
+  using Int = VI2;
+  using Bytes = VB2;
+  static constexpr int kN = 2 * kLanes;
+  static SSL_INLINE V absDiff(V a, V b) {
+    const V d = a - b;
+    return d < 0 ? -d : d;
+  }
+  static SSL_INLINE Float toFloat(V v) { return __builtin_convertvector(v, VF2); }
+  // A sum of two directions' A + B reaches 4 * 47 * 255 = 47940: read as unsigned.
+  static SSL_INLINE Float toFloatUnsigned(V v) {
+    return __builtin_convertvector(std::bit_cast<VU>(v), VF2);
+  }
+};
+
+template <typename P>
+SSL_INLINE typename P::Float splatF(float f) {
+  return typename P::Float{} + f;
+}
+template <typename P>
+SSL_INLINE typename P::Int splatI(std::int32_t i) {
+  return typename P::Int{} + i;
 }
 
-// One block of kBlock pixels starting at `px`, one direction: runs xi over every scale and
-// adds each scale's contribution (normalised or raw) to acc[scale].
-template <bool kNormalised>
-SSL_INLINE void blockDirection(const float* px, const DirectionTaps& t, int num_scales,
-                               VF (&acc)[kMaxScales][kVecs]) {
-  VF sa[kVecs] = {};
-  VF sb[kVecs] = {};
+// 1 / x for x > 0 without a divide: vector division is slow (a 16-lane divide issues every
+// ~16 cycles on current x86, and the normalised score needs one per direction and window),
+// so start from the classic exponent-flip guess (~12% error) and run two Newton steps
+// (the error squares each step: ~2e-4 relative; the score is a ranking value in (-1, 1), and
+// the tests compare it with the exactly divided reference to 1e-3).
+template <typename P>
+SSL_INLINE typename P::Float reciprocal(typename P::Float x) {
+  using F = typename P::Float;
+  F r = std::bit_cast<F>(splatI<P>(0x7EF311C3) - std::bit_cast<typename P::Int>(x));
+  const F two = splatF<P>(2.0F);
+  r = r * (two - x * r);
+  r = r * (two - x * r);
+  return r;
+}
+
+// Directions are processed in groups of four (the axes, then the diagonals): the four
+// directions of a group share their window lengths, so their sums advance together and stay
+// in registers (8 vectors) for the whole xi loop, and at each window end the group adds its
+// contribution to acc[scale] (touched once per window, not per tap).
+constexpr int kGroup = 4;
+
+// One block of P::kN pixels starting at `px`, one group of directions.
+template <typename P, bool kNormalised>
+SSL_INLINE void blockGroup(const typename P::Elem* px, const DirectionTaps* t, int num_scales,
+                           typename P::Float (&acc)[kMaxScales],
+                           typename P::Float (&acc_sum)[kMaxScales]) {
+  using V = typename P::V;
+  V sa[kGroup] = {};
+  V sb[kGroup] = {};
   int xi = 0;
   for (int s = 0; s < num_scales; ++s) {
-    const int end = t.ends[static_cast<std::size_t>(s)];
+    const auto su = static_cast<std::size_t>(s);
+    const int end = t[0].ends[su];
     for (; xi < end; ++xi) {
-      const float* pa = px + t.a[static_cast<std::size_t>(xi)];
-      const float* pb = px + t.b[static_cast<std::size_t>(xi)];
-      const float* pc = px + t.c[static_cast<std::size_t>(xi)];
-#pragma GCC unroll 8
-      for (int v = 0; v < kVecs; ++v) {
-        const VF va = loadu(pa + v * kLanes);
-        sa[v] += vabs(va - loadu(pb + v * kLanes));
-        sb[v] += vabs(va - loadu(pc + v * kLanes));
+      const auto xu = static_cast<std::size_t>(xi);
+      // The group is two pairs of opposite directions (+-x and +-y, or the two diagonals):
+      // the second of a pair uses the first's offsets negated, which saves half the
+      // offset loads (the loop is load-bound once vectorised).
+#pragma GCC unroll 2
+      for (int q = 0; q < kGroup / 2; ++q) {
+        const std::ptrdiff_t oa = t[2 * q].a[xu];
+        const std::ptrdiff_t ob = t[2 * q].b[xu];
+        const std::ptrdiff_t oc = t[2 * q].c[xu];
+        const V va = loadu<V>(px + oa);
+        sa[2 * q] += P::absDiff(va, loadu<V>(px + ob));
+        sb[2 * q] += P::absDiff(va, loadu<V>(px + oc));
+        const V vn = loadu<V>(px - oa);
+        sa[2 * q + 1] += P::absDiff(vn, loadu<V>(px - ob));
+        sb[2 * q + 1] += P::absDiff(vn, loadu<V>(px - oc));
       }
     }
-    const auto su = static_cast<std::size_t>(s);
-#pragma GCC unroll 8
-    for (int v = 0; v < kVecs; ++v) {
+    // Pairs of opposite directions: their difference and sum stay within 16 bits (int16
+    // path), so each pair costs one conversion of each.
+#pragma GCC unroll 2
+    for (int q = 0; q < kGroup / 2; ++q) {
+      acc[s] += P::toFloat((sa[2 * q] - sb[2 * q]) + (sa[2 * q + 1] - sb[2 * q + 1]));
       if constexpr (kNormalised) {
-        acc[s][v] += (sa[v] - sb[v]) / (sa[v] + sb[v] + t.eps[su]);
-      } else {
-        acc[s][v] += (sa[v] - sb[v]) * t.inv_w[su];
+        acc_sum[s] += P::toFloatUnsigned((sa[2 * q] + sb[2 * q]) + (sa[2 * q + 1] + sb[2 * q + 1]));
       }
     }
   }
 }
 
-// Distance of each lane's pixel (x0 + v * kLanes + lane) to the nearest border.
-SSL_INLINE VI borderDistance(int x0, int v, int width, int dist_y) {
-  const VI xs = splati(x0 + v * kLanes) + iota();
-  const VI right = splati(width - 1) - xs;
-  const VI d = xs < right ? xs : right;
-  const VI dy = splati(dist_y);
+// Lane i's pixel index offset, to build "x0 + lane" vectors without per-lane inserts.
+alignas(64) constexpr std::int32_t kIota[64] = {
+    0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21,
+    22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43,
+    44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63};
+
+// Distance of each lane's pixel (x0 + lane) to the nearest border.
+template <typename P>
+SSL_INLINE typename P::Int borderDistance(int x0, int width, int dist_y) {
+  static_assert(P::kN <= 64, "kIota covers a block");
+  const typename P::Int xs = splatI<P>(x0) + loadu<typename P::Int>(kIota);
+  const typename P::Int right = splatI<P>(width - 1) - xs;
+  const typename P::Int d = xs < right ? xs : right;
+  const typename P::Int dy = splatI<P>(dist_y);
   return d < dy ? d : dy;
 }
 
-void matchRow(const float* row, int x0, int count, int width, int dist_y, const KernelTaps& k,
-              float* out) {
+template <typename P>
+void matchRow(const typename P::Elem* row, int x0, int count, int width, int dist_y,
+              const KernelTaps& k, float* out) {
+  using F = typename P::Float;
   const int w = k.windows[0];
-  for (int bx = 0; bx < count; bx += kBlock) {
-    VF acc[kMaxScales][kVecs] = {};
-    const float* px = row + x0 + bx;
-    for (int d = 0; d < k.num_dirs; ++d) {
-      blockDirection<false>(px, k.dirs[static_cast<std::size_t>(d)], 1, acc);
-    }
-    float tmp[kBlock];
-#pragma GCC unroll 8
-    for (int v = 0; v < kVecs; ++v) {
-      const VI valid = borderDistance(x0 + bx, v, width, dist_y) >= splati(w);
-      storeu(tmp + v * kLanes, valid ? acc[0][v] : splat(0.0F));
-    }
-    const int n = std::min(kBlock, count - bx);
-    std::memcpy(out + bx, tmp, sizeof(float) * static_cast<std::size_t>(n));
+  const F inv_w = splatF<P>(k.dirs[0].inv_w[0]);
+  for (int bx = 0; bx < count; bx += P::kN) {
+    F acc[kMaxScales] = {};
+    F unused[kMaxScales];
+    blockGroup<P, false>(row + x0 + bx, k.dirs.data(), 1, acc, unused);
+    const auto valid = borderDistance<P>(x0 + bx, width, dist_y) >= splatI<P>(w);
+    const F m = valid ? acc[0] * inv_w : splatF<P>(0.0F);
+    const int n = std::min(P::kN, count - bx);
+    std::memcpy(out + bx, &m, sizeof(float) * static_cast<std::size_t>(n));
   }
 }
 
-void responseRow(const float* row, int x0, int count, int width, int dist_y, const KernelTaps& k,
-                 float* score_out, std::uint8_t* scale_out) {
-  const VF inv_dirs = splat(1.0F / static_cast<float>(k.num_dirs));
-  for (int bx = 0; bx < count; bx += kBlock) {
-    VF acc[kMaxScales][kVecs] = {};
-    const float* px = row + x0 + bx;
-    for (int d = 0; d < k.num_dirs; ++d) {
-      blockDirection<true>(px, k.dirs[static_cast<std::size_t>(d)], k.num_scales, acc);
+template <typename P>
+void responseRow(const typename P::Elem* row, int x0, int count, int width, int dist_y,
+                 const KernelTaps& k, float* score_out, std::uint8_t* scale_out) {
+  using F = typename P::Float;
+  using I = typename P::Int;
+  using Bytes = typename P::Bytes;
+  for (int bx = 0; bx < count; bx += P::kN) {
+    F acc[kMaxScales] = {};
+    F acc_sum[kMaxScales] = {};
+    const typename P::Elem* px = row + x0 + bx;
+    for (int g = 0; g < k.num_dirs; g += kGroup) {
+      blockGroup<P, true>(px, k.dirs.data() + g, k.num_scales, acc, acc_sum);
     }
-    float tmp[kBlock];
-    std::int32_t idx_tmp[kBlock];
-#pragma GCC unroll 8
-    for (int v = 0; v < kVecs; ++v) {
-      const VI dist = borderDistance(x0 + bx, v, width, dist_y);
-      VF best = splat(0.0F);
-      VI idx = splati(kNoScale);
-      for (int s = 0; s < k.num_scales; ++s) {
-        const VF val = acc[s][v] * inv_dirs;
-        const VI better = (dist >= splati(k.windows[static_cast<std::size_t>(s)])) & (val > best);
-        best = better ? val : best;
-        idx = better ? splati(s) : idx;
-      }
-      storeu(tmp + v * kLanes, best);
-      std::memcpy(idx_tmp + v * kLanes, &idx, sizeof(idx));
+    const I dist = borderDistance<P>(x0 + bx, width, dist_y);
+    F best = splatF<P>(0.0F);
+    I idx = splatI<P>(kNoScale);
+    for (int s = 0; s < k.num_scales; ++s) {
+      const auto su = static_cast<std::size_t>(s);
+      const F val = acc[s] * reciprocal<P>(acc_sum[s] + k.eps_total[su]);
+      const I better = (dist >= splatI<P>(k.windows[static_cast<std::size_t>(s)])) & (val > best);
+      best = better ? val : best;
+      idx = better ? splatI<P>(s) : idx;
     }
-    const int n = std::min(kBlock, count - bx);
-    std::memcpy(score_out + bx, tmp, sizeof(float) * static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) scale_out[bx + i] = static_cast<std::uint8_t>(idx_tmp[i]);
+    const int n = std::min(P::kN, count - bx);
+    std::memcpy(score_out + bx, &best, sizeof(float) * static_cast<std::size_t>(n));
+    const Bytes idx8 = __builtin_convertvector(idx, Bytes);
+    std::memcpy(scale_out + bx, &idx8, static_cast<std::size_t>(n));
   }
 }
+
+static_assert(PaddedFrame::kRightSlack >= Int16Path::kN, "block overrun stays in padding");
+static_assert(PaddedFrame::kMargin > kMaxWindow, "windows stay in the padding");
 
 #undef SSL_INLINE
 
 }  // namespace
 
-const KernelSet kSet{SSL_KERNEL_ISA_NAME, &matchRow, &responseRow};
+const KernelSet kSet{SSL_KERNEL_ISA_NAME,      &matchRow<FloatPath>, &responseRow<FloatPath>,
+                     &matchRow<Int16Path>,     &responseRow<Int16Path>};
 
 }  // namespace ssl::detail::SSL_KERNEL_NS

@@ -25,6 +25,7 @@ struct KernelTaps {
   int num_dirs = 4;
   int num_scales = 1;
   std::array<int, kMaxScales> windows{};  // axis window of each scale (validity)
+  std::array<float, kMaxScales> eps_total{};  // sum over directions of taps * noise floor
 };
 
 // One row of output: pixels x0 .. x0+count-1 of the row whose pixel 0 is at `row`.
@@ -34,10 +35,18 @@ using MatchRowFn = void (*)(const float* row, int x0, int count, int width, int 
 using ResponseRowFn = void (*)(const float* row, int x0, int count, int width, int dist_y,
                                const KernelTaps& k, float* score_out, std::uint8_t* scale_out);
 
+using MatchRow16Fn = void (*)(const std::int16_t* row, int x0, int count, int width, int dist_y,
+                              const KernelTaps& k, float* out);
+using ResponseRow16Fn = void (*)(const std::int16_t* row, int x0, int count, int width,
+                                 int dist_y, const KernelTaps& k, float* score_out,
+                                 std::uint8_t* scale_out);
+
 struct KernelSet {
   const char* isa;
   MatchRowFn match_row;
   ResponseRowFn response_row;
+  MatchRow16Fn match_row16;
+  ResponseRow16Fn response_row16;
 };
 
 // One per compiled instruction set (kernel_isa_*.cpp); null when not compiled in.

@@ -37,7 +37,8 @@ struct Direction {
   int dx;
   int dy;
 };
-// Same order as the reference (axes, then diagonals), so sums agree to the last bit.
+// Same order as the reference (axes, then diagonals). Each direction is followed by its
+// opposite: the row kernels take the second of each pair as the first's offsets negated.
 constexpr std::array<Direction, 8> kDirections{
     {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}}};
 
@@ -109,7 +110,7 @@ void forEachRoiRow(const PaddedFrame& frame, std::span<const Rect> rois, RowFn&&
     const Rect r = roi.clippedTo(full);
     for (int y = r.y; y < r.bottom(); ++y) {
       const int dist_y = std::min(y, frame.height() - 1 - y);
-      fn(frame.view().row(y), r.x, r.width, y, dist_y);
+      fn(r.x, r.width, y, dist_y);
     }
   }
 }
@@ -158,8 +159,14 @@ Status computeMatch(const PaddedFrame& frame, std::span<const Rect> rois, const 
     fillDirection(k.dirs[static_cast<std::size_t>(d)], kDirections[static_cast<std::size_t>(d)],
                   frame.view().stride, params.p, ends, 1, 1.0F);
   }
-  forEachRoiRow(frame, rois, [&](const float* row, int x0, int count, int y, int dist_y) {
-    kernels().match_row(row, x0, count, frame.width(), dist_y, k, out.row(y) + x0);
+  const detail::KernelSet& ks = kernels();
+  const bool use16 = params.arithmetic != Arithmetic::kFloat && frame.hasInt16();
+  forEachRoiRow(frame, rois, [&](int x0, int count, int y, int dist_y) {
+    if (use16) {
+      ks.match_row16(frame.view16().row(y), x0, count, frame.width(), dist_y, k, out.row(y) + x0);
+    } else {
+      ks.match_row(frame.view().row(y), x0, count, frame.width(), dist_y, k, out.row(y) + x0);
+    }
   });
   return {};
 }
@@ -184,8 +191,19 @@ Status computeResponse(const PaddedFrame& frame, std::span<const Rect> rois,
                   frame.view().stride, params.p, d < 4 ? params.windows : diag_ends,
                   params.num_windows, params.noise_floor_dn);
   }
-  forEachRoiRow(frame, rois, [&](const float* row, int x0, int count, int y, int dist_y) {
-    kernels().response_row(row, x0, count, frame.width(), dist_y, k, score.row(y) + x0,
+  const detail::KernelSet& ks = kernels();
+  const bool use16 = params.arithmetic != Arithmetic::kFloat && frame.hasInt16();
+  for (int s = 0; s < params.num_windows; ++s) {
+    const auto su = static_cast<std::size_t>(s);
+    for (int d = 0; d < params.directions; ++d) k.eps_total[su] += k.dirs[static_cast<std::size_t>(d)].eps[su];
+  }
+  forEachRoiRow(frame, rois, [&](int x0, int count, int y, int dist_y) {
+    if (use16) {
+      ks.response_row16(frame.view16().row(y), x0, count, frame.width(), dist_y, k,
+                        score.row(y) + x0, scale.row(y) + x0);
+      return;
+    }
+    ks.response_row(frame.view().row(y), x0, count, frame.width(), dist_y, k, score.row(y) + x0,
                            scale.row(y) + x0);
   });
   return {};

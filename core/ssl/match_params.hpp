@@ -12,6 +12,12 @@ inline constexpr int kMaxScales = 6;
 // Scale index meaning "no scale valid / no positive response" in scale maps.
 inline constexpr unsigned char kNoScale = 255;
 
+// Arithmetic of the kernel's sums. Both give the same scores on 8-bit frames (the sums are
+// of integers below 2^15, exact in either); kAuto takes the integer kernel whenever the frame
+// was loaded from 8-bit data (about twice as fast), kFloat forces the float kernel (the
+// design's reference arithmetic, and the only one for float input).
+enum class Arithmetic { kAuto, kFloat };
+
 // The paper's M(x, y) = m+x + m-x + m+y + m-y (paper-notes.md) with window w and ratio p:
 //   m+x = (1/w) sum_{xi=1..w} |I(x+xi) - I(x+round(sqrt(p) xi))| - |I(x+xi) - I(x+round(p xi))|
 // (the discrete integral; xi = 0 contributes nothing). Offsets are rounded half away from
@@ -19,6 +25,7 @@ inline constexpr unsigned char kNoScale = 255;
 struct MatchParams {
   int window = 40;  // w, taps per direction: cost is linear in w
   double p = 0.5;   // self-similarity ratio of the printed target
+  Arithmetic arithmetic = Arithmetic::kAuto;
 };
 
 // Our detector's response (beyond the paper; see docs/architecture.md for the measurements):
@@ -28,19 +35,23 @@ struct MatchParams {
 //   largest window;
 // - 8 directions (the axes and the diagonals; diagonal windows have round(w / sqrt 2) taps so
 //   they span the same distance as the axis ones);
-// - per direction, a contrast-normalised score n = (A - B) / (A + B + taps * noise_floor_dn)
-//   where A = sum |I(xi) - I(sqrt(p) xi)| (large on a pattern: sqrt(p)-antisimilar) and
-//   B = sum |I(xi) - I(p xi)| (small on a pattern: p-similar). n is in (-1, 1), ~1 at a
+// - a contrast-normalised score: with A = sum |I(xi) - I(sqrt(p) xi)| (large on a pattern:
+//   sqrt(p)-antisimilar) and B = sum |I(xi) - I(p xi)| (small on a pattern: p-similar),
+//   n = sum_dirs (A - B) / sum_dirs (A + B + taps * noise_floor_dn), in (-1, 1): ~1 at a
 //   pattern centre whatever the contrast, ~0 on flat or random texture; noise_floor_dn stops
-//   flat regions with sensor noise from scoring high.
-// The score of a pixel is the mean of n over the directions, maximised over the windows
-// that fit inside the image at that pixel (windows leaving the image are skipped).
+//   flat regions with sensor noise from scoring high. (Normalising each direction before
+//   averaging, as first tried, measured the same on the quality suite except the 60-degree
+//   sweep, where this form keeps every centre within 1 px (576/576 vs 575/576), and costs a
+//   reciprocal per direction and window, ~4% of the response time.)
+// The score of a pixel is n maximised over the windows that fit inside the image at that
+// pixel (windows leaving the image are skipped).
 struct ResponseParams {
   std::array<int, kMaxScales> windows{7, 10, 14, 20, 28, 40};  // ascending
   int num_windows = 6;
   double p = 0.5;
   int directions = 8;           // 4 (axes) or 8 (axes + diagonals)
-  float noise_floor_dn = 2.0F;  // per tap, in grey levels
+  float noise_floor_dn = 4.0F;  // per tap, in grey levels
+  Arithmetic arithmetic = Arithmetic::kAuto;
 };
 
 // Taps for window step xi along a direction: the three offsets (in steps) of the matching

@@ -80,11 +80,12 @@ void computeResponseReference(ImageView<const float> image, const ResponseParams
     diag_ends[static_cast<std::size_t>(s)] =
         diagonalTaps(params.windows[static_cast<std::size_t>(s)]);
   }
-  const float inv_dirs = 1.0F / static_cast<float>(params.directions);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       const int dist = borderDistance(x, y, image.width, image.height);
-      std::array<float, kMaxScales> sum{};
+      // Per window: sum over directions of A - B, and of A + B + taps * noise floor.
+      std::array<float, kMaxScales> diff{};
+      std::array<float, kMaxScales> total{};
       // Only scales whose window fits are evaluated (the largest one that fits bounds xi).
       int fit = 0;
       while (fit < ns && params.windows[static_cast<std::size_t>(fit)] <= dist) ++fit;
@@ -100,11 +101,13 @@ void computeResponseReference(ImageView<const float> image, const ResponseParams
           for (int s = 0; s < fit; ++s) {
             const auto su = static_cast<std::size_t>(s);
             const float taps = static_cast<float>(diag ? diag_ends[su] : axis_ends[su]);
-            sum[su] += (a[su] - b[su]) / (a[su] + b[su] + taps * params.noise_floor_dn);
+            diff[su] += a[su] - b[su];
+            total[su] += a[su] + b[su] + taps * params.noise_floor_dn;
           }
         }
         for (int s = 0; s < fit; ++s) {
-          const float v = sum[static_cast<std::size_t>(s)] * inv_dirs;
+          const auto su = static_cast<std::size_t>(s);
+          const float v = diff[su] / total[su];
           if (v > best) {
             best = v;
             best_s = static_cast<std::uint8_t>(s);

@@ -1,4 +1,4 @@
-// PaddedFrame: float conversion of a frame into a margin-padded buffer.
+// PaddedFrame: conversion of a frame into margin-padded float and int16 planes.
 #include "ssl/padded_frame.hpp"
 
 #include <string>
@@ -7,11 +7,15 @@ namespace ssl {
 
 PaddedFrame::PaddedFrame(int max_width, int max_height)
     : max_width_(max_width), max_height_(max_height) {
-  storage_.reset(max_width + 2 * kMargin + kRightSlack, max_height + 2 * kMargin, 0.0F);
+  // A width that is a multiple of 32 elements makes both planes' strides equal in elements
+  // (so one table of tap offsets serves both) and keeps every row of both aligned.
+  const int width = (max_width + 2 * kMargin + kRightSlack + 31) / 32 * 32;
+  const int height = max_height + 2 * kMargin;
+  storage_.reset(width, height, 0.0F);
+  storage16_.reset(width, height, 0);
   origin_ = storage_.data() + kMargin * storage_.stride() + kMargin;
-  // Keep the first image column 64-byte aligned: shift the origin to the next line start.
-  // (kMargin = 48 floats = 192 bytes is already a multiple of 64.)
-  static_assert((kMargin * sizeof(float)) % 64 == 0, "margin keeps rows aligned");
+  origin16_ = storage16_.data() + kMargin * storage16_.stride() + kMargin;
+  static_assert((kMargin * sizeof(std::int16_t)) % 64 == 0, "margin keeps rows aligned");
 }
 
 Status PaddedFrame::prepare(int width, int height) {
@@ -21,6 +25,7 @@ Status PaddedFrame::prepare(int width, int height) {
                  std::to_string(max_height_) + ")"};
   }
   view_ = ImageView<const float>{origin_, width, height, storage_.stride()};
+  view16_ = ImageView<const std::int16_t>{origin16_, width, height, storage16_.stride()};
   return {};
 }
 
@@ -30,8 +35,13 @@ Status PaddedFrame::load(ImageView<const std::uint8_t> frame, const Rect& region
   for (int y = r.y; y < r.bottom(); ++y) {
     const std::uint8_t* src = frame.row(y) + r.x;
     float* dst = origin_ + y * storage_.stride() + r.x;
-    for (int x = 0; x < r.width; ++x) dst[x] = static_cast<float>(src[x]);
+    std::int16_t* dst16 = origin16_ + y * storage16_.stride() + r.x;
+    for (int x = 0; x < r.width; ++x) {
+      dst[x] = static_cast<float>(src[x]);
+      dst16[x] = static_cast<std::int16_t>(src[x]);
+    }
   }
+  has_int16_ = true;
   return {};
 }
 
@@ -43,6 +53,7 @@ Status PaddedFrame::load(ImageView<const float> frame, const Rect& region) {
     float* dst = origin_ + y * storage_.stride() + r.x;
     for (int x = 0; x < r.width; ++x) dst[x] = src[x];
   }
+  has_int16_ = false;
   return {};
 }
 

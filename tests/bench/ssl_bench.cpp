@@ -12,6 +12,7 @@
 
 #include "base/image.hpp"
 #include "render/target_renderer.hpp"
+#include "ssl/detector.hpp"
 #include "ssl/match_kernel.hpp"
 #include "ssl/match_reference.hpp"
 #include "ssl/padded_frame.hpp"
@@ -52,11 +53,17 @@ void setFps(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void matchFull(benchmark::State& state, int w, int h) {
+ssl::MatchParams matchParams(ssl::Arithmetic a) {
+  ssl::MatchParams p{40, 0.5};
+  p.arithmetic = a;
+  return p;
+}
+
+void matchFull(benchmark::State& state, int w, int h, ssl::Arithmetic a = ssl::Arithmetic::kAuto) {
   Fixture f(w, h);
   const Rect full{0, 0, w, h};
   for (auto _ : state) {
-    (void)ssl::computeMatch(f.frame, std::span<const Rect>(&full, 1), ssl::MatchParams{40, 0.5},
+    (void)ssl::computeMatch(f.frame, std::span<const Rect>(&full, 1), matchParams(a),
                             f.out.view());
     benchmark::DoNotOptimize(f.out.data());
     benchmark::ClobberMemory();
@@ -65,6 +72,9 @@ void matchFull(benchmark::State& state, int w, int h) {
 }
 void BM_MatchW40_640x480(benchmark::State& s) { matchFull(s, 640, 480); }
 void BM_MatchW40_320x240(benchmark::State& s) { matchFull(s, 320, 240); }
+void BM_MatchW40Float_640x480(benchmark::State& s) {
+  matchFull(s, 640, 480, ssl::Arithmetic::kFloat);
+}
 
 void BM_MatchW40_3Rois100_640x480(benchmark::State& state) {
   Fixture f(640, 480);
@@ -89,6 +99,33 @@ void BM_ResponseAllScales8Dir_640x480(benchmark::State& state) {
   setFps(state);
 }
 
+// The whole detection of a full frame: response (6 windows x 8 directions), peaks, radial
+// profile checks, roles; and a frame of three 100x100 ROIs around the landmarks.
+void detect(benchmark::State& state, bool rois) {
+  const Image<std::uint8_t> img = sampleFrame(640, 480);
+  auto det = ssl::Detector::create(ssl::DetectorConfig{}, ssl::TargetGeometry::defaultA3(), 640,
+                                   480);
+  if (!det) {
+    state.SkipWithError(det.error().message.c_str());
+    return;
+  }
+  ssl::LandmarkList lm;
+  (void)det->detect(img.view(), {}, lm);
+  std::vector<Rect> roi_list;
+  for (const ssl::Landmark& l : lm) {
+    roi_list.push_back(Rect{static_cast<int>(l.x) - 50, static_cast<int>(l.y) - 50, 100, 100});
+  }
+  for (auto _ : state) {
+    (void)det->detect(img.view(), rois ? std::span<const Rect>(roi_list) : std::span<const Rect>(),
+                      lm);
+    benchmark::DoNotOptimize(lm.count);
+  }
+  state.counters["landmarks"] = lm.count;
+  setFps(state);
+}
+void BM_Detect_640x480(benchmark::State& s) { detect(s, false); }
+void BM_Detect3Rois_640x480(benchmark::State& s) { detect(s, true); }
+
 void BM_MatchReferenceW40_640x480(benchmark::State& state) {
   Fixture f(640, 480);
   for (auto _ : state) {
@@ -102,8 +139,11 @@ void BM_MatchReferenceW40_640x480(benchmark::State& state) {
 BENCHMARK(BM_MatchReferenceW40_640x480)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_MatchW40_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MatchW40_320x240)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MatchW40Float_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MatchW40_3Rois100_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ResponseAllScales8Dir_640x480)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Detect_640x480)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Detect3Rois_640x480)->Unit(benchmark::kMillisecond);
 
 // Records each benchmark's real time per iteration so main() can print ratios.
 class RecordingReporter : public benchmark::ConsoleReporter {
@@ -136,7 +176,7 @@ int main(int argc, char** argv) {
   std::printf("kernel ISA (runtime dispatch): %s\n", ssl::kernelIsa());
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const double paper_ms = 1000.0 / 2.8;  // the paper's 640x480 whole-image rate, Pentium IV
-  const double ref = reporter.ms("BM_MatchReferenceW40_640x480");
+  const double ref = reporter.ms("BM_MatchReferenceW40_640x480/min_time:1.000");
   auto ratio = [&](const char* name, const char* what) {
     const double t = reporter.ms(name);
     if (t <= 0.0) return;
@@ -145,12 +185,14 @@ int main(int argc, char** argv) {
     std::printf("  x%6.1f vs paper (2.8 FPS)\n", paper_ms / t);
   };
   std::printf("\n== ratios (same run) ==\n");
-  ratio("BM_MatchReferenceW40_640x480", "naive reference M, w=40, 640x480");
-  ratio("BM_MatchW40_640x480", "M kernel, w=40, 640x480");
+  ratio("BM_MatchReferenceW40_640x480/min_time:1.000", "naive reference M, w=40, 640x480");
+  ratio("BM_MatchW40_640x480", "M kernel, w=40, 640x480 (int16, exact)");
+  ratio("BM_MatchW40Float_640x480", "M kernel, w=40, 640x480 (float)");
   ratio("BM_MatchW40_320x240", "M kernel, w=40, 320x240");
   ratio("BM_MatchW40_3Rois100_640x480", "M kernel, w=40, three 100x100 ROIs");
-  ratio("BM_ResponseAllScales8Dir_640x480", "response, 4 windows x 8 dirs, 640x480");
-  ratio("BM_Detect_640x480", "whole detection, 640x480");
+  ratio("BM_ResponseAllScales8Dir_640x480", "response, 6 windows x 8 dirs, 640x480");
+  ratio("BM_Detect_640x480", "whole detection, full 640x480 frame");
+  ratio("BM_Detect3Rois_640x480", "whole detection, three 100x100 ROIs");
   benchmark::Shutdown();
   return 0;
 }
