@@ -31,6 +31,84 @@ float sampleBilinear(ImageView<const float> img, const Rect& valid, float x, flo
 
 }  // namespace
 
+// Least-squares fit of 1 / R(theta)^2 = A cos^2 + B sin^2 + C sin cos (an ellipse centred on
+// the landmark) to the diameters, then again without the worst one while it is off by more
+// than 25% (a diameter locked on an alias: the sheet's edge, a neighbour), at most twice and
+// keeping at least 5 of 8. 3x3 normal equations by Cramer's rule.
+RadiusEstimator::EllipseFit RadiusEstimator::fitEllipse(
+    const std::array<float, kRays / 2>& diam, const std::array<int, kRays / 2>& ray, int n) const {
+  EllipseFit best;
+  std::array<bool, kRays / 2> skip{};
+  for (int pass = 0; pass < 3; ++pass) {
+    double m[3][3] = {};
+    double v[3] = {};
+    int used = 0;
+    for (int i = 0; i < n; ++i) {
+      if (skip[static_cast<std::size_t>(i)]) continue;
+      const auto ru = static_cast<std::size_t>(ray[static_cast<std::size_t>(i)]);
+      const double c = cos_[ru];
+      const double s = sin_[ru];
+      const double f[3] = {c * c, s * s, s * c};
+      const double r = diam[static_cast<std::size_t>(i)];
+      const double y = 1.0 / (r * r);
+      for (int a = 0; a < 3; ++a) {
+        v[a] += f[a] * y;
+        for (int b = 0; b < 3; ++b) m[a][b] += f[a] * f[b];
+      }
+      ++used;
+    }
+    if (used < 4) return best;
+    auto det3 = [](const double (&q)[3][3]) {
+      return q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) -
+             q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
+             q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0]);
+    };
+    const double d = det3(m);
+    if (std::abs(d) < 1e-12) return best;
+    double sol[3];
+    for (int k = 0; k < 3; ++k) {
+      double mk[3][3];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) mk[a][b] = b == k ? v[a] : m[a][b];
+      sol[k] = det3(mk) / d;
+    }
+    // Eigenvalues of [[A, C/2], [C/2, B]]: 1 / axis^2.
+    const double mean = 0.5 * (sol[0] + sol[1]);
+    const double half = std::sqrt(0.25 * (sol[0] - sol[1]) * (sol[0] - sol[1]) + 0.25 * sol[2] * sol[2]);
+    const double l_min = mean - half;
+    const double l_max = mean + half;
+    if (!(l_min > 0.0)) return best;
+    EllipseFit e;
+    e.ok = true;
+    e.major = static_cast<float>(1.0 / std::sqrt(l_min));
+    e.minor = static_cast<float>(1.0 / std::sqrt(l_max));
+    double worst = 0.0;
+    int worst_i = -1;
+    double ss = 0.0;
+    for (int i = 0; i < n; ++i) {
+      if (skip[static_cast<std::size_t>(i)]) continue;
+      const auto ru = static_cast<std::size_t>(ray[static_cast<std::size_t>(i)]);
+      const double c = cos_[ru];
+      const double s = sin_[ru];
+      const double pred = 1.0 / std::sqrt(std::max(1e-12, sol[0] * c * c + sol[1] * s * s + sol[2] * s * c));
+      const double rel = std::abs(double{diam[static_cast<std::size_t>(i)]} - pred) / pred;
+      ss += rel * rel;
+      if (rel > worst) {
+        worst = rel;
+        worst_i = i;
+      }
+    }
+    e.rms_rel = static_cast<float>(std::sqrt(ss / used));
+    best = e;
+    if (worst > 0.25 && used > 5) {
+      skip[static_cast<std::size_t>(worst_i)] = true;
+    } else {
+      break;
+    }
+  }
+  return best;
+}
+
 RadiusEstimator::RadiusEstimator(double p)
     : p_(p), half_period_k_(static_cast<float>(std::log(std::sqrt(p)) / std::log(double{kQ}))) {
   for (int r = 0; r < kRays; ++r) {
@@ -206,23 +284,26 @@ RadiusEstimate RadiusEstimator::estimate(ImageView<const float> image, const Rec
   // radius. A ray that runs into a neighbouring pattern may fit its rings too (at ~2 R), but
   // the opposite ray does not, so each diameter takes the smaller of its two radii. The
   // radius is the longest diameter (the major axis: what gives the range).
-  float longest = 0.0F;
-  float shortest = 0.0F;
+  std::array<float, kRays / 2> diam{};
+  std::array<int, kRays / 2> diam_ray{};
   int diameters = 0;
   for (int r = 0; r < kRays / 2; ++r) {
     const float a = ray_radius[static_cast<std::size_t>(r)];
     const float b = ray_radius[static_cast<std::size_t>(r + kRays / 2)];
-    if (a <= 0.0F || b <= 0.0F) continue;
-    const float d = std::min(a, b);
-    longest = diameters == 0 ? d : std::max(longest, d);
-    shortest = diameters == 0 ? d : std::min(shortest, d);
-    ++diameters;
+    if (a > 0.0F && b > 0.0F) {
+      diam[static_cast<std::size_t>(diameters)] = std::min(a, b);
+      diam_ray[static_cast<std::size_t>(diameters++)] = r;
+    }
   }
   if (diameters < kRays / 4) return {};
-  out.radius_px = longest;
-  // The diameters stay within the ellipse's axis ratio (2 at a tilt of 60 degrees); far more
-  // spread means the rays found unrelated structure (stripes, corners).
-  if (longest / shortest > kMaxAxisRatio) out.fit = -1.0F;
+  const EllipseFit e = fitEllipse(diam, diam_ray, diameters);
+  // The diameters must be those of an ellipse with the axis ratio of a tilt up to ~65
+  // degrees: stripes (a degenerate, infinitely long "ellipse"), checkerboards (4-fold, not
+  // 2-fold, symmetry) and texture do not fit one.
+  if (!e.ok || e.major / e.minor > kMaxAxisRatio || e.rms_rel > kMaxEllipseResidual) {
+    out.fit = -1.0F;
+  }
+  out.radius_px = e.ok ? e.major : 0.0F;
   return out;
 }
 

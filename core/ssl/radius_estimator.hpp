@@ -40,6 +40,8 @@ class RadiusEstimator {
   static constexpr int kMaxSamples = 320;  // rho up to ~ 430 px
   // Largest spread (upper / lower quartile) of the rays' radii still taken for an ellipse.
   static constexpr float kMaxAxisRatio = 2.5F;
+  // Largest RMS relative misfit of the diameters to their ellipse.
+  static constexpr float kMaxEllipseResidual = 0.12F;
   // Samples are weighted by rho^kWeightPower in the correlation (1: uniform in radius).
   static constexpr double kWeightPower = 0.0;
 
@@ -52,6 +54,15 @@ class RadiusEstimator {
                           float max_radius_px);
 
  private:
+  struct EllipseFit {
+    bool ok = false;
+    float major = 0.0F;  // semi-axes, pixels
+    float minor = 0.0F;
+    float rms_rel = 1.0F;  // RMS of (measured - fitted) / fitted over the diameters
+  };
+  EllipseFit fitEllipse(const std::array<float, kRays / 2>& diam,
+                        const std::array<int, kRays / 2>& ray, int n) const;
+
   double p_;
   float half_period_k_;  // samples per half period: log(sqrt p) / log(q) (negative p -> abs)
   std::array<float, kRays> cos_{};

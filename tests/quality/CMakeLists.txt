@@ -3,3 +3,7 @@ ssl_add_test(ssl_detection_quality_test
   SOURCES detection_quality_test.cpp
   LIBS ssl::ssl ssl::render
   LABELS quality)
+ssl_add_test(ssl_negatives_test
+  SOURCES negatives_test.cpp
+  LIBS ssl::ssl ssl::appcommon
+  LABELS quality)

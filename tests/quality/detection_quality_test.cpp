@@ -73,6 +73,14 @@ class Quality : public ::testing::Test {
           ++ok;
         } else if (!need_roles) {
           ++ok;
+        } else if (++role_errors_shown <= kMissesShown) {
+          std::printf("[quality]   wrong role: %s r=%.1f px detected as %s (radius %.1f); frame:",
+                      toString(t.role), t.radius_px, toString(l->role), double{l->radius_px});
+          for (const Landmark& o : lm) {
+            std::printf(" (%.0f,%.0f r%.1f %s)", double{o.x}, double{o.y}, double{o.radius_px},
+                        toString(o.role));
+          }
+          std::printf("\n");
         }
       }
     }
@@ -95,6 +103,7 @@ class Quality : public ::testing::Test {
   }
 
   static constexpr int kMissesShown = 6;
+  int role_errors_shown = 0;
   ImageView<const float> floatView(const Image<std::uint8_t>& img) {
     float_img_.reset(img.width(), img.height());
     for (int y = 0; y < img.height(); ++y)
@@ -130,26 +139,10 @@ TEST_F(Quality, GeometrySweepSmallPatternsAtLeast15px) {
     }
   }
   print("sweep r>=15px, roll 0-360, tilt 0-60", c);
-  // Within 1 px: all but the most extreme perspective (0.75 m and 60 degrees, where the
-  // rings' perspective distortion biases the peak by up to ~1.2 px); within 1.5 px: all.
-  EXPECT_GE(c.found, 0.99 * c.patterns);
+  EXPECT_EQ(c.found, c.patterns);
+  EXPECT_EQ(c.role_ok, c.patterns);
   EXPECT_EQ(c.false_pos, 0);
-  Counts loose;
-  k = 0;
-  for (double range : {0.75, 1.0, 1.3, 1.6}) {
-    for (int roll_deg = 0; roll_deg < 360; roll_deg += 30) {
-      for (double tilt_deg : {0.0, 30.0, 45.0, 60.0}) {
-        opt.seed = static_cast<std::uint64_t>(++k);
-        const double ox = 0.04 * std::sin(k * 1.7);
-        const double oy = 0.03 * std::cos(k * 2.3);
-        run(render::poseFacingCamera(range, roll_deg * kDeg, tilt_deg * kDeg, ox, oy), opt, 0.0,
-            1.5, loose, true);
-      }
-    }
-  }
-  print("same, within 1.5 px", loose);
-  EXPECT_EQ(loose.found, loose.patterns);
-  EXPECT_EQ(loose.role_ok, loose.patterns);
+  EXPECT_LE(c.max_err_px, 1.0);
 }
 
 // The large pattern down to an apparent radius of 6 px (~8 m with the default camera).
