@@ -81,7 +81,7 @@ Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rec
                  std::to_string(frame_.maxWidth()) + "x" + std::to_string(frame_.maxHeight())};
   }
   const Rect full{0, 0, frame.width, frame.height};
-  const std::span<const Rect> regions = rois.empty() ? std::span<const Rect>(&full, 1) : rois;
+  std::span<const Rect> regions = rois.empty() ? std::span<const Rect>(&full, 1) : rois;
 
   // The kernel reads up to the largest window around each ROI pixel, the profile check up to
   // 1.25 radii: load each ROI with a margin, and let the profile see only what was loaded.
@@ -99,8 +99,32 @@ Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rec
     noise_sigma_ = estimateNoise(frame, regions);
     ResponseParams rp = config_.response;
     rp.noise_floor_dn = std::max(rp.noise_floor_dn, config_.noise_floor_per_sigma * noise_sigma_);
+    if (rois.empty() && config_.coarse_row_step > 1) {
+      // Coarse-to-fine: a pattern's response peak spans several rows, so every other row
+      // finds it (at a slightly lower score: hence the lower threshold); the full response
+      // is then computed only around the coarse peaks.
+      rp.row_step = config_.coarse_row_step;
+      if (Status s = computeResponse(frame_, regions, rp, score, scale); !s) return s;
+      const int step = config_.coarse_row_step;
+      const ImageView<const float> coarse{score.data, frame.width,
+                                          (frame.height + step - 1) / step, score.stride * step};
+      const int found = findPeaks(coarse, Rect{0, 0, coarse.width, coarse.height},
+                                  config_.coarse_threshold_factor * config_.threshold, 2,
+                                  std::span<Peak>(peaks_.data(), peaks_.size()));
+      const int n = std::min<int>(found, static_cast<int>(refine_rois_.size()));
+      for (int i = 0; i < n; ++i) {
+        const Peak& pk = peaks_[static_cast<std::size_t>(i)];
+        refine_rois_[static_cast<std::size_t>(i)] =
+            Rect{pk.ix - kRefineHalf, pk.iy * step - kRefineHalf, 2 * kRefineHalf + 1,
+                 2 * kRefineHalf + 1};
+      }
+      regions = std::span<const Rect>(refine_rois_.data(), static_cast<std::size_t>(n));
+      rp.row_step = 1;
+    }
     if (Status s = computeResponse(frame_, regions, rp, score, scale); !s) return s;
   }
+  // Where the frame was loaded: the profile check may look there.
+  const bool whole = rois.empty();
 
   const float threshold = config_.paper_mode ? config_.paper_threshold : config_.threshold;
   const auto cap = static_cast<std::size_t>(config_.max_candidates);
@@ -110,7 +134,7 @@ Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rec
     const int found =
         findPeaks(score, r, threshold, config_.peak_radius, std::span<Peak>(peaks_.data(), cap));
     const int n = std::min(found, config_.max_candidates);
-    const Rect valid = r.grownBy(margin).clippedTo(full);
+    const Rect valid = whole ? full : r.grownBy(margin).clippedTo(full);
     for (int i = 0; i < n; ++i) {
       const Peak& pk = peaks_[static_cast<std::size_t>(i)];
       // The same pattern seen from two overlapping ROIs, or a second peak on one pattern.

@@ -37,6 +37,12 @@ struct DetectorConfig {
   int peak_radius = 3;
   // At most this many peaks per frame are verified (the strongest).
   int max_candidates = 64;
+  // Full frames are searched coarse-to-fine: the response on every coarse_row_step-th row,
+  // its peaks above coarse_threshold_factor * threshold, then the full response in an 11x11
+  // window around each (1 disables: every row). ROI frames are always computed in full.
+  int coarse_row_step = 3;
+  float coarse_threshold_factor = 0.7F;
+
   // The response's noise floor (match_params.hpp) is at least this many times the noise
   // sigma measured in the frame (0 disables the adaptation).
   float noise_floor_per_sigma = 2.5F;
@@ -81,10 +87,12 @@ class Detector {
   Image<std::uint8_t> scale_;
   RadiusEstimator radius_;
   std::array<Peak, 64> peaks_{};
+  std::array<Rect, 64> refine_rois_{};
   int rejected_ = 0;
   float noise_sigma_ = 0.0F;
 
   static constexpr int kNoiseSampleStep = 3;
+  static constexpr int kRefineHalf = 5;  // refine windows are 11x11 around coarse peaks
   static float estimateNoise(ImageView<const std::uint8_t> frame, std::span<const Rect> regions);
 };
 

@@ -104,11 +104,12 @@ Status checkFrame(const PaddedFrame& frame, int out_w, int out_h) {
 }
 
 template <typename RowFn>
-void forEachRoiRow(const PaddedFrame& frame, std::span<const Rect> rois, RowFn&& fn) {
+void forEachRoiRow(const PaddedFrame& frame, std::span<const Rect> rois, int row_step,
+                   RowFn&& fn) {
   const Rect full{0, 0, frame.width(), frame.height()};
   for (const Rect& roi : rois) {
     const Rect r = roi.clippedTo(full);
-    for (int y = r.y; y < r.bottom(); ++y) {
+    for (int y = r.y; y < r.bottom(); y += row_step) {
       const int dist_y = std::min(y, frame.height() - 1 - y);
       fn(r.x, r.width, y, dist_y);
     }
@@ -143,6 +144,7 @@ Status validate(const ResponseParams& params) {
   if (!(params.p > 0.0 && params.p < 1.0)) return Error{"p: must be in (0, 1)"};
   if (params.directions != 4 && params.directions != 8) return Error{"directions: must be 4 or 8"};
   if (!(params.noise_floor_dn > 0.0F)) return Error{"noise_floor_dn: must be > 0"};
+  if (params.row_step < 1) return Error{"row_step: must be >= 1"};
   return {};
 }
 
@@ -161,7 +163,7 @@ Status computeMatch(const PaddedFrame& frame, std::span<const Rect> rois, const 
   }
   const detail::KernelSet& ks = kernels();
   const bool use16 = params.arithmetic != Arithmetic::kFloat && frame.hasInt16();
-  forEachRoiRow(frame, rois, [&](int x0, int count, int y, int dist_y) {
+  forEachRoiRow(frame, rois, 1, [&](int x0, int count, int y, int dist_y) {
     if (use16) {
       ks.match_row16(frame.view16().row(y), x0, count, frame.width(), dist_y, k, out.row(y) + x0);
     } else {
@@ -197,7 +199,7 @@ Status computeResponse(const PaddedFrame& frame, std::span<const Rect> rois,
     const auto su = static_cast<std::size_t>(s);
     for (int d = 0; d < params.directions; ++d) k.eps_total[su] += k.dirs[static_cast<std::size_t>(d)].eps[su];
   }
-  forEachRoiRow(frame, rois, [&](int x0, int count, int y, int dist_y) {
+  forEachRoiRow(frame, rois, params.row_step, [&](int x0, int count, int y, int dist_y) {
     if (use16) {
       ks.response_row16(frame.view16().row(y), x0, count, frame.width(), dist_y, k,
                         score.row(y) + x0, scale.row(y) + x0);

@@ -46,12 +46,15 @@ struct MatchParams {
 // The score of a pixel is n maximised over the windows that fit inside the image at that
 // pixel (windows leaving the image are skipped).
 struct ResponseParams {
-  std::array<int, kMaxScales> windows{7, 10, 14, 20, 28, 40};  // ascending
-  int num_windows = 6;
+  std::array<int, kMaxScales> windows{7, 10, 14, 20, 28, 0};  // ascending
+  int num_windows = 5;
   double p = 0.5;
   int directions = 8;           // 4 (axes) or 8 (axes + diagonals)
   float noise_floor_dn = 4.0F;  // per tap, in grey levels
   Arithmetic arithmetic = Arithmetic::kAuto;
+  // Compute only every row_step-th row of each ROI (from its first row): the detector's
+  // coarse full-frame search. Other rows of the outputs are left untouched.
+  int row_step = 1;
 };
 
 // Taps for window step xi along a direction: the three offsets (in steps) of the matching
