@@ -106,13 +106,19 @@ SSL_INLINE typename P::Float reciprocal(typename P::Float x) {
 constexpr int kGroup = 4;
 
 // One block of P::kN pixels starting at `px`, one group of directions.
-template <typename P, bool kNormalised>
+// Vectors per block: two where there are 32 vector registers (AVX-512, and NEON's 32 q
+// registers would allow it too but the generic build also serves SSE2's 16), so each tap
+// offset loaded serves two vectors; one elsewhere, where 2 x 8 sums would spill.
+constexpr int kVecs = kLanes >= 16 ? 2 : 1;
+
+// One block of kV * P::kN pixels starting at `px`, one group of directions.
+template <typename P, bool kNormalised, int kV>
 SSL_INLINE void blockGroup(const typename P::Elem* px, const DirectionTaps* t, int num_scales,
-                           typename P::Float (&acc)[kMaxScales],
-                           typename P::Float (&acc_sum)[kMaxScales]) {
+                           typename P::Float (&acc)[kMaxScales][kVecs],
+                           typename P::Float (&acc_sum)[kMaxScales][kVecs]) {
   using V = typename P::V;
-  V sa[kGroup] = {};
-  V sb[kGroup] = {};
+  V sa[kGroup][kV] = {};
+  V sb[kGroup][kV] = {};
   int xi = 0;
   for (int s = 0; s < num_scales; ++s) {
     const auto su = static_cast<std::size_t>(s);
@@ -121,27 +127,35 @@ SSL_INLINE void blockGroup(const typename P::Elem* px, const DirectionTaps* t, i
       const auto xu = static_cast<std::size_t>(xi);
       // The group is two pairs of opposite directions (+-x and +-y, or the two diagonals):
       // the second of a pair uses the first's offsets negated, which saves half the
-      // offset loads (the loop is load-bound once vectorised).
+      // offset loads.
 #pragma GCC unroll 2
       for (int q = 0; q < kGroup / 2; ++q) {
         const std::ptrdiff_t oa = t[2 * q].a[xu];
         const std::ptrdiff_t ob = t[2 * q].b[xu];
         const std::ptrdiff_t oc = t[2 * q].c[xu];
-        const V va = loadu<V>(px + oa);
-        sa[2 * q] += P::absDiff(va, loadu<V>(px + ob));
-        sb[2 * q] += P::absDiff(va, loadu<V>(px + oc));
-        const V vn = loadu<V>(px - oa);
-        sa[2 * q + 1] += P::absDiff(vn, loadu<V>(px - ob));
-        sb[2 * q + 1] += P::absDiff(vn, loadu<V>(px - oc));
+#pragma GCC unroll 2
+        for (int v = 0; v < kV; ++v) {
+          const typename P::Elem* pv = px + v * P::kN;
+          const V va = loadu<V>(pv + oa);
+          sa[2 * q][v] += P::absDiff(va, loadu<V>(pv + ob));
+          sb[2 * q][v] += P::absDiff(va, loadu<V>(pv + oc));
+          const V vn = loadu<V>(pv - oa);
+          sa[2 * q + 1][v] += P::absDiff(vn, loadu<V>(pv - ob));
+          sb[2 * q + 1][v] += P::absDiff(vn, loadu<V>(pv - oc));
+        }
       }
     }
     // Pairs of opposite directions: their difference and sum stay within 16 bits (int16
     // path), so each pair costs one conversion of each.
 #pragma GCC unroll 2
     for (int q = 0; q < kGroup / 2; ++q) {
-      acc[s] += P::toFloat((sa[2 * q] - sb[2 * q]) + (sa[2 * q + 1] - sb[2 * q + 1]));
-      if constexpr (kNormalised) {
-        acc_sum[s] += P::toFloatUnsigned((sa[2 * q] + sb[2 * q]) + (sa[2 * q + 1] + sb[2 * q + 1]));
+#pragma GCC unroll 2
+      for (int v = 0; v < kV; ++v) {
+        acc[s][v] += P::toFloat((sa[2 * q][v] - sb[2 * q][v]) + (sa[2 * q + 1][v] - sb[2 * q + 1][v]));
+        if constexpr (kNormalised) {
+          acc_sum[s][v] += P::toFloatUnsigned((sa[2 * q][v] + sb[2 * q][v]) +
+                                              (sa[2 * q + 1][v] + sb[2 * q + 1][v]));
+        }
       }
     }
   }
@@ -168,16 +182,27 @@ template <typename P>
 void matchRow(const typename P::Elem* row, int x0, int count, int width, int dist_y,
               const KernelTaps& k, float* out) {
   using F = typename P::Float;
+  constexpr int kBlock = kVecs * P::kN;
   const int w = k.windows[0];
   const F inv_w = splatF<P>(k.dirs[0].inv_w[0]);
-  for (int bx = 0; bx < count; bx += P::kN) {
-    F acc[kMaxScales] = {};
-    F unused[kMaxScales];
-    blockGroup<P, false>(row + x0 + bx, k.dirs.data(), 1, acc, unused);
-    const auto valid = borderDistance<P>(x0 + bx, width, dist_y) >= splatI<P>(w);
-    const F m = valid ? acc[0] * inv_w : splatF<P>(0.0F);
-    const int n = std::min(P::kN, count - bx);
-    std::memcpy(out + bx, &m, sizeof(float) * static_cast<std::size_t>(n));
+  for (int bx = 0; bx < count; bx += kBlock) {
+    F acc[kMaxScales][kVecs] = {};
+    F unused[kMaxScales][kVecs];
+    // A last block that one vector covers (narrow ROIs) takes the one-vector variant.
+    if (count - bx <= P::kN) {
+      blockGroup<P, false, 1>(row + x0 + bx, k.dirs.data(), 1, acc, unused);
+    } else {
+      blockGroup<P, false, kVecs>(row + x0 + bx, k.dirs.data(), 1, acc, unused);
+    }
+    float tmp[kBlock];
+#pragma GCC unroll 2
+    for (int v = 0; v < kVecs; ++v) {
+      const auto valid = borderDistance<P>(x0 + bx + v * P::kN, width, dist_y) >= splatI<P>(w);
+      const F m = valid ? acc[0][v] * inv_w : splatF<P>(0.0F);
+      std::memcpy(tmp + v * P::kN, &m, sizeof(m));
+    }
+    const int n = std::min(kBlock, count - bx);
+    std::memcpy(out + bx, tmp, sizeof(float) * static_cast<std::size_t>(n));
   }
 }
 
@@ -187,31 +212,43 @@ void responseRow(const typename P::Elem* row, int x0, int count, int width, int 
   using F = typename P::Float;
   using I = typename P::Int;
   using Bytes = typename P::Bytes;
-  for (int bx = 0; bx < count; bx += P::kN) {
-    F acc[kMaxScales] = {};
-    F acc_sum[kMaxScales] = {};
+  constexpr int kBlock = kVecs * P::kN;
+  for (int bx = 0; bx < count; bx += kBlock) {
+    F acc[kMaxScales][kVecs] = {};
+    F acc_sum[kMaxScales][kVecs] = {};
     const typename P::Elem* px = row + x0 + bx;
     for (int g = 0; g < k.num_dirs; g += kGroup) {
-      blockGroup<P, true>(px, k.dirs.data() + g, k.num_scales, acc, acc_sum);
+      if (count - bx <= P::kN) {
+        blockGroup<P, true, 1>(px, k.dirs.data() + g, k.num_scales, acc, acc_sum);
+      } else {
+        blockGroup<P, true, kVecs>(px, k.dirs.data() + g, k.num_scales, acc, acc_sum);
+      }
     }
-    const I dist = borderDistance<P>(x0 + bx, width, dist_y);
-    F best = splatF<P>(0.0F);
-    I idx = splatI<P>(kNoScale);
-    for (int s = 0; s < k.num_scales; ++s) {
-      const auto su = static_cast<std::size_t>(s);
-      const F val = acc[s] * reciprocal<P>(acc_sum[s] + k.eps_total[su]);
-      const I better = (dist >= splatI<P>(k.windows[static_cast<std::size_t>(s)])) & (val > best);
-      best = better ? val : best;
-      idx = better ? splatI<P>(s) : idx;
+    float tmp[kBlock];
+    std::int8_t idx_tmp[kBlock];
+#pragma GCC unroll 2
+    for (int v = 0; v < kVecs; ++v) {
+      const I dist = borderDistance<P>(x0 + bx + v * P::kN, width, dist_y);
+      F best = splatF<P>(0.0F);
+      I idx = splatI<P>(kNoScale);
+      for (int s = 0; s < k.num_scales; ++s) {
+        const auto su = static_cast<std::size_t>(s);
+        const F val = acc[s][v] * reciprocal<P>(acc_sum[s][v] + k.eps_total[su]);
+        const I better = (dist >= splatI<P>(k.windows[su])) & (val > best);
+        best = better ? val : best;
+        idx = better ? splatI<P>(s) : idx;
+      }
+      std::memcpy(tmp + v * P::kN, &best, sizeof(best));
+      const Bytes idx8 = __builtin_convertvector(idx, Bytes);
+      std::memcpy(idx_tmp + v * P::kN, &idx8, sizeof(idx8));
     }
-    const int n = std::min(P::kN, count - bx);
-    std::memcpy(score_out + bx, &best, sizeof(float) * static_cast<std::size_t>(n));
-    const Bytes idx8 = __builtin_convertvector(idx, Bytes);
-    std::memcpy(scale_out + bx, &idx8, static_cast<std::size_t>(n));
+    const int n = std::min(kBlock, count - bx);
+    std::memcpy(score_out + bx, tmp, sizeof(float) * static_cast<std::size_t>(n));
+    std::memcpy(scale_out + bx, idx_tmp, static_cast<std::size_t>(n));
   }
 }
 
-static_assert(PaddedFrame::kRightSlack >= Int16Path::kN, "block overrun stays in padding");
+static_assert(PaddedFrame::kRightSlack >= kVecs * Int16Path::kN, "block overrun stays in padding");
 static_assert(PaddedFrame::kMargin > kMaxWindow, "windows stay in the padding");
 
 #undef SSL_INLINE

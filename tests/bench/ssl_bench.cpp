@@ -99,7 +99,7 @@ void BM_ResponseAllScales8Dir_640x480(benchmark::State& state) {
   setFps(state);
 }
 
-// The whole detection of a full frame: response (6 windows x 8 directions), peaks, radial
+// The whole detection of a full frame: response (5 windows x 8 directions), peaks, radial
 // profile checks, roles; and a frame of three 100x100 ROIs around the landmarks.
 void detect(benchmark::State& state, bool rois) {
   const Image<std::uint8_t> img = sampleFrame(640, 480);
@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
   ratio("BM_MatchW40Float_640x480", "M kernel, w=40, 640x480 (float)");
   ratio("BM_MatchW40_320x240", "M kernel, w=40, 320x240");
   ratio("BM_MatchW40_3Rois100_640x480", "M kernel, w=40, three 100x100 ROIs");
-  ratio("BM_ResponseAllScales8Dir_640x480", "response, 6 windows x 8 dirs, 640x480");
+  ratio("BM_ResponseAllScales8Dir_640x480", "response, 5 windows x 8 dirs, 640x480");
   ratio("BM_Detect_640x480", "whole detection, full 640x480 frame");
   ratio("BM_Detect3Rois_640x480", "whole detection, three 100x100 ROIs");
   benchmark::Shutdown();
