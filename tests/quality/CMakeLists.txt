@@ -7,3 +7,7 @@ ssl_add_test(ssl_negatives_test
   SOURCES negatives_test.cpp
   LIBS ssl::ssl ssl::appcommon
   LABELS quality)
+ssl_add_test(ssl_ablation_test
+  SOURCES ablation_test.cpp
+  LIBS ssl::ssl ssl::render
+  LABELS quality)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,6 +76,7 @@ TEST_F(DetectorTest, CreateRefusesBadConfiguration) {
 
   DetectorConfig windows;
   windows.response.windows = {7, 10, 14, 20, 28, 48};
+  windows.response.num_windows = 6;
   auto d3 = Detector::create(windows, target_, 640, 480);
   ASSERT_FALSE(d3);
   EXPECT_TRUE(contains(d3.error().message, "windows")) << d3.error().message;
@@ -185,6 +187,11 @@ TEST_F(DetectorTest, TargetAtTheImageBorderDoesNotCrash) {
   ASSERT_NE(det, nullptr);
   LandmarkList lm;
   ASSERT_TRUE(det->detect(img.view(), {}, lm));
+  for (const Landmark& l : lm)
+    std::printf("[border] (%.2f, %.2f) r %.1f fit %.2f score %.3f %s\n", double{l.x}, double{l.y},
+                double{l.radius_px}, double{l.profile_fit}, double{l.score}, toString(l.role));
+  std::printf("[border] truth: %.1f,%.1f  %.1f,%.1f  %.1f,%.1f rejected %d\n", truth[0].u, truth[0].v,
+              truth[1].u, truth[1].v, truth[2].u, truth[2].v, det->rejectedCandidates());
   for (const std::size_t i : {0U, 2U}) {
     const Landmark* l = testing::match(lm, truth[i], 1.0);
     EXPECT_NE(l, nullptr) << toString(truth[i].role) << " at " << truth[i].u;

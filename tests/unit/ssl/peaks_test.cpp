@@ -51,7 +51,9 @@ TEST(Peaks, FindsGaussianBumpsAtSubPixelPositionsStrongestFirst) {
     EXPECT_EQ(p.ix, static_cast<int>(std::lround(b.x))) << "bump " << i;
     EXPECT_EQ(p.iy, static_cast<int>(std::lround(b.y))) << "bump " << i;
     EXPECT_FLOAT_EQ(p.value, m.at(p.ix, p.iy));
-    if (i > 0) EXPECT_GT(out[static_cast<std::size_t>(i - 1)].value, p.value);
+    if (i > 0) {
+      EXPECT_GT(out[static_cast<std::size_t>(i - 1)].value, p.value);
+    }
   }
 }
 
@@ -114,15 +116,17 @@ TEST(Peaks, FindsPeaksOnTheMapCornerAndEdges) {
     EXPECT_EQ(p.ix, pixel[i][0]) << "bump " << i;
     EXPECT_EQ(p.iy, pixel[i][1]) << "bump " << i;
     // Where both neighbours exist the fit is as good as inside the map.
-    if (p.ix > 0 && p.ix < 49) EXPECT_NEAR(p.x, bumps[i].x, 0.1) << "bump " << i;
+    if (p.ix > 0 && p.ix < 49) {
+      EXPECT_NEAR(p.x, bumps[i].x, 0.1) << "bump " << i;
+    }
     // Where one is missing the refinement has no data beyond the map: it must not move the
     // centre off the map, nor further from the truth than no refinement would (< 0.5 px).
     EXPECT_GE(p.x, 0.0F) << "bump " << i;
     EXPECT_LE(p.x, 49.0F) << "bump " << i;
     EXPECT_GE(p.y, 0.0F) << "bump " << i;
     EXPECT_LE(p.y, 39.0F) << "bump " << i;
-    EXPECT_LT(std::abs(p.x - bumps[i].x), 0.5) << "bump " << i << " x " << p.x;
-    EXPECT_LT(std::abs(p.y - bumps[i].y), 0.5) << "bump " << i << " y " << p.y;
+    EXPECT_LT(std::abs(double{p.x} - bumps[i].x), 0.5) << "bump " << i << " x " << p.x;
+    EXPECT_LT(std::abs(double{p.y} - bumps[i].y), 0.5) << "bump " << i << " y " << p.y;
   }
 }
 
