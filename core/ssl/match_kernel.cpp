@@ -62,8 +62,8 @@ void fillDirection(DirectionTaps& t, Direction d, std::ptrdiff_t stride, double 
 
 // The kernel sets compiled in, widest first; bestFor() picks the first this CPU runs.
 const detail::KernelSet* bestKernels(std::string_view limit) {
-  const bool any = limit.empty();
 #if defined(__x86_64__)
+  const bool any = limit.empty();
   __builtin_cpu_init();
   if (any || limit == "avx512") {
     if (const auto* k = detail::kernelsAvx512();
@@ -78,6 +78,8 @@ const detail::KernelSet* bestKernels(std::string_view limit) {
       return k;
     }
   }
+#else
+  (void)limit;  // one kernel set on other architectures
 #endif
   return detail::kernelsGeneric();
 }

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -90,7 +89,8 @@ TEST_F(DetectorTest, FindsTheThreePatternsOfARender) {
   auto det = make();
   ASSERT_NE(det, nullptr);
   for (const Eigen::Isometry3d& pose :
-       {render::poseFacingCamera(1.0), render::poseFacingCamera(1.6, 20.0 * kDeg, 30.0 * kDeg, 0.1)}) {
+       {render::poseFacingCamera(1.0),
+        render::poseFacingCamera(1.6, 20.0 * kDeg, 30.0 * kDeg, 0.1)}) {
     const Image<std::uint8_t> img = render::renderTarget(target_, cam_, pose);
     LandmarkList lm;
     ASSERT_TRUE(det->detect(img.view(), {}, lm));
@@ -141,8 +141,8 @@ TEST_F(DetectorTest, RoisWithoutTheTargetFindNothing) {
   auto det = make();
   ASSERT_NE(det, nullptr);
   // The sheet spans about u 245..395, v 80..290: these see only background.
-  const std::vector<Rect> rois{{0, 0, 100, 100}, {530, 370, 100, 100}, {20, 360, 100, 100},
-                               {-50, 200, 100, 100}};
+  const std::vector<Rect> rois{
+      {0, 0, 100, 100}, {530, 370, 100, 100}, {20, 360, 100, 100}, {-50, 200, 100, 100}};
   LandmarkList lm;
   ASSERT_TRUE(det->detect(img.view(), rois, lm));
   EXPECT_EQ(lm.count, 0);
@@ -175,8 +175,10 @@ TEST_F(DetectorTest, RefusesLargerAndEmptyFrames) {
   EXPECT_EQ(lm.count, 0);
 }
 
+// Range 1 m: a small pattern (R = 25 px) centred 10 px from the edge. The large one (R = 50 px)
+// is then 55 px from the edge (its paper margin, to 1.25 R, is cut by the frame on 2 of the
+// estimator's 16 rays), the other small one 100 px: both must still be found.
 TEST_F(DetectorTest, TargetAtTheImageBorderDoesNotCrash) {
-  // Range 1 m: the left small pattern (x = -0.09 m) centred 10 px from the left edge.
   const double range = 1.0;
   const double ox = (10.0 - cam_.cx) * range / cam_.fx + 0.090;
   const Eigen::Isometry3d pose = render::poseFacingCamera(range, 0.0, 0.0, ox, 0.0);
@@ -187,17 +189,14 @@ TEST_F(DetectorTest, TargetAtTheImageBorderDoesNotCrash) {
   ASSERT_NE(det, nullptr);
   LandmarkList lm;
   ASSERT_TRUE(det->detect(img.view(), {}, lm));
-  for (const Landmark& l : lm)
-    std::printf("[border] (%.2f, %.2f) r %.1f fit %.2f score %.3f %s\n", double{l.x}, double{l.y},
-                double{l.radius_px}, double{l.profile_fit}, double{l.score}, toString(l.role));
-  std::printf("[border] truth: %.1f,%.1f  %.1f,%.1f  %.1f,%.1f rejected %d\n", truth[0].u, truth[0].v,
-              truth[1].u, truth[1].v, truth[2].u, truth[2].v, det->rejectedCandidates());
   for (const std::size_t i : {0U, 2U}) {
     const Landmark* l = testing::match(lm, truth[i], 1.0);
-    EXPECT_NE(l, nullptr) << toString(truth[i].role) << " at " << truth[i].u;
+    EXPECT_NE(l, nullptr) << toString(truth[i].role) << " at " << truth[i].u << " (" << lm.count
+                          << " found, " << det->rejectedCandidates() << " rejected)";
   }
   // Mirrored: the right small pattern 10 px from the right edge, and one at the bottom.
-  const double ox_r = (static_cast<double>(cam_.width - 1) - 10.0 - cam_.cx) * range / cam_.fx - 0.090;
+  const double ox_r =
+      (static_cast<double>(cam_.width - 1) - 10.0 - cam_.cx) * range / cam_.fx - 0.090;
   const Eigen::Isometry3d right = render::poseFacingCamera(range, 0.0, 0.0, ox_r, 0.0);
   const auto truth_r = testing::projectPatterns(target_, cam_, right);
   ASSERT_NEAR(truth_r[2].u, cam_.width - 11.0, 1e-6);
@@ -206,8 +205,8 @@ TEST_F(DetectorTest, TargetAtTheImageBorderDoesNotCrash) {
   for (const std::size_t i : {0U, 1U}) {
     EXPECT_NE(testing::match(lm, truth_r[i], 1.0), nullptr) << toString(truth_r[i].role);
   }
-  const double oy_b = (static_cast<double>(cam_.height - 1) - 10.0 - cam_.cy) * range / cam_.fy -
-                      0.051962;
+  const double oy_b =
+      (static_cast<double>(cam_.height - 1) - 10.0 - cam_.cy) * range / cam_.fy - 0.051962;
   const Eigen::Isometry3d bottom = render::poseFacingCamera(range, 0.0, 0.0, 0.0, oy_b);
   const auto truth_b = testing::projectPatterns(target_, cam_, bottom);
   ASSERT_NEAR(truth_b[1].v, cam_.height - 11.0, 1e-6);

@@ -53,8 +53,8 @@ struct Case {
   unsigned seed;
   bool smooth;
 };
-const std::vector<Case> kCases{{131, 97, 11, false}, {64, 40, 12, true}, {200, 150, 13, true},
-                               {77, 129, 14, false}};
+const std::vector<Case> kCases{
+    {131, 97, 11, false}, {64, 40, 12, true}, {200, 150, 13, true}, {77, 129, 14, false}};
 
 std::vector<MatchParams> matchParamsFor(const Case& c) {
   std::vector<MatchParams> ps{{7, 0.6, Arithmetic::kAuto}, {13, 0.3, Arithmetic::kAuto}};
@@ -181,6 +181,9 @@ TEST_F(KernelPaths, ResponseEqualsReferenceInt16AndFloat) {
       ASSERT_TRUE(frame.load(img.view()));
       const Rect full = kFull(c.w, c.h);
       for (ResponseParams rp : responseParamsFor()) {
+        // Windows that fit nowhere in the frame would make an all-zero comparison.
+        if (2 * rp.windows[static_cast<std::size_t>(rp.num_windows - 1)] >= std::min(c.w, c.h))
+          continue;
         SCOPED_TRACE("windows " + std::to_string(rp.num_windows) + " dirs " +
                      std::to_string(rp.directions));
         Image<float> ref(c.w, c.h);
@@ -213,7 +216,7 @@ TEST_F(KernelPaths, ResponseEqualsReferenceInt16AndFloat) {
 }
 
 std::vector<Rect> oddRois() {
-  return {{3, 5, 37, 23},    {101, 60, 65, 1},  {50, 40, 1, 50}, {180, 130, 40, 40},
+  return {{3, 5, 37, 23},    {101, 60, 65, 1},  {50, 40, 1, 50},  {180, 130, 40, 40},
           {-10, -5, 30, 20}, {120, 10, 1, 1},   {47, 21, 33, 59}, {60, 90, 200, 7},
           {-3, 70, 4, 100},  {500, 500, 10, 10}};
 }
@@ -285,6 +288,46 @@ TEST_F(KernelPaths, ResponseRoisEqualFullFrameAndTouchNothingElse) {
       }
     }
   });
+}
+
+// row_step (the detector's coarse search): rows r.y, r.y + step, ... of each ROI equal the
+// full computation, every other row is left as it was.
+TEST_F(KernelPaths, ResponseRowStepComputesOnlyEveryStepthRow) {
+  const std::vector<Rect> rois{{0, 0, 131, 97}, {20, 31, 45, 17}};
+  forEachIsa([&] {
+    const Image<std::uint8_t> img = randomImage8(131, 97, 77, true);
+    PaddedFrame frame(131, 97);
+    ASSERT_TRUE(frame.load(img.view()));
+    const Rect full = kFull(131, 97);
+    for (const int step : {2, 3, 5}) {
+      for (const Rect& roi : rois) {
+        ResponseParams rp;
+        Image<float> whole(131, 97);
+        Image<std::uint8_t> whole_s(131, 97);
+        ASSERT_TRUE(computeResponse(frame, std::span<const Rect>(&full, 1), rp, whole.view(),
+                                    whole_s.view()));
+        rp.row_step = step;
+        Image<float> part(131, 97, kSentinel);
+        Image<std::uint8_t> part_s(131, 97, kScaleSentinel);
+        ASSERT_TRUE(
+            computeResponse(frame, std::span<const Rect>(&roi, 1), rp, part.view(), part_s.view()));
+        for (int y = 0; y < 97; ++y)
+          for (int x = 0; x < 131; ++x) {
+            const bool computed = roi.contains(x, y) && (y - roi.y) % step == 0;
+            if (computed) {
+              ASSERT_EQ(part.at(x, y), whole.at(x, y)) << "step " << step << " " << x << "," << y;
+              ASSERT_EQ(part_s.at(x, y), whole_s.at(x, y)) << x << "," << y;
+            } else {
+              ASSERT_EQ(part.at(x, y), kSentinel) << "step " << step << " " << x << "," << y;
+              ASSERT_EQ(part_s.at(x, y), kScaleSentinel) << x << "," << y;
+            }
+          }
+      }
+    }
+  });
+  ResponseParams bad;
+  bad.row_step = 0;
+  EXPECT_FALSE(validate(bad));
 }
 
 TEST_F(KernelPaths, FloatFramesUseTheFloatKernel) {

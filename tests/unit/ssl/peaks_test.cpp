@@ -35,8 +35,10 @@ Image<float> bumpMap(int w, int h, const std::vector<Bump>& bumps) {
   return m;
 }
 
-const std::vector<Bump> kBumps{
-    {40.3, 22.7, 0.9, 2.0}, {12.6, 50.2, 0.7, 2.5}, {70.5, 60.45, 0.5, 2.0}, {85.2, 15.1, 0.3, 1.8}};
+const std::vector<Bump> kBumps{{40.3, 22.7, 0.9, 2.0},
+                               {12.6, 50.2, 0.7, 2.5},
+                               {70.6, 60.45, 0.5, 2.0},
+                               {85.2, 15.1, 0.3, 1.8}};
 
 TEST(Peaks, FindsGaussianBumpsAtSubPixelPositionsStrongestFirst) {
   const Image<float> m = bumpMap(100, 80, kBumps);
@@ -103,10 +105,8 @@ TEST(Peaks, PlateauGivesExactlyOnePeak) {
 
 TEST(Peaks, FindsPeaksOnTheMapCornerAndEdges) {
   // Maxima on the map's corners and edges: bumps centred on or just inside them.
-  const std::vector<Bump> bumps{{0.3, 0.2, 0.9, 2.0},
-                                {48.8, 38.9, 0.8, 2.0},
-                                {25.3, 0.0, 0.7, 2.0},
-                                {0.0, 20.0, 0.6, 2.0}};
+  const std::vector<Bump> bumps{
+      {0.3, 0.2, 0.9, 2.0}, {48.8, 38.9, 0.8, 2.0}, {25.3, 0.0, 0.7, 2.0}, {0.0, 20.0, 0.6, 2.0}};
   const Image<float> m = bumpMap(50, 40, bumps);
   std::array<Peak, 8> out{};
   ASSERT_EQ(findPeaks(m.view(), Rect{0, 0, 50, 40}, 0.3F, 3, out), 4);

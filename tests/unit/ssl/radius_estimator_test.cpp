@@ -44,7 +44,7 @@ class RadiusEstimatorTest : public ::testing::Test {
 
 TEST_F(RadiusEstimatorTest, MeasuresRenderedPatternsFrontoParallelAndTilted) {
   // Large pattern radius fx * 0.1 / range: 80, 50, 25 and 12.5 px; small ones half that.
-  const RenderCase cases[] = {{0.625, 0.0}, {1.0, 0.0},  {2.0, 0.0}, {4.0, 0.0},
+  const RenderCase cases[] = {{0.625, 0.0},  {1.0, 0.0},  {2.0, 0.0},  {4.0, 0.0},
                               {0.625, 45.0}, {1.0, 45.0}, {2.0, 45.0}, {1.0, -45.0}};
   int measured = 0;
   for (const RenderCase& c : cases) {
@@ -55,10 +55,10 @@ TEST_F(RadiusEstimatorTest, MeasuresRenderedPatternsFrontoParallelAndTilted) {
       ++measured;
       const RadiusEstimate re = est_->estimate(img.view(), fullRect(img), static_cast<float>(t.u),
                                                static_cast<float>(t.v), kMaxRadius);
-      SCOPED_TRACE(::testing::Message() << "range " << c.range_m << " tilt " << c.tilt_deg << " "
-                                        << toString(t.role) << " true r " << t.radius_px
-                                        << " got r " << re.radius_px << " fit " << re.fit
-                                        << " inner " << re.inner_level);
+      SCOPED_TRACE(::testing::Message()
+                   << "range " << c.range_m << " tilt " << c.tilt_deg << " " << toString(t.role)
+                   << " true r " << t.radius_px << " got r " << re.radius_px << " fit " << re.fit
+                   << " inner " << re.inner_level);
       EXPECT_NEAR(re.radius_px, t.radius_px, 0.08 * t.radius_px);
       EXPECT_GT(re.fit, 0.7F);
       EXPECT_LE(re.fit, 1.0F);
@@ -111,6 +111,33 @@ TEST_F(RadiusEstimatorTest, RejectsAUniformImage) {
   }
 }
 
+// A pattern whose centre is 1.1 R from the frame's edge: 2 of the 16 rays leave the frame
+// before 1.25 R (the paper margin), the other 14 see the whole pattern. Like a ray crossing an
+// occluder, the cut rays should be outvoted; the radius is still the one the 14 rays see.
+// (Centres 1.3 R from the edge, where every ray fits, for comparison.)
+TEST_F(RadiusEstimatorTest, PatternNearTheFrameEdgeKeepsItsRadius) {
+  for (const double edge_dist_px : {55.0, 65.0}) {
+    for (const bool left : {true, false}) {
+      // Range 1 m: large R = 50 px at u = (target offset) - 0 px; put it edge_dist_px from
+      // the left or right edge.
+      const double u = left ? edge_dist_px : cam_.width - 1 - edge_dist_px;
+      const double ox = (u - cam_.cx) / cam_.fx;
+      const Eigen::Isometry3d pose = render::poseFacingCamera(1.0, 0.0, 0.0, ox, 0.0);
+      const testing::Truth t = testing::projectPatterns(target_, cam_, pose)[0];
+      ASSERT_NEAR(t.u, u, 1e-6);
+      const Image<float> img = toFloat(render::renderTarget(target_, cam_, pose));
+      const RadiusEstimate re = est_->estimate(img.view(), fullRect(img), static_cast<float>(t.u),
+                                               static_cast<float>(t.v), kMaxRadius);
+      SCOPED_TRACE(::testing::Message()
+                   << (left ? "left" : "right") << " edge, centre " << edge_dist_px
+                   << " px from it, true r " << t.radius_px << ": got r " << re.radius_px << " fit "
+                   << re.fit << " inner " << re.inner_level);
+      EXPECT_NEAR(re.radius_px, t.radius_px, 0.08 * t.radius_px);
+      EXPECT_GT(re.fit, 0.7F);
+    }
+  }
+}
+
 // `valid` cuts most rays short: the estimator must read nothing outside it. Pixels outside
 // `valid` are NaN (any read of them would poison the sums), and under ASan a second run on a
 // tight copy (stride == width) turns any read outside into a heap overflow report.
@@ -148,11 +175,12 @@ TEST_F(RadiusEstimatorTest, SmallValidRegionReadsNothingOutsideIt) {
     ASSERT_EQ(tight.stride(), w);
     for (int y = 0; y < valid.height; ++y)
       for (int x = 0; x < valid.width; ++x) tight.at(x, y) = img.at(valid.x + x, valid.y + y);
-    const RadiusEstimate rt =
-        est_->estimate(tight.view(), Rect{0, 0, valid.width, valid.height},
-                       u - static_cast<float>(valid.x), v - static_cast<float>(valid.y), kMaxRadius);
-    EXPECT_EQ(rt.radius_px, re.radius_px) << half;
-    EXPECT_EQ(rt.fit, re.fit) << half;
+    const RadiusEstimate rt = est_->estimate(tight.view(), Rect{0, 0, valid.width, valid.height},
+                                             u - static_cast<float>(valid.x),
+                                             v - static_cast<float>(valid.y), kMaxRadius);
+    // Same samples up to the rounding of the shifted centre.
+    EXPECT_NEAR(rt.radius_px, re.radius_px, 1e-3F * (1.0F + re.radius_px)) << half;
+    EXPECT_NEAR(rt.fit, re.fit, 1e-3F) << half;
   }
   // Centre outside the valid region altogether.
   const RadiusEstimate out = est_->estimate(img.view(), Rect{0, 0, 50, 50}, u, v, kMaxRadius);

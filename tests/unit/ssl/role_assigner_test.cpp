@@ -58,7 +58,8 @@ std::vector<Eigen::Isometry3d> poses() {
 
 std::vector<Labelled> truthLandmarks(const TargetGeometry& target, const Eigen::Isometry3d& pose) {
   std::vector<Labelled> v;
-  for (const testing::Truth& t : testing::projectPatterns(target, render::PinholeIntrinsics{}, pose))
+  for (const testing::Truth& t :
+       testing::projectPatterns(target, render::PinholeIntrinsics{}, pose))
     v.push_back({landmarkOf(t), testing::expectedRole(t.role)});
   return v;
 }

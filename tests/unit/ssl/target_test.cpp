@@ -1,4 +1,5 @@
-// TargetGeometry: the built-in targets validate, bad ones are refused by field, s_p is self-similar.
+// TargetGeometry: the built-in targets validate, bad ones are refused by field, s_p is
+// self-similar.
 #include "ssl/target.hpp"
 
 #include <gtest/gtest.h>
