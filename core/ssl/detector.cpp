@@ -41,8 +41,7 @@ Result<Detector> Detector::create(const DetectorConfig& config, const TargetGeom
 // Sensor noise sigma from the median absolute difference of horizontal neighbours (on a
 // sparse grid of the regions): texture and edges only raise a minority of differences, so the
 // median tracks the noise. For Gaussian noise, |I1 - I2| has median 0.954 sigma.
-float Detector::estimateNoise(ImageView<const std::uint8_t> frame,
-                              std::span<const Rect> regions) {
+float Detector::estimateNoise(ImageView<const std::uint8_t> frame, std::span<const Rect> regions) {
   std::array<int, 256> hist{};
   int n = 0;
   const Rect full{0, 0, frame.width, frame.height};
@@ -106,8 +105,8 @@ Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rec
       rp.row_step = config_.coarse_row_step;
       if (Status s = computeResponse(frame_, regions, rp, score, scale); !s) return s;
       const int step = config_.coarse_row_step;
-      const ImageView<const float> coarse{score.data, frame.width,
-                                          (frame.height + step - 1) / step, score.stride * step};
+      const ImageView<const float> coarse{score.data, frame.width, (frame.height + step - 1) / step,
+                                          score.stride * step};
       const int found = findPeaks(coarse, Rect{0, 0, coarse.width, coarse.height},
                                   config_.coarse_threshold_factor * config_.threshold, 2,
                                   std::span<Peak>(peaks_.data(), peaks_.size()));

@@ -24,7 +24,7 @@ struct KernelTaps {
   std::array<DirectionTaps, 8> dirs;
   int num_dirs = 4;
   int num_scales = 1;
-  std::array<int, kMaxScales> windows{};  // axis window of each scale (validity)
+  std::array<int, kMaxScales> windows{};      // axis window of each scale (validity)
   std::array<float, kMaxScales> eps_total{};  // sum over directions of taps * noise floor
 };
 
@@ -37,9 +37,8 @@ using ResponseRowFn = void (*)(const float* row, int x0, int count, int width, i
 
 using MatchRow16Fn = void (*)(const std::int16_t* row, int x0, int count, int width, int dist_y,
                               const KernelTaps& k, float* out);
-using ResponseRow16Fn = void (*)(const std::int16_t* row, int x0, int count, int width,
-                                 int dist_y, const KernelTaps& k, float* score_out,
-                                 std::uint8_t* scale_out);
+using ResponseRow16Fn = void (*)(const std::int16_t* row, int x0, int count, int width, int dist_y,
+                                 const KernelTaps& k, float* score_out, std::uint8_t* scale_out);
 
 struct KernelSet {
   const char* isa;

@@ -106,8 +106,7 @@ Status checkFrame(const PaddedFrame& frame, int out_w, int out_h) {
 }
 
 template <typename RowFn>
-void forEachRoiRow(const PaddedFrame& frame, std::span<const Rect> rois, int row_step,
-                   RowFn&& fn) {
+void forEachRoiRow(const PaddedFrame& frame, std::span<const Rect> rois, int row_step, RowFn&& fn) {
   const Rect full{0, 0, frame.width(), frame.height()};
   for (const Rect& roi : rois) {
     const Rect r = roi.clippedTo(full);
@@ -199,7 +198,8 @@ Status computeResponse(const PaddedFrame& frame, std::span<const Rect> rois,
   const bool use16 = params.arithmetic != Arithmetic::kFloat && frame.hasInt16();
   for (int s = 0; s < params.num_windows; ++s) {
     const auto su = static_cast<std::size_t>(s);
-    for (int d = 0; d < params.directions; ++d) k.eps_total[su] += k.dirs[static_cast<std::size_t>(d)].eps[su];
+    for (int d = 0; d < params.directions; ++d)
+      k.eps_total[su] += k.dirs[static_cast<std::size_t>(d)].eps[su];
   }
   forEachRoiRow(frame, rois, params.row_step, [&](int x0, int count, int y, int dist_y) {
     if (use16) {
@@ -208,7 +208,7 @@ Status computeResponse(const PaddedFrame& frame, std::span<const Rect> rois,
       return;
     }
     ks.response_row(frame.view().row(y), x0, count, frame.width(), dist_y, k, score.row(y) + x0,
-                           scale.row(y) + x0);
+                    scale.row(y) + x0);
   });
   return {};
 }

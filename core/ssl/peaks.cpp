@@ -49,12 +49,13 @@ int findPeaks(ImageView<const float> map, const Rect& region, float threshold, i
       p.ix = x;
       p.iy = y;
       p.value = row[x];
-      const float l = x > r.x ? row[x - 1] : row[x];
-      const float rr = x + 1 < r.right() ? row[x + 1] : row[x];
-      const float u = y > r.y ? map.at(x, y - 1) : row[x];
-      const float d = y + 1 < r.bottom() ? map.at(x, y + 1) : row[x];
-      p.x = static_cast<float>(x) + parabolaOffset(l, row[x], rr);
-      p.y = static_cast<float>(y) + parabolaOffset(u, row[x], d);
+      // No refinement along an axis where the region has no neighbour: the parabola needs
+      // both sides (a missing one would push the vertex half a pixel outwards).
+      const bool has_x = x > r.x && x + 1 < r.right();
+      const bool has_y = y > r.y && y + 1 < r.bottom();
+      p.x = static_cast<float>(x) + (has_x ? parabolaOffset(row[x - 1], row[x], row[x + 1]) : 0.0F);
+      p.y = static_cast<float>(y) +
+            (has_y ? parabolaOffset(map.at(x, y - 1), row[x], map.at(x, y + 1)) : 0.0F);
       // Keep the strongest out.size(): insertion into a small sorted array.
       const auto cap = static_cast<int>(out.size());
       if (kept < cap || (cap > 0 && p.value > out[static_cast<std::size_t>(cap - 1)].value)) {

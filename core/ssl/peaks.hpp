@@ -18,7 +18,8 @@ struct Peak {
 
 // Finds the pixels of `map` inside `region` that are >= threshold and strictly greater than
 // every neighbour within `radius` pixels (ties: the first in raster order wins), refines
-// each with a separable quadratic fit over its 3x3 neighbourhood (clamped to +-0.5 px), and
+// each with a separable quadratic fit over its 3x3 neighbourhood (clamped to +-0.5 px; not
+// along an axis where the region has no neighbour on one side), and
 // writes up to out.size() of them, strongest first. Only neighbours inside `region` are
 // compared (outside an ROI the map may hold stale values), so a pixel on the region's edge is
 // compared against the neighbours the region has. Returns the number of peaks found (which may

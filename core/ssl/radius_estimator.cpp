@@ -35,8 +35,9 @@ float sampleBilinear(ImageView<const float> img, const Rect& valid, float x, flo
 // the landmark) to the diameters, then again without the worst one while it is off by more
 // than 25% (a diameter locked on an alias: the sheet's edge, a neighbour), at most twice and
 // keeping at least 5 of 8. 3x3 normal equations by Cramer's rule.
-RadiusEstimator::EllipseFit RadiusEstimator::fitEllipse(
-    const std::array<float, kRays / 2>& diam, const std::array<int, kRays / 2>& ray, int n) const {
+RadiusEstimator::EllipseFit RadiusEstimator::fitEllipse(const std::array<float, kRays / 2>& diam,
+                                                        const std::array<int, kRays / 2>& ray,
+                                                        int n) const {
   EllipseFit best;
   std::array<bool, kRays / 2> skip{};
   for (int pass = 0; pass < 3; ++pass) {
@@ -58,7 +59,7 @@ RadiusEstimator::EllipseFit RadiusEstimator::fitEllipse(
       ++used;
     }
     if (used < 4) return best;
-    auto det3 = [](const double (&q)[3][3]) {
+    auto det3 = [](const double(&q)[3][3]) {
       return q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) -
              q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
              q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0]);
@@ -74,7 +75,8 @@ RadiusEstimator::EllipseFit RadiusEstimator::fitEllipse(
     }
     // Eigenvalues of [[A, C/2], [C/2, B]]: 1 / axis^2.
     const double mean = 0.5 * (sol[0] + sol[1]);
-    const double half = std::sqrt(0.25 * (sol[0] - sol[1]) * (sol[0] - sol[1]) + 0.25 * sol[2] * sol[2]);
+    const double half =
+        std::sqrt(0.25 * (sol[0] - sol[1]) * (sol[0] - sol[1]) + 0.25 * sol[2] * sol[2]);
     const double l_min = mean - half;
     const double l_max = mean + half;
     if (!(l_min > 0.0)) return best;
@@ -90,7 +92,8 @@ RadiusEstimator::EllipseFit RadiusEstimator::fitEllipse(
       const auto ru = static_cast<std::size_t>(ray[static_cast<std::size_t>(i)]);
       const double c = cos_[ru];
       const double s = sin_[ru];
-      const double pred = 1.0 / std::sqrt(std::max(1e-12, sol[0] * c * c + sol[1] * s * s + sol[2] * s * c));
+      const double pred =
+          1.0 / std::sqrt(std::max(1e-12, sol[0] * c * c + sol[1] * s * s + sol[2] * s * c));
       const double rel = std::abs(double{diam[static_cast<std::size_t>(i)]} - pred) / pred;
       ss += rel * rel;
       if (rel > worst) {
@@ -214,6 +217,30 @@ RadiusEstimate RadiusEstimator::estimate(ImageView<const float> image, const Rec
   // (R, not R p: see the header), climbed to its local maximum. Per ray, because a tilted
   // pattern is an ellipse, and every ray through its centre is still self-similar with its
   // own radius.
+  std::array<int, kRays> ray_m{};
+  std::array<int, kRays> sorted_m{};
+  int n_m = 0;
+  for (int r = 0; r < kRays; ++r) {
+    const auto& corr = corr_[static_cast<std::size_t>(r)];
+    float best = kNoFit;
+    int m = -1;
+    for (int k = m_min; k < m_end; ++k) best = std::max(best, corr[static_cast<std::size_t>(k)]);
+    if (best > 0.0F) {
+      for (int k = m_end - 1; k >= m_min && m < 0; --k) {
+        if (corr[static_cast<std::size_t>(k)] >= 0.85F * best) m = k;
+      }
+      while (m > m_min &&
+             corr[static_cast<std::size_t>(m - 1)] > corr[static_cast<std::size_t>(m)]) {
+        --m;
+      }
+      sorted_m[static_cast<std::size_t>(n_m++)] = m;
+    }
+    ray_m[static_cast<std::size_t>(r)] = m;
+  }
+  if (n_m < kRays / 2) return {};
+  std::nth_element(sorted_m.begin(), sorted_m.begin() + n_m / 2, sorted_m.begin() + n_m);
+  const int m_median = sorted_m[static_cast<std::size_t>(n_m / 2)];
+
   std::array<float, kRays> ray_radius{};  // by ray index, 0 = not measured
   std::array<float, kRays> ray_fit{};
   std::array<float, kRays> ray_level{};
@@ -224,16 +251,11 @@ RadiusEstimate RadiusEstimator::estimate(ImageView<const float> image, const Rec
     const auto& s0 = s0_[ru];
     const auto& s1 = s1_[ru];
     const auto& corr = corr_[ru];
-    float best = kNoFit;
-    int m = -1;
-    for (int k = m_min; k < m_end; ++k) best = std::max(best, corr[static_cast<std::size_t>(k)]);
-    if (best <= 0.0F) continue;
-    for (int k = m_end - 1; k >= m_min && m < 0; --k) {
-      if (corr[static_cast<std::size_t>(k)] >= 0.85F * best) m = k;
-    }
-    while (m > m_min && corr[static_cast<std::size_t>(m - 1)] > corr[static_cast<std::size_t>(m)]) {
-      --m;
-    }
+    const int m = ray_m[ru];
+    if (m < 0) continue;
+    // A ray cut short by the frame (or the loaded ROI) before it could test the radius the
+    // other rays agree on may have settled for an alias R p of it: it counts as missing.
+    if (n_valid_[ru] - hi - 1 < m_median) continue;
     const int a_m = m_min;
     const int b_m = m_end - 1;
     float delta = 0.0F;

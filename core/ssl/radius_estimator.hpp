@@ -67,8 +67,8 @@ class RadiusEstimator {
   float half_period_k_;  // samples per half period: log(sqrt p) / log(q) (negative p -> abs)
   std::array<float, kRays> cos_{};
   std::array<float, kRays> sin_{};
-  // Per ray: prefix sums of the sample weights, the weighted profile and its square (index k holds the sum of samples
-  // 0..k-1), and the number of valid samples.
+  // Per ray: prefix sums of the sample weights, the weighted profile and its square (index k holds
+  // the sum of samples 0..k-1), and the number of valid samples.
   std::array<std::array<double, kMaxSamples + 1>, kRays> s0_{};
   std::array<std::array<double, kMaxSamples + 1>, kRays> s1_{};
   std::array<std::array<double, kMaxSamples + 1>, kRays> s2_{};
