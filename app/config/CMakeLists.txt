@@ -2,6 +2,7 @@
 add_library(ssl_config
   target_yaml.cpp
   camera_info_yaml.cpp
+  yaml_support.cpp
 )
 add_library(ssl::config ALIAS ssl_config)
 target_include_directories(ssl_config PUBLIC ${PROJECT_SOURCE_DIR}/app)

@@ -5,73 +5,25 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
+
+#include "config/yaml_support.hpp"
 
 namespace ssl::config {
 namespace {
 
-// A parse failure: the 1-based line and "field: message"; the file name is added at the top.
-struct Failure {
-  int line = 1;
-  std::string message;
-};
-
-int lineOf(const YAML::Node& node, int fallback) {
-  const YAML::Mark mark = node.Mark();
-  return mark.line >= 0 ? mark.line + 1 : fallback;
-}
-
-std::string describe(const YAML::Node& node) {
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
-  if (node.IsMap()) return "a map";
-  return "nothing";
-}
-
-// Entries of a map by key with the line of each key; refuses non-maps, unknown and
-// duplicate keys.
-struct Entries {
-  std::map<std::string, YAML::Node> nodes;
-  std::map<std::string, int> lines;
-};
-
-std::optional<Failure> entries(const YAML::Node& node, const std::string& path, int line,
-                               const std::vector<std::string>& allowed, Entries* out) {
-  std::string keys;
-  for (const std::string& k : allowed) keys += (keys.empty() ? "" : ", ") + k;
-  const std::string label = path.empty() ? "" : path + ": ";
-  if (!node.IsMap()) {
-    return Failure{lineOf(node, line),
-                   label + "expected a map with keys " + keys + ", got " + describe(node)};
-  }
-  for (auto it = node.begin(); it != node.end(); ++it) {
-    const int key_line = lineOf(it->first, line);
-    if (!it->first.IsScalar()) return Failure{key_line, label + "keys must be plain names"};
-    const std::string& k = it->first.Scalar();
-    const std::string field = path.empty() ? k : path + "." + k;
-    bool known = false;
-    for (const std::string& a : allowed) known = known || a == k;
-    if (!known) return Failure{key_line, field + ": unknown key (expected one of: " + keys + ")"};
-    if (out->nodes.count(k) != 0) return Failure{key_line, field + ": duplicate key"};
-    out->nodes[k] = it->second;
-    out->lines[k] = key_line;
-  }
-  return std::nullopt;
-}
+using detail::describe;
+using detail::entries;
+using detail::Entries;
+using detail::Failure;
+using detail::lineOf;
 
 class Parser {
  public:
   explicit Parser(const YAML::Node& root) : root_line_(lineOf(root, 1)) {}
-
-  [[nodiscard]] std::optional<Failure> required(const Entries& e, const std::string& key) const {
-    if (e.nodes.count(key) == 0) return Failure{root_line_, key + ": missing required field"};
-    return std::nullopt;
-  }
 
   static std::optional<Failure> integer(const YAML::Node& node, const std::string& field,
                                         int fallback, int* out) {
@@ -100,12 +52,8 @@ class Parser {
     const int line = lineOf(node, fallback);
     Entries m;
     if (auto f = entries(node, field, line, {"rows", "cols", "data"}, &m)) return f;
-    for (const char* k : {"rows", "cols", "data"}) {
-      // Reported at the matrix's key: block-style maps start on the line after it.
-      if (m.nodes.count(k) == 0) {
-        return Failure{fallback, field + "." + k + ": missing required field"};
-      }
-    }
+    // Reported at the matrix's key: block-style maps start on the line after it.
+    if (auto f = detail::requireKeys(m, field, {"rows", "cols", "data"}, fallback)) return f;
     int rows = 0;
     int cols = 0;
     if (auto f = integer(m.nodes["rows"], field + ".rows", line, &rows)) return f;
@@ -149,9 +97,12 @@ class Parser {
             &top)) {
       return f;
     }
-    for (const char* k : {"image_width", "image_height", "camera_matrix", "distortion_model",
-                          "distortion_coefficients", "rectification_matrix", "projection_matrix"}) {
-      if (auto f = required(top, k)) return f;
+    if (auto f = detail::requireKeys(
+            top, "",
+            {"image_width", "image_height", "camera_matrix", "distortion_model",
+             "distortion_coefficients", "rectification_matrix", "projection_matrix"},
+            root_line_)) {
+      return f;
     }
     auto& n = top.nodes;
     auto& l = top.lines;
@@ -202,32 +153,21 @@ class Parser {
   int root_line_;
 };
 
-Error located(const std::string& name, int line, const std::string& message) {
-  return Error{name + ":" + std::to_string(line) + ": " + message};
-}
-
 }  // namespace
 
 Result<CameraInfo> parseCameraInfoYaml(const std::string& text, const std::string& name) {
   CameraInfo c;
-  // yaml-cpp reports errors by throwing; nothing escapes this function.
-  try {
-    const YAML::Node root = YAML::Load(text);
-    const Parser parser(root);
-    if (auto f = parser.camera(root, &c)) return located(name, f->line, f->message);
-  } catch (const YAML::Exception& e) {
-    return located(name, e.mark.line >= 0 ? e.mark.line + 1 : 1, "YAML syntax error: " + e.msg);
+  if (auto err = detail::parseDocument(
+          text, name, [&](const YAML::Node& root) { return Parser(root).camera(root, &c); })) {
+    return *err;
   }
   return c;
 }
 
 Result<CameraInfo> loadCameraInfoYaml(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return Error{path + ": read error"};
-  return parseCameraInfoYaml(text.str(), path);
+  Result<std::string> text = detail::readFile(path);
+  if (!text) return text.error();
+  return parseCameraInfoYaml(*text, path);
 }
 
 }  // namespace ssl::config

@@ -5,40 +5,22 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
-#include <initializer_list>
 #include <map>
 #include <optional>
-#include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
+
+#include "config/yaml_support.hpp"
 
 namespace ssl::config {
 namespace {
 
-// A parse failure: the 1-based line and "field: message"; the file name is added at the top.
-struct Failure {
-  int line = 1;
-  std::string message;
-};
-
-int lineOf(const YAML::Node& node, int fallback) {
-  const YAML::Mark mark = node.Mark();
-  return mark.line >= 0 ? mark.line + 1 : fallback;
-}
-
-std::string describe(const YAML::Node& node) {
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
-  if (node.IsMap()) return "a map";
-  return "nothing";
-}
-
-std::string join(std::initializer_list<const char*> keys) {
-  std::string s;
-  for (const char* k : keys) s += (s.empty() ? "" : ", ") + std::string(k);
-  return s;
-}
+using detail::describe;
+using detail::Entries;
+using detail::Failure;
+using detail::lineOf;
+using detail::located;
 
 class Parser {
  public:
@@ -46,37 +28,16 @@ class Parser {
   std::map<std::string, int> lines;
 
   // Checks that `node` is a map with only `allowed` keys and all `required` ones present;
-  // returns its entries by key.
+  // returns its entries by key and records the line of each of its fields.
   std::optional<Failure> entries(const YAML::Node& node, const std::string& path, int parent_line,
-                                 std::initializer_list<const char*> allowed,
-                                 std::initializer_list<const char*> required,
+                                 const std::vector<std::string>& allowed,
+                                 const std::vector<std::string>& required,
                                  std::map<std::string, YAML::Node>* out) {
-    const int line = lineOf(node, parent_line);
-    if (!node.IsMap()) {
-      return Failure{line, label(path) + "expected a map with keys " + join(allowed) + ", got " +
-                               describe(node)};
-    }
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const YAML::Node key = it->first;
-      const int key_line = lineOf(key, line);
-      if (!key.IsScalar()) return Failure{key_line, label(path) + "keys must be plain names"};
-      const std::string& k = key.Scalar();
-      bool known = false;
-      for (const char* a : allowed) known = known || k == a;
-      const std::string field = path.empty() ? k : path + "." + k;
-      if (!known) {
-        return Failure{key_line, field + ": unknown key (expected one of: " + join(allowed) + ")"};
-      }
-      if (out->count(k) != 0) return Failure{key_line, field + ": duplicate key"};
-      (*out)[k] = it->second;
-      lines[field] = key_line;
-    }
-    for (const char* r : required) {
-      if (out->count(r) == 0) {
-        return Failure{
-            line, (path.empty() ? std::string(r) : path + "." + r) + ": missing required field"};
-      }
-    }
+    Entries e;
+    if (auto f = detail::entries(node, path, parent_line, allowed, &e)) return f;
+    for (const auto& [k, key_line] : e.lines) lines[path.empty() ? k : path + "." + k] = key_line;
+    if (auto f = detail::requireKeys(e, path, required, lineOf(node, parent_line))) return f;
+    *out = std::move(e.nodes);
     return std::nullopt;
   }
 
@@ -183,14 +144,7 @@ class Parser {
     }
     return 1;
   }
-
- private:
-  static std::string label(const std::string& path) { return path.empty() ? "" : path + ": "; }
 };
-
-Error located(const std::string& name, int line, const std::string& message) {
-  return Error{name + ":" + std::to_string(line) + ": " + message};
-}
 
 }  // namespace
 
@@ -198,24 +152,18 @@ Result<TargetGeometry> parseTargetYaml(const std::string& text, const std::strin
   Parser parser;
   TargetGeometry t;
   t.name.clear();
-  // yaml-cpp reports errors by throwing; nothing escapes this function.
-  try {
-    const YAML::Node root = YAML::Load(text);
-    if (auto f = parser.target(root, &t)) return located(name, f->line, f->message);
-  } catch (const YAML::Exception& e) {
-    return located(name, e.mark.line >= 0 ? e.mark.line + 1 : 1, "YAML syntax error: " + e.msg);
+  if (auto err = detail::parseDocument(
+          text, name, [&](const YAML::Node& root) { return parser.target(root, &t); })) {
+    return *err;
   }
   if (auto err = validateTarget(t)) return located(name, parser.lineForMessage(*err), *err);
   return t;
 }
 
 Result<TargetGeometry> loadTargetYaml(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return Error{path + ": read error"};
-  return parseTargetYaml(text.str(), path);
+  Result<std::string> text = detail::readFile(path);
+  if (!text) return text.error();
+  return parseTargetYaml(*text, path);
 }
 
 }  // namespace ssl::config

@@ -1,22 +1,22 @@
-// The fast SSL kernels: register-blocked, vectorised, multiversioned for the running CPU.
+// The fast SSL kernels' entry points: tap tables, validation and run-time ISA dispatch.
 //
 // The idea. For a fixed window step xi the matching function's three taps along a direction
 // are constant offsets from the scored pixel: o_a = xi * step, o_b = round(sqrt(p) xi) * step,
 // o_c = round(p xi) * step, where step is +-1 (horizontal), +-stride (vertical) or
-// +-stride +-1 (diagonal). So for a block of 32 consecutive pixels of a row, each tap is one
-// contiguous 32-float load, and the block's sums A and B can stay in registers for the whole
-// xi loop: per direction and xi, 6 vector loads and 12 vector ops cover 32 pixels, and the
-// only memory written is the final score. Because the smaller windows' sums are prefixes of
-// the larger one's (xi runs 1..w), the multi-scale response snapshots (A, B) at each window
-// length on the way: four scales for the price of the largest.
+// +-stride +-1 (diagonal). So for a block of consecutive pixels of a row each tap is one
+// contiguous vector load, and the block's sums A and B stay in registers for the whole xi
+// loop; the only memory written is the final score. Because the smaller windows' sums are
+// prefixes of the larger one's (xi runs 1..w), the multi-scale response snapshots them at
+// each window length on the way: all scales for the price of the largest. The row kernels
+// themselves are in kernel_rows.inc.
 //
 // Vectors are GCC/Clang vector extensions of the native width, no intrinsics: the row
-// kernels (kernel_rows.inc) are compiled once per instruction set (kernel_isa_*.cpp: AVX-512
-// and AVX2 with their -m flags on x86-64, the baseline -- SSE2, or NEON on AArch64 -- always)
-// and the widest one the CPU supports is picked at first use (__builtin_cpu_supports). We
-// do this by hand rather than with target_clones because a clone keeps the vector width of
-// its source: one 16-float type is split badly on AVX2, and per-ISA widths need per-ISA
-// code anyway. (Measured: AVX2 with 16-float vectors ran 4x slower than with 8-float ones.)
+// kernels are compiled once per instruction set (kernel_isa_*.cpp: AVX-512 and AVX2 with
+// their -m flags on x86-64, the baseline -- SSE2, or NEON on AArch64 -- always) and the
+// widest one the CPU supports is picked at first use (__builtin_cpu_supports). We do this by
+// hand rather than with target_clones because a clone keeps the vector width of its source:
+// the 16-float code built for AVX2 ran the w = 40 M kernel in 24 ms, against 5.7 ms on the
+// AVX-512 clone; per-ISA widths need per-ISA code anyway.
 #include "ssl/match_kernel.hpp"
 
 #include <algorithm>

@@ -13,13 +13,13 @@
 
 namespace ssl {
 
-// How the kernels run (see match_kernel.cpp for the full story):
-// for each output row and each block of 32 pixels, for each direction, the window steps xi
-// run in order with the block's sums held in vector registers; for a fixed xi the three
-// taps are constant offsets from the block, so every load is a contiguous run of 32 floats
-// (whole-row offsets for the vertical directions). Vectors are GCC/Clang vector extensions,
-// so the same code compiles to AVX-512, AVX2 or SSE2 (x86-64, picked at run time through
-// function multiversioning) and to NEON (AArch64). Nothing is allocated.
+// How the kernels run (see match_kernel.cpp for the full story): for each output row and
+// each block of pixels, for each group of four directions, the window steps xi run in order
+// with the block's sums held in vector registers; for a fixed xi the three taps are constant
+// offsets from the block, so every load is contiguous (whole-row offsets for the vertical
+// directions). Vectors are GCC/Clang vector extensions, so the same code compiles to
+// AVX-512, AVX2 or SSE2 (x86-64, one build per ISA picked at run time) and to NEON
+// (AArch64). Nothing is allocated.
 
 // Writes the paper's M for every pixel of each ROI (clipped to the frame) into `out`, which
 // has the frame's size. Pixels outside the ROIs are not touched. The frame must have been

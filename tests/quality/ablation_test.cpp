@@ -50,7 +50,8 @@ Score measure(const DetectorConfig& config, const render::RenderOptions& base) {
         for (const Landmark& l : lm) {
           bool near = false;
           for (const testing::Truth& t : truth) {
-            near = near || std::hypot(double{l.x} - t.u, double{l.y} - t.v) < std::max(3.0, t.radius_px);
+            near = near ||
+                   std::hypot(double{l.x} - t.u, double{l.y} - t.v) < std::max(3.0, t.radius_px);
           }
           s.false_pos += near ? 0 : 1;
         }
@@ -89,7 +90,8 @@ TEST(Ablation, EachPartOfTheResponseAndTheVerification) {
                       {"ours, one window (28)", one_window},
                       {"ours, 4 directions", four_dirs},
                       {"ours (5 windows, 8 dirs, checks)", ours}};
-  std::printf("[ablation] %-40s %18s %18s\n", "detector", "clean recall/false", "murky recall/false");
+  std::printf("[ablation] %-40s %18s %18s\n", "detector", "clean recall/false",
+              "murky recall/false");
   Score ours_clean;
   Score ours_murky;
   Score paper_clean;

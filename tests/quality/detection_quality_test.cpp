@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cstdio>
 #include <optional>
+#include <ostream>
 #include <vector>
 
 #include "render_cases.hpp"
@@ -18,8 +19,8 @@ using testing::kDeg;
 
 struct Counts {
   int patterns = 0;
-  int found = 0;        // within the position tolerance
-  int role_ok = 0;      // found and with the right role
+  int found = 0;    // within the position tolerance
+  int role_ok = 0;  // found and with the right role
   int frames = 0;
   int frames_all3 = 0;  // all three found with the right roles
   int false_pos = 0;    // detections matching no pattern
@@ -52,18 +53,18 @@ class Quality : public ::testing::Test {
       const Landmark* l = testing::match(lm, t, tol_px);
       if (l == nullptr && c.patterns - c.found <= kMissesShown) {
         // Say what was missed, and why if we can: the best score and profile fit there.
-        const RadiusEstimate re = probe_.estimate(
-            floatView(img), Rect{0, 0, img.width(), img.height()},
-            static_cast<float>(t.u), static_cast<float>(t.v), 240.0F);
+        const RadiusEstimate re =
+            probe_.estimate(floatView(img), Rect{0, 0, img.width(), img.height()},
+                            static_cast<float>(t.u), static_cast<float>(t.v), 240.0F);
         const Landmark* near = testing::match(lm, t, 10.0);
-        std::printf("[quality]   miss %s r=%.1f px at (%.1f, %.1f): nearest detection %.2f px, "
-                    "response %.3f, profile fit %.2f radius %.1f, %d detections, %d rejected\n",
-                    toString(t.role), t.radius_px, t.u, t.v,
-                    near != nullptr ? std::hypot(double{near->x} - t.u, double{near->y} - t.v)
-                                    : -1.0,
-                    double{detector_->response().at(static_cast<int>(std::lround(t.u)),
-                                                    static_cast<int>(std::lround(t.v)))},
-                    double{re.fit}, double{re.radius_px}, lm.count, detector_->rejectedCandidates());
+        std::printf(
+            "[quality]   miss %s r=%.1f px at (%.1f, %.1f): nearest detection %.2f px, "
+            "response %.3f, profile fit %.2f radius %.1f, %d detections, %d rejected\n",
+            toString(t.role), t.radius_px, t.u, t.v,
+            near != nullptr ? std::hypot(double{near->x} - t.u, double{near->y} - t.v) : -1.0,
+            double{detector_->response().at(static_cast<int>(std::lround(t.u)),
+                                            static_cast<int>(std::lround(t.v)))},
+            double{re.fit}, double{re.radius_px}, lm.count, detector_->rejectedCandidates());
       }
       if (l != nullptr) {
         ++c.found;
@@ -88,18 +89,20 @@ class Quality : public ::testing::Test {
     for (const Landmark& l : lm) {
       bool near = false;
       for (const testing::Truth& t : truth) {
-        near = near || std::hypot(double{l.x} - t.u, double{l.y} - t.v) < std::max(3.0, t.radius_px);
+        near =
+            near || std::hypot(double{l.x} - t.u, double{l.y} - t.v) < std::max(3.0, t.radius_px);
       }
       c.false_pos += near ? 0 : 1;
     }
   }
 
   static void print(const char* what, const Counts& c) {
-    std::printf("[quality] %-40s frames %4d  patterns %4d  found %5.1f%%  roles %5.1f%%  "
-                "all-required %5.1f%%  false %d  max err %.2f px\n",
-                what, c.frames, c.patterns, 100.0 * c.found / std::max(1, c.patterns),
-                100.0 * c.role_ok / std::max(1, c.patterns),
-                100.0 * c.frames_all3 / std::max(1, c.frames), c.false_pos, c.max_err_px);
+    std::printf(
+        "[quality] %-40s frames %4d  patterns %4d  found %5.1f%%  roles %5.1f%%  "
+        "all-required %5.1f%%  false %d  max err %.2f px\n",
+        what, c.frames, c.patterns, 100.0 * c.found / std::max(1, c.patterns),
+        100.0 * c.role_ok / std::max(1, c.patterns), 100.0 * c.frames_all3 / std::max(1, c.frames),
+        c.false_pos, c.max_err_px);
   }
 
   static constexpr int kMissesShown = 6;
@@ -193,6 +196,7 @@ TEST_F(Quality, AllThreeWhenSmallAtLeast8px) {
 struct Degradation {
   const char* name;
   void (*apply)(render::RenderOptions&);
+  friend void PrintTo(const Degradation& d, std::ostream* os) { *os << d.name; }
 };
 
 class DegradedQuality : public Quality, public ::testing::WithParamInterface<Degradation> {};
@@ -220,22 +224,26 @@ TEST_P(DegradedQuality, RecallAtLeast90PercentOnPatternsAtLeast15px) {
 INSTANTIATE_TEST_SUITE_P(
     Degradations, DegradedQuality,
     ::testing::Values(
-        Degradation{"contrast 0.2", [](render::RenderOptions& o) {
+        Degradation{"contrast 0.2",
+                    [](render::RenderOptions& o) {
                       o.contrast = 0.2F;
                       o.noise_sigma_dn = 1.0F;
                     }},
-        Degradation{"blur sigma 1.5 px", [](render::RenderOptions& o) {
+        Degradation{"blur sigma 1.5 px",
+                    [](render::RenderOptions& o) {
                       o.blur_sigma_px = 1.5F;
                       o.noise_sigma_dn = 1.0F;
                     }},
         Degradation{"noise 10 DN", [](render::RenderOptions& o) { o.noise_sigma_dn = 10.0F; }},
         // Backscatter filling half the dynamic range at ~1 m: I = I_obj e^-cr + B (1 - e^-cr).
-        Degradation{"turbidity (half-range backscatter)", [](render::RenderOptions& o) {
+        Degradation{"turbidity (half-range backscatter)",
+                    [](render::RenderOptions& o) {
                       o.attenuation_per_m = 0.7F;
                       o.backscatter_dn = 255.0F;
                       o.noise_sigma_dn = 1.0F;
                     }},
-        Degradation{"uneven spotlight", [](render::RenderOptions& o) {
+        Degradation{"uneven spotlight",
+                    [](render::RenderOptions& o) {
                       o.spot_falloff = 0.85F;
                       o.spot_x = 120.0F;
                       o.spot_y = 60.0F;

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -27,9 +28,10 @@ int countDetections(ImageView<const std::uint8_t> img, const std::string& what) 
   LandmarkList lm;
   EXPECT_TRUE(det->detect(img, {}, lm));
   for (const Landmark& l : lm) {
-    std::printf("[negatives]   %s: false detection at (%.1f, %.1f) score %.3f radius %.1f fit %.2f\n",
-                what.c_str(), double{l.x}, double{l.y}, double{l.score}, double{l.radius_px},
-                double{l.profile_fit});
+    std::printf(
+        "[negatives]   %s: false detection at (%.1f, %.1f) score %.3f radius %.1f fit %.2f\n",
+        what.c_str(), double{l.x}, double{l.y}, double{l.score}, double{l.radius_px},
+        double{l.profile_fit});
   }
   return lm.count;
 }
@@ -74,7 +76,8 @@ std::vector<fs::path> naturalImages() {
       if (e.path().extension() != ".webp") continue;
       const fs::path png = converted / (e.path().stem().string() + ".png");
       if (!fs::exists(png)) {
-        const std::string cmd = "dwebp -quiet '" + e.path().string() + "' -o '" + png.string() + "'";
+        const std::string cmd =
+            "dwebp -quiet '" + e.path().string() + "' -o '" + png.string() + "'";
         EXPECT_EQ(std::system(cmd.c_str()), 0) << "dwebp failed: " << cmd;
       }
       if (fs::exists(png)) out.push_back(png);
@@ -143,6 +146,7 @@ Image<std::uint8_t> paint(Painter f, double size, unsigned seed) {
 struct LookAlike {
   const char* name;
   Painter paint;
+  friend void PrintTo(const LookAlike& l, std::ostream* os) { *os << l.name; }
 };
 
 class LookAlikes : public ::testing::TestWithParam<LookAlike> {};
@@ -153,7 +157,7 @@ TEST_P(LookAlikes, NoDetection) {
   for (double size : {8.0, 15.0, 30.0, 60.0, 120.0}) {
     const Image<std::uint8_t> img = paint(GetParam().paint, size, seed++);
     detections += countDetections(img.view(), std::string(GetParam().name) + " size " +
-                                                   std::to_string(static_cast<int>(size)));
+                                                  std::to_string(static_cast<int>(size)));
   }
   EXPECT_EQ(detections, 0);
 }
@@ -168,10 +172,8 @@ INSTANTIATE_TEST_SUITE_P(
                   }},
         LookAlike{"plain circle",
                   [](double r, double, double, double size) { return r < size ? 0.0F : 1.0F; }},
-        LookAlike{"ring",
-                  [](double r, double, double, double size) {
-                    return r < size && r > 0.6 * size ? 0.0F : 1.0F;
-                  }},
+        LookAlike{"ring", [](double r, double, double,
+                             double size) { return r < size && r > 0.6 * size ? 0.0F : 1.0F; }},
         // Bullseye of equal-width rings (the linear, not geometric, cousin of our pattern).
         LookAlike{"bullseye",
                   [](double r, double, double, double size) {

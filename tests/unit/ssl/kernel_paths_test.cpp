@@ -65,7 +65,7 @@ std::vector<MatchParams> matchParamsFor(const Case& c) {
 
 std::vector<ResponseParams> responseParamsFor() {
   std::vector<ResponseParams> ps;
-  ps.emplace_back();  // the detector's default: 6 windows, 8 directions
+  ps.emplace_back();  // the detector's default: 5 windows, 8 directions
   ResponseParams four;
   four.directions = 4;
   four.windows = {5, 9, 16, 0, 0, 0};
