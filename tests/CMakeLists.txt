@@ -1,4 +1,4 @@
-# tests/: GoogleTest suites (labels: unit, integration, quality) and the benchmark.
+# tests/: GoogleTest suites (one label each: unit, quality, ablation) and the benchmark.
 include(GoogleTest)
 
 # ssl_add_test(NAME SOURCES a.cpp b.cpp LIBS ssl::x LABELS unit)

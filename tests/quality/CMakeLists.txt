@@ -7,7 +7,9 @@ ssl_add_test(ssl_negatives_test
   SOURCES negatives_test.cpp
   LIBS ssl::ssl ssl::appcommon
   LABELS quality)
+# The ablation measures what each part of the detector buys (same code paths as the tests
+# above): its own label, kept out of the sanitizer run, where it takes ~8 minutes.
 ssl_add_test(ssl_ablation_test
   SOURCES ablation_test.cpp
   LIBS ssl::ssl ssl::render
-  LABELS quality)
+  LABELS ablation)
