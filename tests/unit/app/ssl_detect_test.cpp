@@ -14,36 +14,18 @@
 #include "common/image_io.hpp"
 #include "render/target_renderer.hpp"
 #include "ssl/target.hpp"
+#include "tool_run.hpp"
 
 namespace ssl::app {
 namespace {
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string tempPath(const std::string& suffix) { return testing::tempPath("ssl_detect_", suffix); }
 
-std::string tempPath(const std::string& suffix) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return (std::filesystem::path(::testing::TempDir()) /
-          (std::string("ssl_detect_") + info->name() + suffix))
-      .string();
-}
-
-struct ToolRun {
-  int status;
-  std::string out, err;
-};
+using testing::readText;
+using testing::ToolRun;
 
 ToolRun runTool(const std::string& args) {
-  const std::string out = tempPath(".stdout");
-  const std::string err = tempPath(".stderr");
-  const std::string cmd =
-      std::string("'") + SSL_DETECT_EXE + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int raw = std::system(cmd.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readText(out), readText(err)};
+  return testing::runTool(SSL_DETECT_EXE, "ssl_detect_", args);
 }
 
 std::vector<std::string> lines(const std::string& text) {

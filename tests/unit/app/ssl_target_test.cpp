@@ -16,6 +16,7 @@
 #include "common/image_io.hpp"
 #include "ssl/target.hpp"
 #include "ssl_target/target_svg.hpp"
+#include "tool_run.hpp"
 
 namespace ssl::app {
 namespace {
@@ -207,34 +208,13 @@ TEST(TargetSvgErrors, NoRoomOrInvalidTargetIsAnError) {
 
 // ---- The binary ----
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0)), '\0');
-  in.seekg(0);
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  return bytes;
-}
+std::string tempPath(const std::string& suffix) { return testing::tempPath("ssl_target_", suffix); }
 
-std::string tempPath(const std::string& suffix) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return (std::filesystem::path(::testing::TempDir()) /
-          (std::string("ssl_target_") + info->name() + suffix))
-      .string();
-}
-
-struct ToolRun {
-  int status;
-  std::string out, err;
-};
+using testing::readText;
+using testing::ToolRun;
 
 ToolRun runTool(const std::string& args) {
-  const std::string out = tempPath(".stdout");
-  const std::string err = tempPath(".stderr");
-  const std::string cmd =
-      std::string("'") + SSL_TARGET_EXE + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int raw = std::system(cmd.c_str());
-  const auto slurp = [](const std::string& p) { return readText(p); };
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+  return testing::runTool(SSL_TARGET_EXE, "ssl_target_", args);
 }
 
 TEST(SslTargetTool, PgmHasSheetSizeAndDarkOuterRing) {
