@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <type_traits>
 
 #include "ssl/kernel_taps.hpp"
 #include "ssl/padded_frame.hpp"
@@ -33,6 +34,8 @@ using VS = std::int16_t __attribute__((vector_size(kLanes * 4)));
 using VU = std::uint16_t __attribute__((vector_size(kLanes * 4)));
 using VB = std::int8_t __attribute__((vector_size(kLanes)));
 using VB2 = std::int8_t __attribute__((vector_size(kLanes * 2)));
+using VSH = std::int16_t __attribute__((vector_size(kLanes * 2)));  // half a native vector
+using VUH = std::uint16_t __attribute__((vector_size(kLanes * 2)));
 
 template <typename V, typename T>
 SSL_INLINE V loadu(const T* p) {
@@ -45,6 +48,7 @@ SSL_INLINE V loadu(const T* p) {
 // (and int32) vectors of the same lane count used once per window end.
 struct FloatPath {
   using Elem = float;
+  using Half = FloatPath;  // no narrower float block
   using V = VF;
   using Float = VF;
   using Int = VI;
@@ -57,8 +61,29 @@ struct FloatPath {
   static SSL_INLINE Float toFloatUnsigned(V v) { return v; }
 };
 
+// int16 in half a native vector (kLanes values): the last block of a narrow ROI row, so a
+// 100-pixel ROI costs 64 + 32 + 16 lanes on AVX-512 instead of 64 + 64.
+struct Int16HalfPath {
+  using Elem = std::int16_t;
+  using V = VSH;
+  using Float = VF;
+  using Int = VI;
+  using Bytes = VB;
+  using Half = Int16HalfPath;
+  static constexpr int kN = kLanes;
+  static SSL_INLINE V absDiff(V a, V b) {
+    const V d = a - b;
+    return d < 0 ? -d : d;
+  }
+  static SSL_INLINE Float toFloat(V v) { return __builtin_convertvector(v, VF); }
+  static SSL_INLINE Float toFloatUnsigned(V v) {
+    return __builtin_convertvector(std::bit_cast<VUH>(v), VF);
+  }
+};
+
 struct Int16Path {
   using Elem = std::int16_t;
+  using Half = Int16HalfPath;
   using V = VS;
   using Float = VF2;
   using Int = VI2;
@@ -178,74 +203,95 @@ SSL_INLINE typename P::Int borderDistance(int x0, int width, int dist_y) {
   return d < dy ? d : dy;
 }
 
+// Scores kV * P::kN pixels (writing the first n) of the paper's M.
+template <typename P, int kV>
+SSL_INLINE void matchBlock(const typename P::Elem* px, int x, int n, int width, int dist_y,
+                           const KernelTaps& k, float* out) {
+  using F = typename P::Float;
+  F acc[kMaxScales][kVecs] = {};
+  F unused[kMaxScales][kVecs];
+  blockGroup<P, false, kV>(px, k.dirs.data(), 1, acc, unused);
+  const F inv_w = splatF<P>(k.dirs[0].inv_w[0]);
+  float tmp[kVecs * P::kN];
+#pragma GCC unroll 2
+  for (int v = 0; v < kV; ++v) {
+    const auto valid = borderDistance<P>(x + v * P::kN, width, dist_y) >= splatI<P>(k.windows[0]);
+    const F m = valid ? acc[0][v] * inv_w : splatF<P>(0.0F);
+    std::memcpy(tmp + v * P::kN, &m, sizeof(m));
+  }
+  std::memcpy(out, tmp, sizeof(float) * static_cast<std::size_t>(n));
+}
+
+// Scores kV * P::kN pixels (writing the first n) of the multi-scale response.
+template <typename P, int kV>
+SSL_INLINE void responseBlock(const typename P::Elem* px, int x, int n, int width, int dist_y,
+                              const KernelTaps& k, float* score_out, std::uint8_t* scale_out) {
+  using F = typename P::Float;
+  using I = typename P::Int;
+  using Bytes = typename P::Bytes;
+  F acc[kMaxScales][kVecs] = {};
+  F acc_sum[kMaxScales][kVecs] = {};
+  for (int g = 0; g < k.num_dirs; g += kGroup) {
+    blockGroup<P, true, kV>(px, k.dirs.data() + g, k.num_scales, acc, acc_sum);
+  }
+  float tmp[kVecs * P::kN];
+  std::int8_t idx_tmp[kVecs * P::kN];
+#pragma GCC unroll 2
+  for (int v = 0; v < kV; ++v) {
+    const I dist = borderDistance<P>(x + v * P::kN, width, dist_y);
+    F best = splatF<P>(0.0F);
+    I idx = splatI<P>(kNoScale);
+    for (int s = 0; s < k.num_scales; ++s) {
+      const auto su = static_cast<std::size_t>(s);
+      const F val = acc[s][v] * reciprocal<P>(acc_sum[s][v] + k.eps_total[su]);
+      const I better = (dist >= splatI<P>(k.windows[su])) & (val > best);
+      best = better ? val : best;
+      idx = better ? splatI<P>(s) : idx;
+    }
+    std::memcpy(tmp + v * P::kN, &best, sizeof(best));
+    const Bytes idx8 = __builtin_convertvector(idx, Bytes);
+    std::memcpy(idx_tmp + v * P::kN, &idx8, sizeof(idx8));
+  }
+  std::memcpy(score_out, tmp, sizeof(float) * static_cast<std::size_t>(n));
+  std::memcpy(scale_out, idx_tmp, static_cast<std::size_t>(n));
+}
+
+// Walks a row in blocks of kVecs vectors; the row's last block takes the narrowest variant
+// that covers what is left (one vector, or half a vector for int16), so narrow ROIs do not
+// pay for lanes past their end.
+template <typename P, typename Block>
+SSL_INLINE void forEachBlock(int count, Block&& block) {
+  using H = typename P::Half;
+  for (int bx = 0; bx < count;) {
+    const int rest = count - bx;
+    if (rest >= kVecs * P::kN) {
+      block.template operator()<P, kVecs>(bx, kVecs * P::kN);
+      bx += kVecs * P::kN;
+    } else if (std::is_same_v<H, P> || rest > H::kN) {
+      block.template operator()<P, 1>(bx, std::min(rest, P::kN));
+      bx += P::kN;
+    } else {
+      block.template operator()<H, 1>(bx, rest);
+      bx += H::kN;
+    }
+  }
+}
+
 template <typename P>
 void matchRow(const typename P::Elem* row, int x0, int count, int width, int dist_y,
               const KernelTaps& k, float* out) {
-  using F = typename P::Float;
-  constexpr int kBlock = kVecs * P::kN;
-  const int w = k.windows[0];
-  const F inv_w = splatF<P>(k.dirs[0].inv_w[0]);
-  for (int bx = 0; bx < count; bx += kBlock) {
-    F acc[kMaxScales][kVecs] = {};
-    F unused[kMaxScales][kVecs];
-    // A last block that one vector covers (narrow ROIs) takes the one-vector variant.
-    if (count - bx <= P::kN) {
-      blockGroup<P, false, 1>(row + x0 + bx, k.dirs.data(), 1, acc, unused);
-    } else {
-      blockGroup<P, false, kVecs>(row + x0 + bx, k.dirs.data(), 1, acc, unused);
-    }
-    float tmp[kBlock];
-#pragma GCC unroll 2
-    for (int v = 0; v < kVecs; ++v) {
-      const auto valid = borderDistance<P>(x0 + bx + v * P::kN, width, dist_y) >= splatI<P>(w);
-      const F m = valid ? acc[0][v] * inv_w : splatF<P>(0.0F);
-      std::memcpy(tmp + v * P::kN, &m, sizeof(m));
-    }
-    const int n = std::min(kBlock, count - bx);
-    std::memcpy(out + bx, tmp, sizeof(float) * static_cast<std::size_t>(n));
-  }
+  forEachBlock<P>(count, [&]<typename Q, int kV>(int bx, int n) {
+    matchBlock<Q, kV>(row + x0 + bx, x0 + bx, n, width, dist_y, k, out + bx);
+  });
 }
 
 template <typename P>
 void responseRow(const typename P::Elem* row, int x0, int count, int width, int dist_y,
                  const KernelTaps& k, float* score_out, std::uint8_t* scale_out) {
-  using F = typename P::Float;
-  using I = typename P::Int;
-  using Bytes = typename P::Bytes;
-  constexpr int kBlock = kVecs * P::kN;
-  for (int bx = 0; bx < count; bx += kBlock) {
-    F acc[kMaxScales][kVecs] = {};
-    F acc_sum[kMaxScales][kVecs] = {};
-    const typename P::Elem* px = row + x0 + bx;
-    for (int g = 0; g < k.num_dirs; g += kGroup) {
-      if (count - bx <= P::kN) {
-        blockGroup<P, true, 1>(px, k.dirs.data() + g, k.num_scales, acc, acc_sum);
-      } else {
-        blockGroup<P, true, kVecs>(px, k.dirs.data() + g, k.num_scales, acc, acc_sum);
-      }
-    }
-    float tmp[kBlock];
-    std::int8_t idx_tmp[kBlock];
-#pragma GCC unroll 2
-    for (int v = 0; v < kVecs; ++v) {
-      const I dist = borderDistance<P>(x0 + bx + v * P::kN, width, dist_y);
-      F best = splatF<P>(0.0F);
-      I idx = splatI<P>(kNoScale);
-      for (int s = 0; s < k.num_scales; ++s) {
-        const auto su = static_cast<std::size_t>(s);
-        const F val = acc[s][v] * reciprocal<P>(acc_sum[s][v] + k.eps_total[su]);
-        const I better = (dist >= splatI<P>(k.windows[su])) & (val > best);
-        best = better ? val : best;
-        idx = better ? splatI<P>(s) : idx;
-      }
-      std::memcpy(tmp + v * P::kN, &best, sizeof(best));
-      const Bytes idx8 = __builtin_convertvector(idx, Bytes);
-      std::memcpy(idx_tmp + v * P::kN, &idx8, sizeof(idx8));
-    }
-    const int n = std::min(kBlock, count - bx);
-    std::memcpy(score_out + bx, tmp, sizeof(float) * static_cast<std::size_t>(n));
-    std::memcpy(scale_out + bx, idx_tmp, static_cast<std::size_t>(n));
-  }
+  forEachBlock<P>(count, [&]<typename Q, int kV>(int bx, int n) {
+    responseBlock<Q, kV>(row + x0 + bx, x0 + bx, n, width, dist_y, k, score_out + bx,
+                         scale_out + bx);
+  });
 }
 
 static_assert(PaddedFrame::kRightSlack >= kVecs * Int16Path::kN, "block overrun stays in padding");
