@@ -114,6 +114,9 @@ RadiusEstimator::EllipseFit RadiusEstimator::fitEllipse(const std::array<float, 
 
 RadiusEstimator::RadiusEstimator(double p)
     : p_(p), half_period_k_(static_cast<float>(std::log(std::sqrt(p)) / std::log(double{kQ}))) {
+  for (int k = 0; k < kMaxSamples; ++k) {
+    rho_[static_cast<std::size_t>(k)] = static_cast<float>(double{kRho0} * std::pow(double{kQ}, k));
+  }
   for (int r = 0; r < kRays; ++r) {
     // Offset by half a step so no ray runs exactly along a pixel row or column.
     const double theta = (r + 0.5) * 2.0 * std::numbers::pi / kRays;
@@ -142,24 +145,23 @@ RadiusEstimate RadiusEstimator::estimate(ImageView<const float> image, const Rec
     s1[0] = 0.0;
     s2[0] = 0.0;
     int n = 0;
-    float rho = kRho0;
-    for (; n < n_samples; ++n, rho *= kQ) {
+    for (; n < n_samples; ++n) {
+      const auto nu = static_cast<std::size_t>(n);
+      const float rho = rho_[nu];
       const float v = sampleBilinear(image, valid, cx + rho * cos_[ru], cy + rho * sin_[ru]);
       if (std::isnan(v)) break;
-      const auto nu = static_cast<std::size_t>(n);
-      // Weight rho^kWeightPower: the log-polar grid puts as many samples on the thin inner
-      // bands (the first to blur away) as on the wide outer ones; weighting by rho restores
-      // a uniform weight per pixel of radius.
-      const double w = std::pow(double{rho}, kWeightPower);
-      s0[nu + 1] = s0[nu] + w;
-      s1[nu + 1] = s1[nu] + w * double{v};
-      s2[nu + 1] = s2[nu] + w * double{v} * double{v};
+      // Every sample weighs the same: uniform in log radius, so each band counts equally.
+      // (Weighting by rho, uniform in radius, was tried: it raised the fits of blurred
+      // patterns and of look-alikes alike.)
+      s0[nu + 1] = s0[nu] + 1.0;
+      s1[nu + 1] = s1[nu] + double{v};
+      s2[nu + 1] = s2[nu] + double{v} * double{v};
     }
     n_valid_[ru] = n;
   }
 
   auto sum = [](const std::array<double, kMaxSamples + 1>& acc, int a, int b) {
-    return acc[static_cast<std::size_t>(b + 1)] - acc[static_cast<std::size_t>(a)];
+    return acc[static_cast<std::size_t>(b) + 1] - acc[static_cast<std::size_t>(a)];
   };
   // Pass 1, per ray: the correlation of its profile with the ideal one for every candidate
   // radius index m (kNoFit where the ray is too short).

@@ -42,8 +42,6 @@ class RadiusEstimator {
   static constexpr float kMaxAxisRatio = 2.5F;
   // Largest RMS relative misfit of the diameters to their ellipse.
   static constexpr float kMaxEllipseResidual = 0.12F;
-  // Samples are weighted by rho^kWeightPower in the correlation (1: uniform in radius).
-  static constexpr double kWeightPower = 0.0;
 
   explicit RadiusEstimator(double p);
 
@@ -65,9 +63,10 @@ class RadiusEstimator {
 
   double p_;
   float half_period_k_;  // samples per half period: log(sqrt p) / log(q) (negative p -> abs)
+  std::array<float, kMaxSamples> rho_{};  // sample radii rho_0 q^k
   std::array<float, kRays> cos_{};
   std::array<float, kRays> sin_{};
-  // Per ray: prefix sums of the sample weights, the weighted profile and its square (index k holds
+  // Per ray: prefix sums of the sample count, the profile and its square (index k holds
   // the sum of samples 0..k-1), and the number of valid samples.
   std::array<std::array<double, kMaxSamples + 1>, kRays> s0_{};
   std::array<std::array<double, kMaxSamples + 1>, kRays> s1_{};
