@@ -2,3 +2,4 @@
 add_subdirectory(base)
 add_subdirectory(ssl)
 add_subdirectory(render)
+add_subdirectory(geometry)

@@ -2,3 +2,7 @@
 find_package(benchmark REQUIRED)
 add_executable(ssl-bench ssl_bench.cpp)
 target_link_libraries(ssl-bench PRIVATE ssl::ssl ssl::render benchmark::benchmark ssl::warnings)
+
+# p3p-bench: the P3P solver's time per solve.
+add_executable(p3p-bench p3p_bench.cpp)
+target_link_libraries(p3p-bench PRIVATE ssl::geometry benchmark::benchmark ssl::warnings)
