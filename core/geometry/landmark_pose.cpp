@@ -1,0 +1,267 @@
+// Target pose from landmarks: P3P with radius-checked candidates, or range from radii.
+#include "geometry/landmark_pose.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "geometry/p3p.hpp"
+
+namespace ssl::geometry {
+namespace {
+
+// Centre noise of the detector (px): the radius measurement error scales with 1 / radius.
+constexpr double kRadiusNoisePx = 0.5;
+// Relative range error floors: the full pose (case 3) knows the tilt, a single radius does
+// not (the outer radius shrinks along the tilt axis), hence the larger floor there.
+constexpr double kPoseRelativeFloor = 0.02;
+constexpr double kRadiusRelativeFloor = 0.03;
+// Relative sigma of the range from the angular separation of two patterns: the separation
+// shrinks as cos(tilt) about the axis normal to the baseline, and the tilt is unknown.
+constexpr double kSeparationRelativeSigma = 0.15;
+
+struct TargetIndices {
+  int large = -1;
+  std::array<int, 2> small{-1, -1};
+  int num_small = 0;
+};
+
+TargetIndices findPatterns(const TargetGeometry& target) {
+  TargetIndices idx;
+  for (std::size_t i = 0; i < target.patterns.size(); ++i) {
+    const int ii = static_cast<int>(i);
+    if (target.patterns[i].role == PatternRole::kLarge) {
+      if (idx.large < 0) idx.large = ii;
+    } else if (idx.num_small < 2) {
+      idx.small[static_cast<std::size_t>(idx.num_small++)] = ii;
+    }
+  }
+  return idx;
+}
+
+const Pattern& patternAt(const TargetGeometry& target, int i) {
+  return target.patterns[static_cast<std::size_t>(i)];
+}
+
+Eigen::Vector3d centreOf(const Pattern& p) { return {p.centre_m.x(), p.centre_m.y(), 0.0}; }
+
+double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+// Range and bearing from one landmark's angular radius, for a pattern of radius radius_m.
+struct RadiusRange {
+  Eigen::Vector3d bearing_cam = Eigen::Vector3d::Zero();
+  double range_m = 0.0;
+  double sigma_m = 0.0;
+};
+
+std::optional<RadiusRange> rangeFromRadius(const CameraModel& camera, const Landmark& l,
+                                           double radius_m) {
+  const double x = l.x;
+  const double y = l.y;
+  const double r = l.radius_px;
+  if (!(r > 0.0)) return std::nullopt;
+  const auto c = camera.unproject({x, y});
+  const auto cx = camera.unproject({x + r, y});
+  const auto cy = camera.unproject({x, y + r});
+  if (!c || !cx || !cy) return std::nullopt;
+  // The mean of the two directions evens out a different fx and fy (and part of the tilt).
+  const double alpha_rad = 0.5 * (angleBetween(*c, *cx) + angleBetween(*c, *cy));
+  if (!(alpha_rad > 0.0)) return std::nullopt;
+  RadiusRange rr;
+  rr.bearing_cam = *c;
+  rr.range_m = radius_m / std::tan(alpha_rad);
+  rr.sigma_m = rr.range_m * (kRadiusNoisePx / r + kRadiusRelativeFloor);
+  return rr;
+}
+
+double roleRadius(const TargetGeometry& target, const TargetIndices& idx, LandmarkRole role) {
+  if (role == LandmarkRole::kSmall && idx.num_small > 0)
+    return patternAt(target, idx.small[0]).radius_m;
+  // kUnknown: assumed large, the pattern the detector finds first and farthest away.
+  return patternAt(target, idx.large).radius_m;
+}
+
+Status singleLandmark(const CameraModel& camera, const TargetGeometry& target,
+                      const TargetIndices& idx, const Landmark& l, PoseEstimate& out) {
+  const auto rr = rangeFromRadius(camera, l, roleRadius(target, idx, l.role));
+  if (!rr) return Error{"estimatePose: landmark radius or bearing cannot be measured"};
+  out.landmark_case = 1;
+  out.bearing_cam = rr->bearing_cam;
+  out.range_m = rr->range_m;
+  out.range_sigma_m = rr->sigma_m;
+  return Status::okStatus();
+}
+
+// Case 2. Returns false when neither radius nor separation gives a range.
+bool twoLandmarks(const CameraModel& camera, const TargetGeometry& target, const TargetIndices& idx,
+                  const Landmark& a, const Landmark& b, PoseEstimate& out) {
+  const auto ba = camera.unproject({a.x, a.y});
+  const auto bb = camera.unproject({b.x, b.y});
+  if (!ba || !bb) return false;
+  double sum_w = 0.0;
+  double sum_wr = 0.0;
+  for (const Landmark* l : {&a, &b}) {
+    const auto rr = rangeFromRadius(camera, *l, roleRadius(target, idx, l->role));
+    if (!rr) continue;
+    const double w = 1.0 / (rr->sigma_m * rr->sigma_m);
+    sum_w += w;
+    sum_wr += w * rr->range_m;
+  }
+  // Distance between the two patterns: small-small is known; for large-small either small
+  // may be the one seen, so the mean of the two large-small distances is used (equal for the
+  // default equilateral layout).
+  double d_m = 0.0;
+  const Eigen::Vector2d s0 = patternAt(target, idx.small[0]).centre_m;
+  const Eigen::Vector2d s1 = patternAt(target, idx.small[1]).centre_m;
+  if (a.role == LandmarkRole::kSmall && b.role == LandmarkRole::kSmall) {
+    d_m = (s0 - s1).norm();
+  } else {
+    const Eigen::Vector2d lc = patternAt(target, idx.large).centre_m;
+    d_m = 0.5 * ((lc - s0).norm() + (lc - s1).norm());
+  }
+  const double theta_rad = angleBetween(*ba, *bb);
+  if (theta_rad > 0.0 && d_m > 0.0) {
+    const double range_m = d_m / (2.0 * std::tan(0.5 * theta_rad));
+    const double sigma_m = kSeparationRelativeSigma * range_m;
+    const double w = 1.0 / (sigma_m * sigma_m);
+    sum_w += w;
+    sum_wr += w * range_m;
+  }
+  if (!(sum_w > 0.0)) return false;
+  out.landmark_case = 2;
+  out.bearing_cam = (*ba + *bb).normalized();
+  out.range_m = sum_wr / sum_w;
+  out.range_sigma_m = 1.0 / std::sqrt(sum_w);
+  return true;
+}
+
+// Case 3. Returns false when a bearing fails or no candidate survives.
+bool threeLandmarks(const CameraModel& camera, const TargetGeometry& target,
+                    const TargetIndices& idx, const std::array<const Landmark*, 3>& lm,
+                    PoseEstimate& out) {
+  std::array<Eigen::Vector3d, 3> bearings;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto b = camera.unproject({lm[i]->x, lm[i]->y});
+    if (!b) return false;
+    bearings[i] = *b;
+  }
+  const double fx = camera.intrinsics().fx;
+  int n = 0;
+  for (int swap = 0; swap < 2; ++swap) {
+    const std::array<int, 3> pattern_idx{idx.large, idx.small[static_cast<std::size_t>(swap)],
+                                         idx.small[static_cast<std::size_t>(1 - swap)]};
+    std::array<Eigen::Vector3d, 3> points_target;
+    for (std::size_t i = 0; i < 3; ++i)
+      points_target[i] = centreOf(patternAt(target, pattern_idx[i]));
+    std::array<P3PSolution, 4> sols;
+    const int num = solveP3P(bearings, points_target, sols);
+    for (int s = 0; s < num; ++s) {
+      const Eigen::Matrix3d& R = sols[static_cast<std::size_t>(s)].R_cam_world;
+      const Eigen::Vector3d& t = sols[static_cast<std::size_t>(s)].t_cam_world;
+      // The printed face must look at the camera: the target's +z (into the sheet) points away.
+      if (!(R.col(2).dot(t) > 0.0)) continue;
+      double reproj_px = 0.0;
+      double radius_err = 0.0;
+      int num_radii = 0;
+      bool valid = true;
+      for (std::size_t i = 0; i < 3 && valid; ++i) {
+        const Eigen::Vector3d p_cam = R * points_target[i] + t;
+        const auto px = p_cam.z() > 0.0 ? camera.project(p_cam) : std::nullopt;
+        if (!px) {
+          valid = false;
+          break;
+        }
+        reproj_px += (*px - Eigen::Vector2d(lm[i]->x, lm[i]->y)).norm();
+        if (lm[i]->radius_px > 0.0F) {
+          const double predicted_px = fx * patternAt(target, pattern_idx[i]).radius_m / p_cam.z();
+          radius_err += std::abs(double{lm[i]->radius_px} - predicted_px) / predicted_px;
+          ++num_radii;
+        }
+      }
+      if (!valid) continue;
+      PoseCandidate& c = out.candidates[static_cast<std::size_t>(n++)];
+      c.q_cam_target = Eigen::Quaterniond(R).normalized();
+      c.t_cam_target = t;
+      c.reprojection_px = reproj_px / 3.0;
+      c.radius_error = num_radii > 0 ? radius_err / num_radii : 0.0;
+      c.cost = c.reprojection_px + kRadiusWeightPx * c.radius_error;
+    }
+  }
+  if (n == 0) return false;
+  const auto first = out.candidates.begin();
+  std::sort(first, first + n,
+            [](const PoseCandidate& a, const PoseCandidate& b) { return a.cost < b.cost; });
+  out.num_candidates = n;
+  out.landmark_case = 3;
+  const PoseCandidate& best = out.candidates[0];
+  out.range_m = best.t_cam_target.norm();
+  out.bearing_cam = best.t_cam_target / out.range_m;
+  const Eigen::Vector3d large_cam =
+      best.q_cam_target * centreOf(patternAt(target, idx.large)) + best.t_cam_target;
+  const double r_large_px = lm[0]->radius_px > 0.0F
+                                ? double{lm[0]->radius_px}
+                                : fx * patternAt(target, idx.large).radius_m / large_cam.z();
+  out.range_sigma_m = out.range_m * (kRadiusNoisePx / r_large_px + kPoseRelativeFloor);
+  return true;
+}
+
+// The strongest landmark of a role (nullptr if none), skipping `skip`.
+const Landmark* strongest(const LandmarkList& lm, LandmarkRole role, const Landmark* skip) {
+  const Landmark* best = nullptr;
+  for (const Landmark& l : lm) {
+    if (l.role != role || &l == skip) continue;
+    if (best == nullptr || l.score > best->score) best = &l;
+  }
+  return best;
+}
+
+}  // namespace
+
+Status estimatePose(const CameraModel& camera, const TargetGeometry& target,
+                    const LandmarkList& landmarks, PoseEstimate& out) {
+  out = PoseEstimate{};
+  if (landmarks.count <= 0) return Status::okStatus();
+  const TargetIndices idx = findPatterns(target);
+  if (idx.large < 0) return Error{"estimatePose: target has no large pattern"};
+
+  const Landmark* large = strongest(landmarks, LandmarkRole::kLarge, nullptr);
+  const Landmark* small0 = strongest(landmarks, LandmarkRole::kSmall, nullptr);
+  const Landmark* small1 = strongest(landmarks, LandmarkRole::kSmall, small0);
+  const bool has_two_small_patterns = idx.num_small == 2;
+
+  if (large != nullptr && small0 != nullptr && small1 != nullptr && has_two_small_patterns) {
+    if (threeLandmarks(camera, target, idx, {large, small0, small1}, out)) {
+      return Status::okStatus();
+    }
+    out = PoseEstimate{};
+    return singleLandmark(camera, target, idx, *large, out);
+  }
+  if (small0 != nullptr && (large != nullptr || small1 != nullptr)) {
+    if (!has_two_small_patterns) return Error{"estimatePose: target lacks two small patterns"};
+    const Landmark* other = large != nullptr ? large : small1;
+    if (other != nullptr && twoLandmarks(camera, target, idx, *other, *small0, out)) {
+      return Status::okStatus();
+    }
+    out = PoseEstimate{};
+  }
+  if (small0 != nullptr && idx.num_small == 0) {
+    return Error{"estimatePose: target has no small pattern"};
+  }
+  // One landmark: the strongest with a known role, else the strongest of all.
+  const Landmark* pick = nullptr;
+  for (const Landmark& l : landmarks) {
+    if (l.role == LandmarkRole::kUnknown) continue;
+    if (pick == nullptr || l.score > pick->score) pick = &l;
+  }
+  if (pick == nullptr) {
+    for (const Landmark& l : landmarks) {
+      if (pick == nullptr || l.score > pick->score) pick = &l;
+    }
+  }
+  if (pick == nullptr) return Error{"estimatePose: no landmark"};  // unreachable: count > 0
+  return singleLandmark(camera, target, idx, *pick, out);
+}
+
+}  // namespace ssl::geometry

@@ -1,0 +1,66 @@
+// Target pose (or bearing and range) in the camera frame from the landmarks of one frame.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+
+#include "base/result.hpp"
+#include "geometry/camera_model.hpp"
+#include "ssl/landmark.hpp"
+#include "ssl/target.hpp"
+
+namespace ssl::geometry {
+
+// One full-pose hypothesis. A target-frame point maps into the camera frame as
+//   X_cam = R(q_cam_target) X_target + t_cam_target,
+// so t_cam_target is the target origin (the centroid of the pattern centres) in metres.
+struct PoseCandidate {
+  Eigen::Quaterniond q_cam_target = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d t_cam_target = Eigen::Vector3d::Zero();
+  double reprojection_px = 0.0;  // mean distance, projected vs detected centre (px)
+  double radius_error = 0.0;     // mean |measured - predicted| / predicted apparent radius
+  double cost = 0.0;             // reprojection_px + kRadiusWeightPx * radius_error
+};
+
+struct PoseEstimate {
+  // How many landmarks the estimate rests on: 0 none, 1 range from one radius, 2 range from
+  // two radii and their separation, 3 full pose (candidates) from P3P.
+  int landmark_case = 0;
+  // Unit bearing in the camera frame and range (m) to the target: to the target origin of the
+  // best candidate in case 3; to the observed pattern (case 1) or the mean of the two
+  // observed patterns (case 2) otherwise, which is within the target's size of the origin.
+  Eigen::Vector3d bearing_cam = Eigen::Vector3d::Zero();
+  double range_m = 0.0;
+  double range_sigma_m = 0.0;  // 1-sigma of range_m
+  // Case 3 only: the physically plausible P3P solutions (both assignments of the two small
+  // patterns, every root), best (lowest cost) first.
+  std::array<PoseCandidate, 8> candidates{};
+  int num_candidates = 0;
+};
+
+// Weight of the relative apparent-radius error in the candidate cost (px per unit relative
+// error). With exact centres every P3P solution reprojects the three centres perfectly, so
+// the reprojection term cannot choose between them; the radii (fx R / depth) measure each
+// pattern's depth independently and do, most of all head-on, where the P3P roots differ in
+// depth but barely in reprojection. 20 px: a 5% radius error (typical of the detector's
+// radius) weighs as much as a 1 px centre error.
+inline constexpr double kRadiusWeightPx = 20.0;
+
+// Estimates what the landmarks allow (see PoseEstimate::landmark_case):
+//  - a large and two small landmarks (the strongest of each role): full pose by P3P on the
+//    three centres, the smalls tried in both assignments; solutions are kept only when every
+//    centre is in front of the camera and the printed face looks at the camera (the target's
+//    +z, into the sheet, points away from it), which rejects the mirrored assignment; falls
+//    back to one landmark (the large) when a centre cannot be unprojected or nothing survives;
+//  - two landmarks with known roles (large + small or small + small): range from both radii
+//    and from their angular separation, fused by inverse variance;
+//  - otherwise the strongest landmark with a known role, else the strongest taken as large:
+//    range from its angular radius.
+// Writes `out` completely. Errors: a target without a large pattern (or a small one when a
+// small landmark is used), or a single landmark whose radius or bearing cannot be measured.
+// Allocates nothing on success; no exceptions.
+Status estimatePose(const CameraModel& camera, const TargetGeometry& target,
+                    const LandmarkList& landmarks, PoseEstimate& out);
+
+}  // namespace ssl::geometry
