@@ -40,9 +40,8 @@ struct MatchParams {
 //   n = sum_dirs (A - B) / sum_dirs (A + B + taps * noise_floor_dn), in (-1, 1): ~1 at a
 //   pattern centre whatever the contrast, ~0 on flat or random texture; noise_floor_dn stops
 //   flat regions with sensor noise from scoring high. (Normalising each direction before
-//   averaging, as first tried, measured the same on the quality suite except the 60-degree
-//   sweep, where this form keeps every centre within 1 px (576/576 vs 575/576), and costs a
-//   reciprocal per direction and window, ~4% of the response time.)
+//   averaging, as first tried, measured within a pattern or two of this form on the quality
+//   suite, and costs a reciprocal per direction and window; docs/architecture.md.)
 // The score of a pixel is n maximised over the windows that fit inside the image at that
 // pixel (windows leaving the image are skipped).
 struct ResponseParams {
