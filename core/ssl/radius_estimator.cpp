@@ -113,7 +113,7 @@ RadiusEstimator::EllipseFit RadiusEstimator::fitEllipse(const std::array<float, 
 }
 
 RadiusEstimator::RadiusEstimator(double p)
-    : p_(p), half_period_k_(static_cast<float>(std::log(std::sqrt(p)) / std::log(double{kQ}))) {
+    : half_period_k_(static_cast<float>(std::log(std::sqrt(p)) / std::log(double{kQ}))) {
   for (int k = 0; k < kMaxSamples; ++k) {
     rho_[static_cast<std::size_t>(k)] = static_cast<float>(double{kRho0} * std::pow(double{kQ}, k));
   }

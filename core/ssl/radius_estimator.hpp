@@ -61,7 +61,6 @@ class RadiusEstimator {
   EllipseFit fitEllipse(const std::array<float, kRays / 2>& diam,
                         const std::array<int, kRays / 2>& ray, int n) const;
 
-  double p_;
   float half_period_k_;  // samples per half period: log(sqrt p) / log(q) (negative p -> abs)
   std::array<float, kMaxSamples> rho_{};  // sample radii rho_0 q^k
   std::array<float, kRays> cos_{};
