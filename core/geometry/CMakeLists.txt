@@ -3,6 +3,8 @@ add_library(ssl_geometry
   camera_model.cpp
   p3p.cpp
   landmark_pose.cpp
+  outline_ellipse.cpp
+  pose_refinement.cpp
 )
 add_library(ssl::geometry ALIAS ssl_geometry)
 target_include_directories(ssl_geometry PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 
+#include "geometry/outline_ellipse.hpp"
 #include "geometry/p3p.hpp"
+#include "geometry/pose_refinement.hpp"
 
 namespace ssl::geometry {
 namespace {
@@ -19,6 +22,9 @@ constexpr double kRadiusRelativeFloor = 0.03;
 // Relative sigma of the range from the angular separation of two patterns: the separation
 // shrinks as cos(tilt) about the axis normal to the baseline, and the tilt is unknown.
 constexpr double kSeparationRelativeSigma = 0.15;
+// Refined candidates closer than this are the same minimum (far below distinct P3P roots).
+constexpr double kSamePoseRad = 1e-4;
+constexpr double kSamePoseRelative = 1e-5;
 
 struct TargetIndices {
   int large = -1;
@@ -140,14 +146,13 @@ bool twoLandmarks(const CameraModel& camera, const TargetGeometry& target, const
 // Case 3. Returns false when a bearing fails or no candidate survives.
 bool threeLandmarks(const CameraModel& camera, const TargetGeometry& target,
                     const TargetIndices& idx, const std::array<const Landmark*, 3>& lm,
-                    PoseEstimate& out) {
+                    const PoseOptions& options, PoseEstimate& out) {
   std::array<Eigen::Vector3d, 3> bearings;
   for (std::size_t i = 0; i < 3; ++i) {
     const auto b = camera.unproject({lm[i]->x, lm[i]->y});
     if (!b) return false;
     bearings[i] = *b;
   }
-  const double fx = camera.intrinsics().fx;
   int n = 0;
   for (int swap = 0; swap < 2; ++swap) {
     const std::array<int, 3> pattern_idx{idx.large, idx.small[static_cast<std::size_t>(swap)],
@@ -158,35 +163,58 @@ bool threeLandmarks(const CameraModel& camera, const TargetGeometry& target,
     std::array<P3PSolution, 4> sols;
     const int num = solveP3P(bearings, points_target, sols);
     for (int s = 0; s < num; ++s) {
-      const Eigen::Matrix3d& R = sols[static_cast<std::size_t>(s)].R_cam_world;
-      const Eigen::Vector3d& t = sols[static_cast<std::size_t>(s)].t_cam_world;
+      Eigen::Matrix3d R = sols[static_cast<std::size_t>(s)].R_cam_world;
+      Eigen::Vector3d t = sols[static_cast<std::size_t>(s)].t_cam_world;
+      RefinementResult refined;
+      if (options.refine) {
+        std::array<PatternObservation, 3> obs;
+        for (std::size_t i = 0; i < 3; ++i) {
+          obs[i].centre_target = points_target[i];
+          obs[i].radius_m = patternAt(target, pattern_idx[i]).radius_m;
+          obs[i].landmark = *lm[i];
+        }
+        refined = refinePose(camera, obs, R, t, options.noise);
+      }
       // The printed face must look at the camera: the target's +z (into the sheet) points away.
       if (!(R.col(2).dot(t) > 0.0)) continue;
       double reproj_px = 0.0;
       double radius_err = 0.0;
+      double shape_err = 0.0;
       int num_radii = 0;
       bool valid = true;
       for (std::size_t i = 0; i < 3 && valid; ++i) {
-        const Eigen::Vector3d p_cam = R * points_target[i] + t;
-        const auto px = p_cam.z() > 0.0 ? camera.project(p_cam) : std::nullopt;
-        if (!px) {
+        const Pattern& pat = patternAt(target, pattern_idx[i]);
+        const auto ell = predictOutline(camera, R, t, points_target[i], pat.radius_m);
+        if (!ell) {
           valid = false;
           break;
         }
-        reproj_px += (*px - Eigen::Vector2d(lm[i]->x, lm[i]->y)).norm();
+        reproj_px += (ell->centre_px - Eigen::Vector2d(lm[i]->x, lm[i]->y)).norm();
         if (lm[i]->radius_px > 0.0F) {
-          const double predicted_px = fx * patternAt(target, pattern_idx[i]).radius_m / p_cam.z();
-          radius_err += std::abs(double{lm[i]->radius_px} - predicted_px) / predicted_px;
+          radius_err += std::abs(double{lm[i]->radius_px} - ell->major_px) / ell->major_px;
+          shape_err += outlineError(*lm[i], *ell);
           ++num_radii;
         }
       }
       if (!valid) continue;
+      // Roots that the refinement took to the same minimum are one candidate.
+      const Eigen::Quaterniond q(R);
+      bool duplicate = false;
+      for (int j = 0; j < n && !duplicate; ++j) {
+        const PoseCandidate& o = out.candidates[static_cast<std::size_t>(j)];
+        duplicate = o.q_cam_target.angularDistance(q) < kSamePoseRad &&
+                    (o.t_cam_target - t).norm() < kSamePoseRelative * t.norm();
+      }
+      if (duplicate) continue;
       PoseCandidate& c = out.candidates[static_cast<std::size_t>(n++)];
-      c.q_cam_target = Eigen::Quaterniond(R).normalized();
+      c.q_cam_target = q.normalized();
       c.t_cam_target = t;
+      c.refined = refined.ok;
+      c.covariance = refined.covariance;
       c.reprojection_px = reproj_px / 3.0;
       c.radius_error = num_radii > 0 ? radius_err / num_radii : 0.0;
-      c.cost = c.reprojection_px + kRadiusWeightPx * c.radius_error;
+      c.shape_error = num_radii > 0 ? shape_err / num_radii : 0.0;
+      c.cost = c.reprojection_px + kShapeWeightPx * c.shape_error;
     }
   }
   if (n == 0) return false;
@@ -200,9 +228,10 @@ bool threeLandmarks(const CameraModel& camera, const TargetGeometry& target,
   out.bearing_cam = best.t_cam_target / out.range_m;
   const Eigen::Vector3d large_cam =
       best.q_cam_target * centreOf(patternAt(target, idx.large)) + best.t_cam_target;
-  const double r_large_px = lm[0]->radius_px > 0.0F
-                                ? double{lm[0]->radius_px}
-                                : fx * patternAt(target, idx.large).radius_m / large_cam.z();
+  const double r_large_px =
+      lm[0]->radius_px > 0.0F
+          ? double{lm[0]->radius_px}
+          : camera.intrinsics().fx * patternAt(target, idx.large).radius_m / large_cam.z();
   out.range_sigma_m = out.range_m * (kRadiusNoisePx / r_large_px + kPoseRelativeFloor);
   return true;
 }
@@ -220,7 +249,7 @@ const Landmark* strongest(const LandmarkList& lm, LandmarkRole role, const Landm
 }  // namespace
 
 Status estimatePose(const CameraModel& camera, const TargetGeometry& target,
-                    const LandmarkList& landmarks, PoseEstimate& out) {
+                    const LandmarkList& landmarks, PoseEstimate& out, const PoseOptions& options) {
   out = PoseEstimate{};
   if (landmarks.count <= 0) return Status::okStatus();
   const TargetIndices idx = findPatterns(target);
@@ -232,7 +261,7 @@ Status estimatePose(const CameraModel& camera, const TargetGeometry& target,
   const bool has_two_small_patterns = idx.num_small == 2;
 
   if (large != nullptr && small0 != nullptr && small1 != nullptr && has_two_small_patterns) {
-    if (threeLandmarks(camera, target, idx, {large, small0, small1}, out)) {
+    if (threeLandmarks(camera, target, idx, {large, small0, small1}, options, out)) {
       return Status::okStatus();
     }
     out = PoseEstimate{};

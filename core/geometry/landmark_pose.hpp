@@ -7,6 +7,7 @@
 
 #include "base/result.hpp"
 #include "geometry/camera_model.hpp"
+#include "geometry/pose_refinement.hpp"
 #include "ssl/landmark.hpp"
 #include "ssl/target.hpp"
 
@@ -20,7 +21,22 @@ struct PoseCandidate {
   Eigen::Vector3d t_cam_target = Eigen::Vector3d::Zero();
   double reprojection_px = 0.0;  // mean distance, projected vs detected centre (px)
   double radius_error = 0.0;     // mean |measured - predicted| / predicted apparent radius
-  double cost = 0.0;             // reprojection_px + kRadiusWeightPx * radius_error
+  // Mean relative difference of the measured outline ellipses from the predicted ones
+  // (axes and orientation; the radius error alone where no ellipse was measured).
+  double shape_error = 0.0;
+  double cost = 0.0;  // reprojection_px + kShapeWeightPx * shape_error
+  // Refined by pose_refinement.hpp (all centres and outlines), and the covariance of the
+  // pose error there: rotation vector in the camera frame (rad), then translation (m).
+  // Identity when not refined.
+  bool refined = false;
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();
+};
+
+struct PoseOptions {
+  // Refine every P3P root by Levenberg-Marquardt on the centres and outlines (~10 us per
+  // candidate); off gives the raw P3P roots, for comparison.
+  bool refine = true;
+  RefinementNoise noise{};
 };
 
 struct PoseEstimate {
@@ -39,13 +55,14 @@ struct PoseEstimate {
   int num_candidates = 0;
 };
 
-// Weight of the relative apparent-radius error in the candidate cost (px per unit relative
-// error). With exact centres every P3P solution reprojects the three centres perfectly, so
-// the reprojection term cannot choose between them; the radii (fx R / depth) measure each
-// pattern's depth independently and do, most of all head-on, where the P3P roots differ in
-// depth but barely in reprojection. 20 px: a 5% radius error (typical of the detector's
-// radius) weighs as much as a 1 px centre error.
-inline constexpr double kRadiusWeightPx = 20.0;
+// Weight of the outline shape error in the candidate cost (px per unit relative error).
+// With exact centres every P3P solution reprojects the three centres perfectly, so the
+// reprojection term cannot choose between them; the outlines can: their sizes (fx R / depth)
+// measure each pattern's depth, and their shapes the tilt direction (a tilted circle's minor
+// axis lies along the tilt), which separates roots that differ in tilt axis but hardly in
+// depth. 20 px: a 5% shape error (typical of the detector's outline) weighs as much as a
+// 1 px centre error.
+inline constexpr double kShapeWeightPx = 20.0;
 
 // Estimates what the landmarks allow (see PoseEstimate::landmark_case):
 //  - a large and two small landmarks (the strongest of each role): full pose by P3P on the
@@ -61,6 +78,7 @@ inline constexpr double kRadiusWeightPx = 20.0;
 // small landmark is used), or a single landmark whose radius or bearing cannot be measured.
 // Allocates nothing on success; no exceptions.
 Status estimatePose(const CameraModel& camera, const TargetGeometry& target,
-                    const LandmarkList& landmarks, PoseEstimate& out);
+                    const LandmarkList& landmarks, PoseEstimate& out,
+                    const PoseOptions& options = {});
 
 }  // namespace ssl::geometry

@@ -157,6 +157,8 @@ Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rec
       l.y = pk.y;
       l.score = pk.value;
       l.radius_px = re.radius_px;
+      l.minor_px = re.minor_px;
+      l.axis_angle_rad = re.axis_angle_rad;
       l.profile_fit = re.fit;
       const std::uint8_t s = scale.at(pk.ix, pk.iy);
       l.window = static_cast<std::uint8_t>(config_.paper_mode

@@ -19,6 +19,10 @@ struct Landmark {
   float score = 0.0F;
   // Apparent outer radius in pixels from the radial profile (0 if it could not be measured).
   float radius_px = 0.0F;
+  // The fitted outline ellipse: minor semi-axis (px, 0 if not measured) and the direction of
+  // the major axis (rad in [0, pi), from +x towards +y). radius_px is the major semi-axis.
+  float minor_px = 0.0F;
+  float axis_angle_rad = 0.0F;
   // How well the radial profile matches the self-similar square wave at that radius
   // (median over rays of a correlation, in [-1, 1]).
   float profile_fit = 0.0F;

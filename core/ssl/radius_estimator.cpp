@@ -84,6 +84,12 @@ RadiusEstimator::EllipseFit RadiusEstimator::fitEllipse(const std::array<float, 
     e.ok = true;
     e.major = static_cast<float>(1.0 / std::sqrt(l_min));
     e.minor = static_cast<float>(1.0 / std::sqrt(l_max));
+    // The minor axis is the eigenvector of the larger eigenvalue, at 0.5 atan2(C, A - B) for
+    // the form A c^2 + B s^2 + C s c; the major axis is perpendicular to it.
+    double angle = 0.5 * std::atan2(sol[2], sol[0] - sol[1]) + 0.5 * std::numbers::pi;
+    if (angle >= std::numbers::pi) angle -= std::numbers::pi;
+    if (angle < 0.0) angle += std::numbers::pi;
+    e.angle_rad = static_cast<float>(angle);
     double worst = 0.0;
     int worst_i = -1;
     double ss = 0.0;
@@ -328,6 +334,8 @@ RadiusEstimate RadiusEstimator::estimate(ImageView<const float> image, const Rec
     out.fit = -1.0F;
   }
   out.radius_px = e.ok ? e.major : 0.0F;
+  out.minor_px = e.ok ? e.minor : 0.0F;
+  out.axis_angle_rad = e.ok ? e.angle_rad : 0.0F;
   return out;
 }
 

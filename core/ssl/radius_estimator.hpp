@@ -10,7 +10,12 @@
 namespace ssl {
 
 struct RadiusEstimate {
-  float radius_px = 0.0F;  // 0 when no radius could be measured
+  float radius_px = 0.0F;  // 0 when no radius could be measured (the ellipse's major semi-axis)
+  // The fitted ellipse's minor semi-axis (px) and the direction of its major axis in the
+  // image (rad in [0, pi), from +x towards +y), both 0 when no radius was measured. A tilted
+  // circle's minor axis lies along the tilt direction: what ranks the P3P roots (geometry).
+  float minor_px = 0.0F;
+  float axis_angle_rad = 0.0F;
   // Lower quartile over rays of the correlation between each ray's profile and the ideal
   // pattern at that ray's radius, in [-1, 1]: ~0.9 on a clean pattern, low on things that
   // merely excite the kernel (-1 when the rays' radii are not those of an ellipse).
@@ -56,7 +61,8 @@ class RadiusEstimator {
     bool ok = false;
     float major = 0.0F;  // semi-axes, pixels
     float minor = 0.0F;
-    float rms_rel = 1.0F;  // RMS of (measured - fitted) / fitted over the diameters
+    float angle_rad = 0.0F;  // major axis direction in [0, pi)
+    float rms_rel = 1.0F;    // RMS of (measured - fitted) / fitted over the diameters
   };
   EllipseFit fitEllipse(const std::array<float, kRays / 2>& diam,
                         const std::array<int, kRays / 2>& ray, int n) const;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -23,6 +24,11 @@ using ssl::testing::kDeg;
 // are still far below the separation of distinct P3P roots away from head-on.
 constexpr double kExactRotationRad = 1e-3;
 constexpr double kExactRelative = 1e-5;
+// After refinement: the outline model is the projection linearised at each centre, whose
+// second-order error, ~(R / depth)^2 ~ 1e-3 of the outline at 1 m, moves exact data's optimum
+// by up to ~4e-4 of the range (measured). 1e-3 still separates distinct roots by far.
+constexpr double kRefinedRelative = 1e-3;
+constexpr PoseOptions kRaw{.refine = false};
 
 class LandmarkPose : public ::testing::Test {
  protected:
@@ -42,7 +48,9 @@ class LandmarkPose : public ::testing::Test {
       // is exact, so a cropped list holds exactly the same landmarks.
       l.x = static_cast<float>(t.u) - static_cast<float>(dx);
       l.y = static_cast<float>(t.v) - static_cast<float>(dy);
-      l.radius_px = static_cast<float>(t.radius_px);
+      l.radius_px = static_cast<float>(t.major_px);
+      l.minor_px = static_cast<float>(t.minor_px);
+      l.axis_angle_rad = static_cast<float>(t.axis_angle_rad);
       l.score = t.role == PatternRole::kLarge ? 0.9F : 0.8F;
       l.role = ssl::testing::expectedRole(t.role);
       lm.push(l);
@@ -91,7 +99,11 @@ TEST_F(LandmarkPose, NoLandmarksIsCaseZero) {
   EXPECT_EQ(e.num_candidates, 0);
 }
 
-TEST_F(LandmarkPose, SyntheticTruePoseAlwaysAmongCandidates) {
+class LandmarkPoseModes : public LandmarkPose, public ::testing::WithParamInterface<bool> {};
+
+TEST_P(LandmarkPoseModes, SyntheticTruePoseAlwaysAmongCandidates) {
+  const bool refine = GetParam();
+  const double rel_tol = refine ? kRefinedRelative : kExactRelative;
   int frames = 0;
   int first = 0;
   int found = 0;
@@ -101,9 +113,9 @@ TEST_F(LandmarkPose, SyntheticTruePoseAlwaysAmongCandidates) {
         const Eigen::Isometry3d pose =
             render::poseFacingCamera(range, roll * kDeg, tilt * kDeg, 0.05, -0.03);
         PoseEstimate e;
-        ASSERT_TRUE(estimatePose(*camera_, target_, synthetic(pose), e));
+        ASSERT_TRUE(estimatePose(*camera_, target_, synthetic(pose), e, PoseOptions{refine}));
         ASSERT_EQ(e.landmark_case, 3);
-        const int rank = rankOf(e, pose, kExactRotationRad, kExactRelative);
+        const int rank = rankOf(e, pose, kExactRotationRad, rel_tol);
         ++frames;
         found += rank >= 0 ? 1 : 0;
         first += rank == 0 ? 1 : 0;
@@ -112,35 +124,46 @@ TEST_F(LandmarkPose, SyntheticTruePoseAlwaysAmongCandidates) {
       }
     }
   }
-  std::printf("synthetic 1-6 m, tilt 0-60: true pose found %d/%d, ranked first %d/%d (%.1f%%)\n",
-              found, frames, first, frames, 100.0 * first / frames);
+  std::printf(
+      "%s: synthetic 1-6 m, tilt 0-60: true pose found %d/%d, ranked first %d/%d (%.1f%%)\n",
+      refine ? "refined" : "raw P3P", found, frames, first, frames, 100.0 * first / frames);
   EXPECT_EQ(found, frames);
   EXPECT_GE(first, 0.95 * frames);
 }
 
-TEST_F(LandmarkPose, HeadOnRadiiRankTheTruePoseFirst) {
-  std::array<int, 9> ranks{};  // ranks[0..7], ranks[8] = not found
+INSTANTIATE_TEST_SUITE_P(RawAndRefined, LandmarkPoseModes, ::testing::Bool());
+
+TEST_F(LandmarkPose, HeadOnOutlinesRankTheTruePoseFirst) {
+  // ranks[mode][0..7], ranks[mode][8] = not found; mode 0 raw P3P, 1 refined.
+  std::array<std::array<int, 9>, 2> ranks{};
   int frames = 0;
   for (double range = 1.0; range <= 6.01; range += 0.5) {
     for (double roll = 0.0; roll < 360.0; roll += 20.0) {
       for (double tilt = 0.0; tilt <= 5.01; tilt += 1.0) {
         const Eigen::Isometry3d pose = render::poseFacingCamera(range, roll * kDeg, tilt * kDeg);
-        PoseEstimate e;
-        ASSERT_TRUE(estimatePose(*camera_, target_, synthetic(pose), e));
-        const int rank = rankOf(e, pose, kExactRotationRad, kExactRelative);
-        ++ranks[static_cast<std::size_t>(rank < 0 ? 8 : rank)];
+        for (int mode = 0; mode < 2; ++mode) {
+          PoseEstimate e;
+          ASSERT_TRUE(estimatePose(*camera_, target_, synthetic(pose), e, PoseOptions{mode == 1}));
+          const int rank =
+              rankOf(e, pose, kExactRotationRad, mode == 1 ? kRefinedRelative : kExactRelative);
+          ++ranks[static_cast<std::size_t>(mode)][static_cast<std::size_t>(rank < 0 ? 8 : rank)];
+        }
         ++frames;
       }
     }
   }
-  std::printf("head-on (tilt 0-5 deg) ranks of the true pose over %d frames:", frames);
-  for (std::size_t i = 0; i < 8; ++i) std::printf(" #%zu: %d", i + 1, ranks[i]);
-  std::printf(" missing: %d\n", ranks[8]);
-  // Goal: never missing. Not met yet: within ~1 deg of head-on the two P3P roots tilted either
-  // way nearly merge and, from float centres, the true one is sometimes returned more than
-  // kExactRotationRad off (or merged with its twin). Guarded at the measured level.
-  EXPECT_LE(ranks[8], 0.05 * frames);
-  EXPECT_GE(ranks[0], 0.90 * frames);
+  for (int mode = 0; mode < 2; ++mode) {
+    const auto& r = ranks[static_cast<std::size_t>(mode)];
+    std::printf("head-on (tilt 0-5 deg), %s: ranks of the true pose over %d frames:",
+                mode == 1 ? "refined" : "raw P3P", frames);
+    for (std::size_t i = 0; i < 8; ++i) std::printf(" #%zu: %d", i + 1, r[i]);
+    std::printf(" missing: %d\n", r[8]);
+  }
+  // Raw P3P loses the true pose within ~1 degree of head-on, where its two roots tilted
+  // either way merge (from float centres the one returned can be >1e-3 rad off); the
+  // refinement, which adds the outlines, brings it back every time.
+  EXPECT_EQ(ranks[1][8], 0);
+  EXPECT_GE(ranks[1][0], 0.90 * frames);
 }
 
 TEST_F(LandmarkPose, RenderedTargetsThroughTheDetector) {
@@ -151,6 +174,7 @@ TEST_F(LandmarkPose, RenderedTargetsThroughTheDetector) {
   int good = 0;
   double max_range_err = 0.0;
   double max_rot_err_deg = 0.0;
+  int within_3_sigma = 0;
   for (double range = 1.0; range <= 3.01; range += 0.5) {
     for (double roll = 0.0; roll < 360.0; roll += 60.0) {
       for (double tilt = 0.0; tilt <= 60.01; tilt += 20.0) {
@@ -170,11 +194,18 @@ TEST_F(LandmarkPose, RenderedTargetsThroughTheDetector) {
             c.q_cam_target.angularDistance(Eigen::Quaterniond(pose.linear())) / kDeg;
         max_range_err = std::max(max_range_err, range_err);
         max_rot_err_deg = std::max(max_rot_err_deg, rot_err_deg);
+        // The rotation error against the candidate's own 1-sigma (largest axis).
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(
+            c.covariance.topLeftCorner<3, 3>());
+        const double sigma_rot_deg = std::sqrt(eig.eigenvalues().maxCoeff()) / kDeg;
+        within_3_sigma += rot_err_deg <= 3.0 * sigma_rot_deg ? 1 : 0;
         const bool ok = range_err < 0.02 && rot_err_deg < 3.0;
         good += ok ? 1 : 0;
         if (!ok) {
-          std::printf("  miss: range %.1f roll %.0f tilt %.0f: range err %.2f%% rot err %.2f deg\n",
-                      range, roll, tilt, 100.0 * range_err, rot_err_deg);
+          std::printf(
+              "  miss: range %.1f roll %.0f tilt %.0f: range err %.2f%% rot err %.2f deg "
+              "(1-sigma %.2f deg)\n",
+              range, roll, tilt, 100.0 * range_err, rot_err_deg, sigma_rot_deg);
         }
       }
     }
@@ -184,12 +215,18 @@ TEST_F(LandmarkPose, RenderedTargetsThroughTheDetector) {
       "3 deg in %d/%d (%.1f%%); worst range err %.2f%%, worst rotation err %.2f deg\n",
       with3, frames, good, with3, with3 > 0 ? 100.0 * good / with3 : 0.0, 100.0 * max_range_err,
       max_rot_err_deg);
+  std::printf("rotation error within 3 sigma of the candidate's covariance in %d/%d\n",
+              within_3_sigma, with3);
   EXPECT_GE(with3, frames / 2);
-  // Goal: >= 95%. Not met: head-on, the tilt from three centres alone is ill-conditioned
-  // (4-9 deg errors) and one pose (2.5 m, tilt 20) picks a wrong root; range is within 2.1%
-  // everywhere. Guarded at the measured level until a refinement step lands.
-  EXPECT_LT(max_range_err, 0.03);
-  EXPECT_GE(good, 0.70 * with3);
+  // Goal: >= 95%. Not met (measured 82.1%; 73.2% before the outlines and the refinement):
+  // every miss but four is head-on (tilt 0) at 2-3 m with a 3-8.5 deg rotation error. There
+  // the tilt is fixed only to second order by three centres (the P3P roots merge: a centre
+  // error e gives a tilt error ~ sqrt(e)) and to second order by the outlines (axis ratio
+  // cos(tilt)), so ~0.05 px of centre error is degrees of tilt; no single-frame estimator can
+  // do much better, and the covariance says so (see CovarianceReflectsHeadOnTilt). The other
+  // four: 1.5 m at 40-60 deg tilt, range 2.1-2.4% off (the detector's outline at 60 deg).
+  EXPECT_LT(max_range_err, 0.025);
+  EXPECT_GE(good, 0.80 * with3);
 }
 
 TEST_F(LandmarkPose, SingleLargeLandmarkRange) {
@@ -266,6 +303,67 @@ TEST_F(LandmarkPose, RoiCropGivesTheSamePose) {
   }
 }
 
+// The whole chain on real pixels: a crop of the frame (as a camera's hardware ROI or a cropped
+// recording delivers it) with the camera model shifted to it, and detection in ROIs of the
+// full frame, give the pose of the full frame. A principal point left unshifted would move
+// the bearing by the crop offset (here ~20 degrees) and fail this by far.
+TEST_F(LandmarkPose, DetectorOnCropsAndRoisGivesTheFullFramePose) {
+  auto det = Detector::create(DetectorConfig{}, target_, cam_.width, cam_.height);
+  ASSERT_TRUE(det) << det.error().message;
+  constexpr int kX0 = 160;
+  constexpr int kY0 = 100;
+  const CameraModel crop_camera = camera_->shifted(kX0, kY0);
+  int compared = 0;
+  double worst_rot_deg = 0.0;
+  double worst_rel = 0.0;
+  for (double range = 1.5; range <= 3.01; range += 0.5) {
+    for (double tilt = 20.0; tilt <= 40.01; tilt += 20.0) {
+      const Eigen::Isometry3d pose = render::poseFacingCamera(range, 0.4, tilt * kDeg, 0.05, 0.03);
+      const Image<std::uint8_t> img = render::renderTarget(target_, cam_, pose);
+      LandmarkList full_lm;
+      ASSERT_TRUE(det->detect(img.view(), {}, full_lm));
+      PoseEstimate full;
+      ASSERT_TRUE(estimatePose(*camera_, target_, full_lm, full));
+      if (full.landmark_case != 3) continue;
+      // The crop: 320x280 around the target (all three patterns inside).
+      LandmarkList crop_lm;
+      ASSERT_TRUE(det->detect(img.view().sub(kX0, kY0, 320, 280), {}, crop_lm));
+      PoseEstimate crop;
+      ASSERT_TRUE(estimatePose(crop_camera, target_, crop_lm, crop));
+      // ROIs of the full frame around each landmark found.
+      std::array<Rect, 3> rois{};
+      int n = 0;
+      for (const Landmark& l : full_lm) {
+        if (n == 3 || l.role == LandmarkRole::kUnknown) continue;
+        const int half = static_cast<int>(2.0F * l.radius_px) + 20;
+        rois[static_cast<std::size_t>(n++)] =
+            Rect{static_cast<int>(l.x) - half, static_cast<int>(l.y) - half, 2 * half, 2 * half};
+      }
+      LandmarkList roi_lm;
+      ASSERT_TRUE(det->detect(img.view(), std::span<const Rect>(rois.data(), n), roi_lm));
+      PoseEstimate roi;
+      ASSERT_TRUE(estimatePose(*camera_, target_, roi_lm, roi));
+      for (const PoseEstimate* other : {&crop, &roi}) {
+        ASSERT_EQ(other->landmark_case, 3) << "range " << range << " tilt " << tilt;
+        const PoseCandidate& a = full.candidates[0];
+        const PoseCandidate& b = other->candidates[0];
+        const double rot_deg = a.q_cam_target.angularDistance(b.q_cam_target) / kDeg;
+        const double rel = (a.t_cam_target - b.t_cam_target).norm() / a.t_cam_target.norm();
+        worst_rot_deg = std::max(worst_rot_deg, rot_deg);
+        worst_rel = std::max(worst_rel, rel);
+        EXPECT_LT(rot_deg, 0.01) << "range " << range << " tilt " << tilt;
+        EXPECT_LT(rel, 1e-4) << "range " << range << " tilt " << tilt;
+        ++compared;
+      }
+    }
+  }
+  std::printf(
+      "crop and ROI vs full frame, %d comparisons: worst rotation %.4f deg, worst "
+      "translation %.5f of range\n",
+      compared, worst_rot_deg, worst_rel);
+  EXPECT_GE(compared, 12);
+}
+
 TEST_F(LandmarkPose, MirroredAssignmentIsRejected) {
   // The mirrored pose: the true one turned 180 deg about the target's in-plane symmetry axis
   // (through the large pattern and the origin); it reprojects the centres perfectly too.
@@ -278,8 +376,13 @@ TEST_F(LandmarkPose, MirroredAssignmentIsRejected) {
         const Eigen::Isometry3d pose =
             render::poseFacingCamera(range, roll * kDeg, tilt * kDeg, 0.05, 0.0);
         LandmarkList lm = synthetic(pose);
+        // The two small landmarks trade places (and outlines) but keep their scores, so the
+        // stronger one now sits where the other pattern is.
         std::swap(lm[1].x, lm[2].x);
         std::swap(lm[1].y, lm[2].y);
+        std::swap(lm[1].radius_px, lm[2].radius_px);
+        std::swap(lm[1].minor_px, lm[2].minor_px);
+        std::swap(lm[1].axis_angle_rad, lm[2].axis_angle_rad);
         PoseEstimate e;
         ASSERT_TRUE(estimatePose(*camera_, target_, lm, e));
         ASSERT_EQ(e.landmark_case, 3);
@@ -291,7 +394,7 @@ TEST_F(LandmarkPose, MirroredAssignmentIsRejected) {
           if (c.q_cam_target.angularDistance(q_mirror) < 1e-3) ++mirrored_seen;
         }
         // Both assignments are tried, so the true pose is still found.
-        EXPECT_GE(rankOf(e, pose, kExactRotationRad, kExactRelative), 0);
+        EXPECT_GE(rankOf(e, pose, kExactRotationRad, kRefinedRelative), 0);
       }
     }
   }
