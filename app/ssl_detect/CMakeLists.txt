@@ -7,7 +7,7 @@ add_library(ssl_detectapp
 )
 add_library(ssl::detectapp ALIAS ssl_detectapp)
 target_include_directories(ssl_detectapp PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(ssl_detectapp PUBLIC ssl::ssl ssl::base PRIVATE ssl::warnings)
+target_link_libraries(ssl_detectapp PUBLIC ssl::ssl ssl::geometry ssl::base PRIVATE ssl::warnings)
 
 add_executable(ssl-detect
   main.cpp

@@ -108,8 +108,47 @@ std::string jsonNumber(double value, int decimals) {
   return s;
 }
 
+namespace {
+
+std::string vectorJson(std::initializer_list<double> v, int decimals) {
+  std::string out = "[";
+  bool first = true;
+  for (double x : v) {
+    if (!first) out += ", ";
+    first = false;
+    out += jsonNumber(x, decimals);
+  }
+  return out + "]";
+}
+
+}  // namespace
+
+std::string poseJson(const geometry::PoseEstimate& pose) {
+  std::string out = "{\"case\": " + std::to_string(pose.landmark_case);
+  if (pose.landmark_case == 0) return out + "}";
+  const Eigen::Vector3d& b = pose.bearing_cam;
+  out += ", \"bearing\": " + vectorJson({b.x(), b.y(), b.z()}, 6) +
+         ", \"range_m\": " + jsonNumber(pose.range_m, 4) +
+         ", \"range_sigma_m\": " + jsonNumber(pose.range_sigma_m, 4);
+  if (pose.landmark_case == 3) {
+    out += ", \"candidates\": [";
+    for (int i = 0; i < pose.num_candidates; ++i) {
+      const geometry::PoseCandidate& c = pose.candidates[static_cast<std::size_t>(i)];
+      if (i > 0) out += ", ";
+      const Eigen::Quaterniond& q = c.q_cam_target;
+      const Eigen::Vector3d& t = c.t_cam_target;
+      out += "{\"q\": " + vectorJson({q.w(), q.x(), q.y(), q.z()}, 6) +
+             ", \"t\": " + vectorJson({t.x(), t.y(), t.z()}, 4) +
+             ", \"reprojection_px\": " + jsonNumber(c.reprojection_px, 3) +
+             ", \"outline_error\": " + jsonNumber(c.shape_error, 4) + "}";
+    }
+    out += "]";
+  }
+  return out + "}";
+}
+
 std::string landmarksJson(std::string_view image, int width, int height,
-                          const LandmarkList& landmarks) {
+                          const LandmarkList& landmarks, const geometry::PoseEstimate* pose) {
   std::string out = "{\"image\": " + jsonString(image) + ", \"width\": " + std::to_string(width) +
                     ", \"height\": " + std::to_string(height) + ", \"landmarks\": [";
   bool first = true;
@@ -124,7 +163,9 @@ std::string landmarksJson(std::string_view image, int width, int height,
            ", \"window\": " + std::to_string(l.window) +
            ", \"role\": " + jsonString(toString(l.role)) + "}";
   }
-  out += "]}";
+  out += "]";
+  if (pose != nullptr) out += ", \"pose\": " + poseJson(*pose);
+  out += "}";
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <string_view>
 
+#include "geometry/landmark_pose.hpp"
 #include "ssl/landmark.hpp"
 
 namespace ssl::app {
@@ -21,7 +22,17 @@ std::string jsonNumber(double value, int decimals);
 // "profile_fit", "window", "role"}, ...]} on one line, no trailing newline. Landmarks in
 // list order (the detector's: strongest first). Coordinates and radius with 3 decimals,
 // score and profile_fit with 4.
+// With `pose` (ssl-detect --camera), a last field
+//   "pose": {"case": 1|2|3, "bearing": [x, y, z], "range_m": r, "range_sigma_m": s,
+//            "candidates": [{"q": [w, x, y, z], "t": [x, y, z], "reprojection_px": e,
+//                            "outline_error": o}, ...]}
+// where q, t give the target frame in the camera frame (X_cam = R(q) X_target + t), best
+// candidate first ("candidates" only in case 3); {"case": 0} when nothing was seen.
 std::string landmarksJson(std::string_view image, int width, int height,
-                          const LandmarkList& landmarks);
+                          const LandmarkList& landmarks,
+                          const geometry::PoseEstimate* pose = nullptr);
+
+// The "pose" object above.
+std::string poseJson(const geometry::PoseEstimate& pose);
 
 }  // namespace ssl::app

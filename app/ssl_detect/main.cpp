@@ -9,7 +9,9 @@
 
 #include "common/image_io.hpp"
 #include "config/camera_info_yaml.hpp"
+#include "config/camera_model_from_info.hpp"
 #include "config/target_yaml.hpp"
+#include "geometry/landmark_pose.hpp"
 #include "render/target_renderer.hpp"
 #include "ssl/detector.hpp"
 #include "ssl/target.hpp"
@@ -63,6 +65,16 @@ class DetectRun {
         target_(std::move(target)),
         camera_(std::move(camera)) {}
 
+  // The camera model of the calibration (--camera), built once; refuses what it cannot model.
+  ssl::Status prepareCamera() {
+    if (!camera_) return ssl::Status::okStatus();
+    ssl::Result<ssl::geometry::CameraModel> m =
+        ssl::config::cameraModelFromInfo(*camera_, *opt_.camera_file);
+    if (!m) return m.error();
+    model_.emplace(std::move(m).value());
+    return ssl::Status::okStatus();
+  }
+
   // Prints the image's JSON line, or its error on stderr; returns whether it succeeded.
   bool processImage(const std::string& path) {
     ssl::Result<ssl::Image<std::uint8_t>> image = ssl::io::readImage(path);
@@ -85,7 +97,14 @@ class DetectRun {
     if (ssl::Status s = detector_->detect(image->view(), opt_.rois, landmarks_); !s) {
       return fail(path + ": " + s.error().message);
     }
-    std::cout << ssl::app::landmarksJson(path, w, h, landmarks_) << '\n' << std::flush;
+    const ssl::geometry::PoseEstimate* pose = nullptr;
+    if (model_) {
+      if (ssl::Status s = ssl::geometry::estimatePose(*model_, target_, landmarks_, pose_); !s) {
+        return fail(path + ": " + s.error().message);
+      }
+      pose = &pose_;
+    }
+    std::cout << ssl::app::landmarksJson(path, w, h, landmarks_, pose) << '\n' << std::flush;
     if (opt_.debug_dir) return writeDebug(path, image->view());
     return true;
   }
@@ -117,6 +136,8 @@ class DetectRun {
   ssl::DetectorConfig config_;
   ssl::TargetGeometry target_;
   std::optional<ssl::config::CameraInfo> camera_;
+  std::optional<ssl::geometry::CameraModel> model_;
+  ssl::geometry::PoseEstimate pose_;
   std::optional<ssl::Detector> detector_;
   int width_ = 0;
   int height_ = 0;
@@ -165,6 +186,10 @@ int run(const ssl::app::DetectOptions& opt) {
   images.insert(images.end(), opt.images.begin(), opt.images.end());
 
   DetectRun detect(opt, std::move(target), std::move(camera));
+  if (ssl::Status s = detect.prepareCamera(); !s) {
+    std::cerr << "ssl-detect: " << s.error().message << '\n';
+    return kExitFailure;
+  }
   for (const std::string& path : images) all_ok = detect.processImage(path) && all_ok;
   return all_ok ? 0 : kExitFailure;
 }

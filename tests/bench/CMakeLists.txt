@@ -3,6 +3,8 @@ find_package(benchmark REQUIRED)
 add_executable(ssl-bench ssl_bench.cpp)
 target_link_libraries(ssl-bench PRIVATE ssl::ssl ssl::render benchmark::benchmark ssl::warnings)
 
-# p3p-bench: the P3P solver's time per solve.
+# p3p-bench: the P3P solver's time per solve, and pose estimation (P3P + ranking, with and
+# without refinement) per frame.
 add_executable(p3p-bench p3p_bench.cpp)
-target_link_libraries(p3p-bench PRIVATE ssl::geometry benchmark::benchmark ssl::warnings)
+target_link_libraries(p3p-bench PRIVATE ssl::geometry ssl::render benchmark::benchmark
+  ssl::warnings)

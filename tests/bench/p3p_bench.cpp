@@ -1,12 +1,18 @@
 // Benchmark of the Lambda Twist P3P solver over a pool of random well-conditioned problems.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <random>
+#include <vector>
 
+#include "geometry/landmark_pose.hpp"
+#include "geometry/outline_ellipse.hpp"
 #include "geometry/p3p.hpp"
+#include "render/target_renderer.hpp"
 
 namespace {
 
@@ -56,6 +62,79 @@ void BM_SolveP3P(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(solutions), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_SolveP3P);
+
+// A frame's worth of pose estimation from three landmarks (the default A3 target, exact
+// centres and outlines, 1-6 m, tilts 0-60 degrees): P3P for both small-pattern assignments,
+// the face check, and the ranking; arg 1 adds the Levenberg-Marquardt refinement of every
+// root (the default), arg 0 is the raw P3P candidates.
+std::vector<ssl::LandmarkList> makeFrames(const ssl::geometry::CameraModel& camera) {
+  const ssl::TargetGeometry target = ssl::TargetGeometry::defaultA3();
+  std::vector<ssl::LandmarkList> frames;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  while (frames.size() < 256) {
+    const double range = 1.0 + 5.0 * u(rng);
+    const double tilt = 60.0 * u(rng) * M_PI / 180.0;
+    const double roll = 2.0 * M_PI * u(rng);
+    const Eigen::Isometry3d pose = ssl::render::poseFacingCamera(range, roll, tilt);
+    ssl::LandmarkList lm;
+    bool ok = true;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const ssl::Pattern& pat = target.patterns[i];
+      const Eigen::Vector3d c(pat.centre_m.x(), pat.centre_m.y(), 0.0);
+      const auto e =
+          ssl::geometry::predictOutline(camera, pose.linear(), pose.translation(), c, pat.radius_m);
+      if (!e) {
+        ok = false;
+        break;
+      }
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(e->axes);
+      ssl::Landmark l;
+      l.x = static_cast<float>(e->centre_px.x());
+      l.y = static_cast<float>(e->centre_px.y());
+      l.radius_px = static_cast<float>(eig.eigenvalues()(1));
+      l.minor_px = static_cast<float>(eig.eigenvalues()(0));
+      const Eigen::Vector2d major = eig.eigenvectors().col(1);
+      double a = std::atan2(major.y(), major.x());
+      if (a < 0.0) a += M_PI;
+      if (a >= M_PI) a -= M_PI;
+      l.axis_angle_rad = static_cast<float>(a);
+      l.score = i == 0 ? 0.9F : 0.8F - 0.1F * static_cast<float>(i);
+      l.role = pat.role == ssl::PatternRole::kLarge ? ssl::LandmarkRole::kLarge
+                                                    : ssl::LandmarkRole::kSmall;
+      lm.push(l);
+    }
+    if (ok) frames.push_back(lm);
+  }
+  return frames;
+}
+
+void BM_EstimatePose(benchmark::State& state) {
+  const ssl::geometry::CameraIntrinsics in{640, 480, 500.0, 500.0, 319.5, 239.5};
+  const auto camera =
+      ssl::geometry::CameraModel::create(in, ssl::geometry::DistortionModel::kNone, {});
+  if (!camera) {
+    state.SkipWithError(camera.error().message.c_str());
+    return;
+  }
+  const ssl::TargetGeometry target = ssl::TargetGeometry::defaultA3();
+  const std::vector<ssl::LandmarkList> frames = makeFrames(*camera);
+  ssl::geometry::PoseOptions options;
+  options.refine = state.range(0) != 0;
+  ssl::geometry::PoseEstimate out;
+  std::size_t i = 0;
+  long candidates = 0;
+  for (auto _ : state) {
+    const ssl::Status s = ssl::geometry::estimatePose(*camera, target, frames[i], out, options);
+    i = (i + 1) % frames.size();
+    candidates += out.num_candidates;
+    benchmark::DoNotOptimize(out);
+    if (!s) state.SkipWithError(s.error().message.c_str());
+  }
+  state.counters["candidates_per_frame"] =
+      benchmark::Counter(static_cast<double>(candidates), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_EstimatePose)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

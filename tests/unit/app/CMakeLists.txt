@@ -34,3 +34,13 @@ ssl_add_test(ssl_detect_tool_test
 # The test runs the built binary.
 target_compile_definitions(ssl_detect_tool_test PRIVATE SSL_DETECT_EXE="$<TARGET_FILE:ssl-detect>")
 add_dependencies(ssl_detect_tool_test ssl-detect)
+
+ssl_add_test(ssl_camera_model_from_info_test
+  SOURCES camera_model_from_info_test.cpp
+  LIBS ssl::config
+  LABELS unit)
+
+ssl_add_test(ssl_extrinsics_yaml_test
+  SOURCES extrinsics_yaml_test.cpp
+  LIBS ssl::config
+  LABELS unit)

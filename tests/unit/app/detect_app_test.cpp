@@ -117,7 +117,7 @@ TEST(DetectOptions, UsageDocumentsEveryOption) {
                         "--roi", "--debug-out", "--sample", "--help", "--version"}) {
     EXPECT_NE(usage.find(std::string("  ") + o), std::string::npos) << o;
   }
-  EXPECT_NE(usage.find("later issue"), std::string::npos);
+  EXPECT_NE(usage.find("\"pose\": {\"case\""), std::string::npos);
 }
 
 TEST(LandmarkJson, EscapesStrings) {

@@ -160,6 +160,38 @@ TEST(SslDetectTool, CameraCalibrationSizeIsChecked) {
       << b.err;
 }
 
+// --camera adds the pose: the first candidate's t is the rendered target's position and its
+// q the rendered rotation (within what one frame fixes: 2% of range, 3 degrees at 30 deg tilt).
+TEST(SslDetectTool, CameraGivesThePose) {
+  const std::string cam = SSL_SOURCE_DIR "/data/cameras/default-640x480.yaml";
+  const Eigen::Isometry3d pose = render::poseFacingCamera(1.8, 0.5, 0.52, 0.1, -0.05);
+  const std::string path = tempPath(".pose.pgm");
+  ASSERT_TRUE(
+      io::writePgm(path, render::renderTarget(TargetGeometry::defaultA3(), {}, pose).view()));
+  const ToolRun r = runTool("--camera '" + cam + "' '" + path + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::size_t at = r.out.find("\"pose\": {\"case\": 3");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_NEAR(numberAfter(r.out, at, "range_m"), pose.translation().norm(),
+              0.02 * pose.translation().norm());
+  const std::size_t t_at = r.out.find("\"t\": [", at);
+  ASSERT_NE(t_at, std::string::npos);
+  std::istringstream t_text(r.out.substr(t_at + 6));
+  Eigen::Vector3d t;
+  char sep = 0;
+  t_text >> t.x() >> sep >> t.y() >> sep >> t.z();
+  EXPECT_LT((t - pose.translation()).norm(), 0.02 * pose.translation().norm()) << r.out;
+  const std::size_t q_at = r.out.find("\"q\": [", at);
+  std::istringstream q_text(r.out.substr(q_at + 6));
+  Eigen::Quaterniond q;
+  q_text >> q.w() >> sep >> q.x() >> sep >> q.y() >> sep >> q.z();
+  EXPECT_LT(q.angularDistance(Eigen::Quaterniond(pose.linear())), 3.0 * M_PI / 180.0) << r.out;
+
+  // Without a calibration there is no pose field.
+  const ToolRun plain = runTool("'" + path + "'");
+  EXPECT_EQ(plain.out.find("\"pose\""), std::string::npos);
+}
+
 TEST(SslDetectTool, DebugOutWritesBothImages) {
   const std::string pgm = renderFrame(".pgm");
   const std::filesystem::path dir = tempPath("_debug/nested");
