@@ -82,9 +82,12 @@ class SpscRing {
   }
 
   // Free slots as the producer sees them: exact or an underestimate (the consumer may have
-  // freed more since), so a push of that many messages will succeed.
-  [[nodiscard]] std::size_t freeSlots() const noexcept {
-    return N - (head_.load(std::memory_order_relaxed) - tail_.load(std::memory_order_acquire));
+  // freed more since), so a push of that many messages will succeed. Reads the consumer's
+  // index (a cache-line transfer) only when the cached copy says the ring is full.
+  [[nodiscard]] std::size_t freeSlots() noexcept {
+    const std::size_t head = head_.load(std::memory_order_relaxed);
+    if (head - tail_cache_ == N) tail_cache_ = tail_.load(std::memory_order_acquire);
+    return N - (head - tail_cache_);
   }
 
   // ---- Consumer ---------------------------------------------------------------------------
@@ -120,9 +123,12 @@ class SpscRing {
   }
 
   // Messages waiting, as the consumer sees them: exact or an underestimate (the producer may
-  // have pushed more since), so that many pops will succeed.
-  [[nodiscard]] std::size_t sizeApprox() const noexcept {
-    return head_.load(std::memory_order_acquire) - tail_.load(std::memory_order_relaxed);
+  // have pushed more since), so that many pops will succeed. Reads the producer's index only
+  // when the cached copy says the ring is empty.
+  [[nodiscard]] std::size_t sizeApprox() noexcept {
+    const std::size_t tail = tail_.load(std::memory_order_relaxed);
+    if (tail == head_cache_) head_cache_ = head_.load(std::memory_order_acquire);
+    return head_cache_ - tail;
   }
 
   // ---- Either thread ----------------------------------------------------------------------

@@ -6,3 +6,8 @@ target_link_libraries(ssl-bench PRIVATE ssl::ssl ssl::render benchmark::benchmar
 # p3p-bench: the P3P solver's time per solve.
 add_executable(p3p-bench p3p_bench.cpp)
 target_link_libraries(p3p-bench PRIVATE ssl::geometry benchmark::benchmark ssl::warnings)
+
+# rt-bench: SpscRing / TripleBuffer throughput against a mutex + std::deque baseline.
+find_package(Threads REQUIRED)
+add_executable(rt-bench rt_bench.cpp)
+target_link_libraries(rt-bench PRIVATE ssl::rt benchmark::benchmark Threads::Threads ssl::warnings)
