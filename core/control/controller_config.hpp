@@ -1,0 +1,117 @@
+// ControllerConfig: every gain, limit, timeout and threshold of the homing controller.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "base/result.hpp"
+#include "control/failsafe.hpp"
+#include "control/pid.hpp"
+#include "control/thruster_allocator.hpp"
+
+namespace ssl::control {
+
+// When SEARCH moves to the next depth of its list.
+enum class DepthStep : std::uint8_t {
+  kFullTurn,  // after each full turn (2 pi of measured yaw)
+  kTimer,     // every search.step_period_s
+};
+
+// What DOCKED does once the collision sensor fired.
+enum class DockedAction : std::uint8_t {
+  kStop,     // thrusters off
+  kHold,     // hold heading and depth, no surge
+  kBackOff,  // reverse for docked.backoff_s, then hold
+};
+
+struct SearchConfig {
+  double yaw_rate_rad_s = 0.2;  // constant spin rate (sign: direction; > 0 turns right)
+  // How far the yaw demand may lead the measured yaw (rad): if the vehicle cannot turn at the
+  // rate (current, saturation), the demand waits rather than winding up.
+  double max_yaw_lead_rad = 0.5;
+  std::vector<double> depths_m = {1.0};  // the depths stepped through, in order, cyclically
+  DepthStep depth_step = DepthStep::kFullTurn;
+  double step_period_s = 60.0;  // for kTimer
+};
+
+struct TargetConfig {
+  double min_confidence = 0.5;  // the tracker's estimate counts as "seen" from this confidence
+  double max_age_s = 0.5;       // and when it is at most this old
+};
+
+struct AlignConfig {
+  double tolerance_rad = 0.0873;  // |bearing| within this (5 degrees)...
+  double dwell_s = 1.0;           // ...continuously for this long -> HOME
+};
+
+struct HomeConfig {
+  double standoff_m = 2.0;  // range to hold; 0: DOCK (approach until contact)
+  // Surge is scaled by cos(bearing) and cut beyond this |bearing| (rad), so the vehicle turns
+  // towards the target before driving at it.
+  double max_bearing_for_surge_rad = 0.5;
+  bool track_target_depth = true;  // depth demand follows the target's depth (else held)
+  double depth_offset_m = 0.0;     // added to the target's depth
+  // DOCK only: the least forward force (N) while approaching, so the vehicle reaches contact
+  // (the surge PID's output vanishes as the range does)...
+  double dock_min_surge_n = 5.0;
+  // ...and, when the target is lost within this range (m; the camera cannot see it that close),
+  // keep the last heading and depth and that surge for up to dock_blind_timeout_s.
+  double dock_blind_range_m = 0.6;
+  double dock_blind_timeout_s = 5.0;
+};
+
+struct DockedConfig {
+  int collision_threshold_adc = 300;  // contact when the ADC value exceeds this (paper: 300)
+  DockedAction action = DockedAction::kHold;
+  double backoff_surge_n = 10.0;  // reverse force for kBackOff (N, > 0)
+  double backoff_s = 3.0;
+};
+
+struct LostConfig {
+  double timeout_s = 10.0;  // hold this long after the target is lost, then SEARCH
+};
+
+struct SafeConfig {
+  double surface_heave_n = 20.0;  // up-thrust (N, > 0) when SAFE means surface
+};
+
+struct DepthLimits {
+  double min_depth_m = 0.3;  // depth demands are clamped to [min, max]
+  double max_depth_m = 10.0;
+  double ascend_heave_n = 20.0;  // up-thrust (N, > 0) while over the failsafe depth limit
+};
+
+PidConfig defaultYawPid();
+PidConfig defaultDepthPid();
+PidConfig defaultSurgePid();
+PidConfig defaultSwayPid();
+
+struct ControllerConfig {
+  double period_s = 0.05;  // nominal step period (20 Hz): dt of the first step
+  double max_dt_s = 0.5;   // a longer gap between steps is integrated as this much
+  TargetConfig target;
+  SearchConfig search;
+  AlignConfig align;
+  HomeConfig home;
+  DockedConfig docked;
+  LostConfig lost;
+  SafeConfig safe;
+  DepthLimits depth;
+  // yaw: rad -> N m (must have wrap_angle); depth: m -> N (heave, + down); surge: range
+  // error m -> N; sway: lateral offset m -> N. The defaults were tuned on the tests' plant
+  // (a 30 kg vehicle with linear drag, see tests/unit/control/plant.hpp): a starting point,
+  // not a vehicle's tuning.
+  PidConfig yaw_pid = defaultYawPid();
+  PidConfig depth_pid = defaultDepthPid();
+  PidConfig surge_pid = defaultSurgePid();
+  PidConfig sway_pid = defaultSwayPid();
+  AllocationConfig allocation;
+  FailsafeConfig failsafe;  // also says what SAFE does (stop or surface) for each cause
+
+  // The first problem found, naming its field as the YAML file spells it
+  // ("search.depths_m[2]: must be within depth.min_depth_m..depth.max_depth_m (0.3..10), got
+  // 12"). Includes the allocation (which must be able to command surge, heave and yaw).
+  [[nodiscard]] Status validate() const;
+};
+
+}  // namespace ssl::control

@@ -1,0 +1,326 @@
+// HomingController: state transitions, the control law of each state, allocation.
+#include "control/homing_controller.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "control/angle.hpp"
+
+namespace ssl::control {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+}  // namespace
+
+const char* stateName(HomingState state) {
+  switch (state) {
+    case HomingState::kSearch:
+      return "SEARCH";
+    case HomingState::kAlign:
+      return "ALIGN";
+    case HomingState::kHome:
+      return "HOME";
+    case HomingState::kDocked:
+      return "DOCKED";
+    case HomingState::kLost:
+      return "LOST";
+    case HomingState::kSafe:
+      return "SAFE";
+  }
+  return "?";
+}
+
+Result<HomingController> HomingController::create(const ControllerConfig& config) {
+  if (Status s = config.validate(); !s) return s.error();
+  Result<ThrusterAllocator> alloc = ThrusterAllocator::create(config.allocation);
+  if (!alloc.ok()) return alloc.error();
+  return HomingController(config, *alloc);
+}
+
+HomingController::HomingController(const ControllerConfig& config,
+                                   const ThrusterAllocator& allocator)
+    : config_(config),
+      allocator_(allocator),
+      failsafe_(config.failsafe),
+      yaw_pid_(config.yaw_pid),
+      depth_pid_(config.depth_pid),
+      surge_pid_(config.surge_pid),
+      sway_pid_(config.sway_pid) {}
+
+void HomingController::reset() {
+  state_ = HomingState::kSearch;
+  started_ = false;
+  depth_index_ = 0;
+  resetPids();
+}
+
+void HomingController::resetPids() {
+  yaw_pid_.reset();
+  depth_pid_.reset();
+  surge_pid_.reset();
+  sway_pid_.reset();
+}
+
+void HomingController::enter(HomingState s, std::int64_t now_ns, double yaw_rad) {
+  state_ = s;
+  state_since_ns_ = now_ns;
+  switch (s) {
+    case HomingState::kSearch:
+      // Spin from where the vehicle points; the depth list continues where it was.
+      yaw_demand_rad_ = yaw_rad;
+      turned_rad_ = 0.0;
+      last_yaw_rad_ = yaw_rad;
+      depth_step_ns_ = now_ns;
+      surge_pid_.reset();
+      sway_pid_.reset();
+      break;
+    case HomingState::kAlign:
+      aligned_ = false;
+      surge_pid_.reset();
+      sway_pid_.reset();
+      break;
+    case HomingState::kHome:
+      blind_ = false;
+      surge_pid_.reset();
+      sway_pid_.reset();
+      break;
+    case HomingState::kLost:
+      lost_since_ns_ = now_ns;  // yaw and depth demands are held as they are
+      break;
+    case HomingState::kDocked:
+      break;
+    case HomingState::kSafe:
+      resetPids();
+      break;
+  }
+}
+
+ControllerOutput HomingController::step(const ControllerInputs& in) {
+  const ControllerConfig& c = config_;
+  const std::int64_t now = in.now_ns;
+  const double yaw = in.attitude.yaw_rad;
+  double dt_s = c.period_s;
+  if (!started_) {
+    started_ = true;
+    state_since_ns_ = now;
+    yaw_demand_rad_ = std::isfinite(yaw) ? yaw : 0.0;
+    last_yaw_rad_ = yaw_demand_rad_;
+    depth_demand_m_ = c.search.depths_m[depth_index_];
+    depth_step_ns_ = now;
+    turned_rad_ = 0.0;
+  } else {
+    dt_s = std::clamp(seconds(now - last_ns_), 0.0, c.max_dt_s);
+  }
+  last_ns_ = now;
+
+  FailsafeInputs fi;
+  fi.kill_switch = in.kill_switch;
+  fi.kill_switch_t_ns = in.kill_switch_t_ns;
+  fi.leak = in.leak;
+  fi.leak_t_ns = in.leak_t_ns;
+  fi.can_bus_off = in.can_bus_off;
+  fi.imu_t_ns = in.attitude.t_ns;
+  fi.depth_t_ns = in.depth_t_ns;
+  fi.depth_m = in.depth_m;
+  fi.camera_t_ns = in.camera_t_ns;
+  const FailsafeStatus fs = failsafe_.update(now, fi);
+
+  ControllerOutput out;
+  out.failsafe = fs;
+  out.thruster_count = allocator_.thrusterCount();
+
+  // The target in the level frame (heading-aligned, horizontal): x_level = Ry(pitch) Rx(roll)
+  // x_vehicle for ZYX Euler angles.
+  const TargetEstimate& t = in.target;
+  bool seen = t.status == TrackStatus::kTracking && t.confidence >= c.target.min_confidence &&
+              seconds(now - t.t_ns) <= c.target.max_age_s && t.p_vehicle_target_m.allFinite();
+  double bearing = 0.0;
+  double range = 0.0;
+  double target_depth = 0.0;
+  if (seen) {
+    const Eigen::Vector3d p =
+        Eigen::AngleAxisd(in.attitude.pitch_rad, Eigen::Vector3d::UnitY()) *
+        (Eigen::AngleAxisd(in.attitude.roll_rad, Eigen::Vector3d::UnitX()) * t.p_vehicle_target_m);
+    bearing = std::atan2(p.y(), p.x());
+    range = std::hypot(p.x(), p.y());
+    target_depth = in.depth_m + p.z();
+    seen = std::isfinite(bearing) && std::isfinite(target_depth);
+  }
+  const double lateral = range * std::sin(bearing);
+  const auto clampDepth = [&c](double d) {
+    return std::clamp(d, c.depth.min_depth_m, c.depth.max_depth_m);
+  };
+
+  // ---- Transitions (at most one per step, except into and out of SAFE).
+  const bool safe = fs.action == FailsafeAction::kKill || fs.action == FailsafeAction::kSafeStop ||
+                    fs.action == FailsafeAction::kSafeSurface;
+  if (safe) {
+    if (state_ != HomingState::kSafe) enter(HomingState::kSafe, now, yaw);
+  } else if (state_ == HomingState::kSafe) {
+    enter(HomingState::kSearch, now, yaw);
+  }
+  const bool dock = c.home.standoff_m == 0.0;
+  switch (state_) {
+    case HomingState::kSearch:
+      if (seen) enter(HomingState::kAlign, now, yaw);
+      break;
+    case HomingState::kAlign:
+      if (!seen) {
+        enter(HomingState::kLost, now, yaw);
+      } else if (std::abs(bearing) <= c.align.tolerance_rad) {
+        if (!aligned_) {
+          aligned_ = true;
+          aligned_since_ns_ = now;
+        }
+        if (seconds(now - aligned_since_ns_) >= c.align.dwell_s) {
+          enter(HomingState::kHome, now, yaw);
+        }
+      } else {
+        aligned_ = false;
+      }
+      break;
+    case HomingState::kHome:
+      if (in.collision_adc > c.docked.collision_threshold_adc) {
+        enter(HomingState::kDocked, now, yaw);
+      } else if (!seen) {
+        // Docking: the camera loses the target at close range; keep going blind a while.
+        const bool may_go_blind = dock && last_range_m_ <= c.home.dock_blind_range_m;
+        if (may_go_blind && !blind_) {
+          blind_ = true;
+          blind_since_ns_ = now;
+        }
+        if (!may_go_blind || seconds(now - blind_since_ns_) > c.home.dock_blind_timeout_s) {
+          enter(HomingState::kLost, now, yaw);
+        }
+      } else {
+        blind_ = false;
+      }
+      break;
+    case HomingState::kLost:
+      if (seen) {
+        enter(HomingState::kAlign, now, yaw);
+      } else if (seconds(now - lost_since_ns_) >= c.lost.timeout_s) {
+        enter(HomingState::kSearch, now, yaw);
+      }
+      break;
+    case HomingState::kDocked:
+    case HomingState::kSafe:
+      break;
+  }
+
+  // ---- Demands of the state.
+  double surge = 0.0;
+  double sway = 0.0;
+  bool thrusters_off = false;  // every command exactly 0
+  double fixed_heave = 0.0;
+  bool heave_fixed = false;  // heave set directly (surface), not by the depth PID
+  const double time_in_state = seconds(now - state_since_ns_);
+  switch (state_) {
+    case HomingState::kSearch: {
+      const double rate = c.search.yaw_rate_rad_s;
+      double lead = wrapPi(yaw_demand_rad_ + rate * dt_s - yaw);
+      lead = std::clamp(lead, -c.search.max_yaw_lead_rad, c.search.max_yaw_lead_rad);
+      if (std::isfinite(yaw)) yaw_demand_rad_ = wrapPi(yaw + lead);
+      if (std::isfinite(yaw)) turned_rad_ += wrapPi(yaw - last_yaw_rad_);
+      bool next_depth = false;
+      if (c.search.depth_step == DepthStep::kFullTurn) {
+        if (std::abs(turned_rad_) >= kTwoPi) {
+          next_depth = true;
+          turned_rad_ -= std::copysign(kTwoPi, turned_rad_);
+        }
+      } else if (seconds(now - depth_step_ns_) >= c.search.step_period_s) {
+        next_depth = true;
+        depth_step_ns_ = now;
+      }
+      if (next_depth) {
+        depth_index_ = static_cast<std::uint32_t>((depth_index_ + 1) % c.search.depths_m.size());
+      }
+      depth_demand_m_ = c.search.depths_m[depth_index_];
+      break;
+    }
+    case HomingState::kAlign:
+      yaw_demand_rad_ = wrapPi(yaw + bearing);
+      if (c.home.track_target_depth)
+        depth_demand_m_ = clampDepth(target_depth + c.home.depth_offset_m);
+      break;
+    case HomingState::kHome:
+      if (seen) {
+        yaw_demand_rad_ = wrapPi(yaw + bearing);
+        if (c.home.track_target_depth) {
+          depth_demand_m_ = clampDepth(target_depth + c.home.depth_offset_m);
+        }
+        // Range error as "-range towards -standoff": the PID's derivative acts on the range
+        // rate (braking while closing in) and its limits apply to the surge force as is.
+        const double pid = surge_pid_.update(-c.home.standoff_m, -range, dt_s);
+        const double gate =
+            std::abs(bearing) < c.home.max_bearing_for_surge_rad ? std::cos(bearing) : 0.0;
+        surge = gate * (dock ? std::max(pid, c.home.dock_min_surge_n) : pid);
+        sway = sway_pid_.update(0.0, -lateral, dt_s);
+        last_range_m_ = range;
+      } else if (blind_) {
+        surge = c.home.dock_min_surge_n;  // heading and depth demands held
+      }
+      break;
+    case HomingState::kLost:
+      break;  // hold the yaw and depth demands, no surge or sway
+    case HomingState::kDocked:
+      if (c.docked.action == DockedAction::kStop) {
+        thrusters_off = true;
+      } else if (c.docked.action == DockedAction::kBackOff && time_in_state < c.docked.backoff_s) {
+        surge = -c.docked.backoff_surge_n;
+      }
+      break;
+    case HomingState::kSafe:
+      if (fs.action == FailsafeAction::kSafeSurface) {
+        heave_fixed = true;
+        fixed_heave = -c.safe.surface_heave_n;
+      } else {
+        thrusters_off = true;
+      }
+      break;
+  }
+  if (state_ != HomingState::kHome) last_range_m_ = seen ? range : last_range_m_;
+
+  out.state = state_;
+  out.yaw_demand_rad = yaw_demand_rad_;
+  out.depth_demand_m = depth_demand_m_;
+  out.target_seen = seen;
+  out.bearing_rad = seen ? bearing : 0.0;
+  out.range_m = seen ? range : 0.0;
+  out.search_depth_index = depth_index_;
+  out.time_in_state_s = time_in_state;
+
+  if (thrusters_off) {
+    // Kill, SAFE stop, DOCKED stop: exactly zero, no rate limit, no allocation rounding.
+    resetPids();
+    return out;
+  }
+  Wrench w = Wrench::Zero();
+  if (heave_fixed) {
+    resetPids();
+    w[kHeave] = fixed_heave;
+  } else {
+    w[kYaw] = yaw_pid_.updateWithRate(yaw_demand_rad_, yaw, in.attitude.yaw_rate_rad_s, dt_s);
+    if (fs.action == FailsafeAction::kAscend) {
+      w[kHeave] = -c.depth.ascend_heave_n;
+      depth_pid_.reset(w[kHeave]);  // resume from the ascent, bumplessly
+    } else {
+      w[kHeave] = depth_pid_.update(depth_demand_m_, in.depth_m, dt_s);
+    }
+    w[kSurge] = surge;
+    w[kSway] = sway;
+  }
+  const Allocation a = allocator_.allocate(w);
+  out.wrench = w;
+  out.achieved = a.achieved;
+  out.thrusters = a.commands;
+  out.saturated = a.saturated;
+  return out;
+}
+
+}  // namespace ssl::control

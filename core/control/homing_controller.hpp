@@ -1,0 +1,154 @@
+// HomingController: the SEARCH / ALIGN / HOME / DOCKED / LOST / SAFE state machine and its
+// control laws, from sensor values and the tracker's estimate to thruster commands.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+
+#include "base/result.hpp"
+#include "control/controller_config.hpp"
+#include "control/failsafe.hpp"
+#include "control/pid.hpp"
+#include "control/thruster_allocator.hpp"
+#include "control/wrench.hpp"
+
+namespace ssl::control {
+
+enum class HomingState : std::uint8_t { kSearch, kAlign, kHome, kDocked, kLost, kSafe };
+
+// "SEARCH", "ALIGN"... (telemetry).
+const char* stateName(HomingState state);
+
+// The tracker's estimate as the controller needs it.
+enum class TrackStatus : std::uint8_t {
+  kNone,      // no target (never seen, or the tracker gave up)
+  kTracking,  // p_vehicle_target_m is an estimate of the target now
+};
+
+struct TargetEstimate {
+  TrackStatus status = TrackStatus::kNone;
+  // Target centre in the vehicle frame (x forward, y right, z down), m.
+  Eigen::Vector3d p_vehicle_target_m = Eigen::Vector3d::Zero();
+  double confidence = 0.0;  // [0, 1]
+  std::int64_t t_ns = 0;    // time the estimate refers to (controller clock)
+};
+
+// IMU attitude (ZYX Euler: yaw about down, then pitch, then roll; rad) and body rates (rad/s).
+struct Attitude {
+  double yaw_rad = 0.0;
+  double pitch_rad = 0.0;
+  double roll_rad = 0.0;
+  double yaw_rate_rad_s = 0.0;
+  double pitch_rate_rad_s = 0.0;
+  double roll_rate_rad_s = 0.0;
+  std::int64_t t_ns = kNeverNs;  // when it was sampled
+};
+
+struct ControllerInputs {
+  std::int64_t now_ns = 0;  // this step's time (monotonic)
+  TargetEstimate target;
+  Attitude attitude;
+  double depth_m = 0.0;  // positive down
+  std::int64_t depth_t_ns = kNeverNs;
+  int collision_adc = 0;                // frontal collision sensor, raw ADC counts
+  std::int64_t camera_t_ns = kNeverNs;  // last frame received (whatever it showed)
+  bool kill_switch = false;
+  std::int64_t kill_switch_t_ns = kNeverNs;
+  bool leak = false;
+  std::int64_t leak_t_ns = kNeverNs;
+  bool can_bus_off = false;
+};
+
+struct ControllerOutput {
+  HomingState state = HomingState::kSafe;
+  Wrench wrench = Wrench::Zero();    // demand [X Y Z K M N] before allocation
+  Wrench achieved = Wrench::Zero();  // what the thruster commands produce (B u)
+  ThrusterCommands thrusters = ThrusterCommands::Zero();  // [-1, 1]
+  int thruster_count = 0;
+  bool saturated = false;  // the allocation had to scale the demand
+  double yaw_demand_rad = 0.0;
+  double depth_demand_m = 0.0;
+  // Target relative to the level vehicle frame (heading-aligned, horizontal), when seen.
+  bool target_seen = false;
+  double bearing_rad = 0.0;  // atan2(y, x): > 0 target to the right
+  double range_m = 0.0;      // horizontal range
+  std::uint32_t search_depth_index = 0;
+  double time_in_state_s = 0.0;
+  FailsafeStatus failsafe;
+};
+
+// The homing controller. create() validates the configuration and builds the allocator;
+// step() runs one control period (no allocation, no exceptions, no clock: time comes in
+// ControllerInputs::now_ns).
+//
+// States (the paper's three, and what a real vehicle needs):
+//   SEARCH  spin about z at search.yaw_rate_rad_s, stepping through search.depths_m after
+//           each full turn or on a timer. -> ALIGN when the target is seen.
+//   ALIGN   yaw towards the target centre; depth follows the target (home.track_target_depth).
+//           -> HOME after |bearing| <= align.tolerance_rad for align.dwell_s; -> LOST.
+//   HOME    keep yawing at the target, sway to centre it, surge to hold home.standoff_m
+//           (0: DOCK, approach with at least home.dock_min_surge_n until contact).
+//           -> DOCKED when collision_adc > docked.collision_threshold_adc; -> LOST.
+//   DOCKED  docked.action: stop, hold, or back off then hold. Stays until reset().
+//   LOST    hold heading and depth, no surge/sway. -> ALIGN if seen again; -> SEARCH after
+//           lost.timeout_s.
+//   SAFE    a failsafe tripped (see Failsafe for the precedence): thrusters zero (kill: at
+//           once, every command exactly 0) or surface (up-thrust). -> SEARCH when every cause
+//           has cleared (a latched one needs clearFailsafeLatches()).
+// The depth-limit failsafe does not change the state: the heave demand becomes an ascent.
+class HomingController {
+ public:
+  static Result<HomingController> create(const ControllerConfig& config);
+
+  ControllerOutput step(const ControllerInputs& in);
+
+  // Latches SAFE with failsafe.abort_action from the next step.
+  void abort() { failsafe_.abort(); }
+  // Clears the failsafe's latches (an operator's decision); the controller leaves SAFE at
+  // the next step if no condition is still present.
+  void clearFailsafeLatches() { failsafe_.clearLatched(); }
+  // Back to the initial state (SEARCH from the first depth; failsafe latches kept).
+  void reset();
+
+  [[nodiscard]] HomingState state() const { return state_; }
+  [[nodiscard]] const ControllerConfig& config() const { return config_; }
+  [[nodiscard]] const ThrusterAllocator& allocator() const { return allocator_; }
+
+ private:
+  HomingController(const ControllerConfig& config, const ThrusterAllocator& allocator);
+
+  void enter(HomingState s, std::int64_t now_ns, double yaw_rad);
+  void resetPids();
+
+  ControllerConfig config_;
+  ThrusterAllocator allocator_;
+  Failsafe failsafe_;
+  Pid yaw_pid_;
+  Pid depth_pid_;
+  Pid surge_pid_;
+  Pid sway_pid_;
+
+  HomingState state_ = HomingState::kSearch;
+  bool started_ = false;
+  std::int64_t last_ns_ = 0;
+  std::int64_t state_since_ns_ = 0;
+  double yaw_demand_rad_ = 0.0;
+  double depth_demand_m_ = 0.0;
+  // SEARCH
+  std::uint32_t depth_index_ = 0;
+  double turned_rad_ = 0.0;  // measured yaw turned since the last depth step
+  double last_yaw_rad_ = 0.0;
+  std::int64_t depth_step_ns_ = 0;
+  // ALIGN
+  std::int64_t aligned_since_ns_ = 0;
+  bool aligned_ = false;
+  // HOME
+  double last_range_m_ = 0.0;
+  std::int64_t blind_since_ns_ = 0;
+  bool blind_ = false;
+  // LOST
+  std::int64_t lost_since_ns_ = 0;
+};
+
+}  // namespace ssl::control
