@@ -1,6 +1,12 @@
-#ssl::control : the homing controller(states, PIDs, thruster allocation, failsafes).Pure:
-#time is passed in, nothing is allocated per step.
-add_library(ssl_control pid.cpp thruster_allocator.cpp failsafe.cpp controller_config
-                .cpp homing_controller.cpp) add_library(ssl::control ALIAS ssl_control)
-    target_include_directories(ssl_control PUBLIC ${PROJECT_SOURCE_DIR} / core)
-        target_link_libraries(ssl_control PUBLIC ssl::base Eigen3::Eigen PRIVATE ssl::warnings)
+# ssl::control: the homing controller (states, PIDs, thruster allocation, failsafes). Pure:
+# time is passed in, nothing is allocated per step.
+add_library(ssl_control
+  pid.cpp
+  thruster_allocator.cpp
+  failsafe.cpp
+  controller_config.cpp
+  homing_controller.cpp
+)
+add_library(ssl::control ALIAS ssl_control)
+target_include_directories(ssl_control PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(ssl_control PUBLIC ssl::base Eigen3::Eigen PRIVATE ssl::warnings)
