@@ -1,0 +1,14 @@
+# ssl::tracking: the target tracker (particle filter over the target pose in the vehicle frame).
+add_library(ssl_tracking
+  tracker_config.cpp
+  track_estimate.cpp
+  quaternion_mean.cpp
+  target_projector.cpp
+  landmark_likelihood.cpp
+  particle_filter.cpp
+)
+add_library(ssl::tracking ALIAS ssl_tracking)
+target_include_directories(ssl_tracking PUBLIC ${PROJECT_SOURCE_DIR}/core)
+# geometry and ssl types (CameraModel, PoseEstimate, LandmarkList) are in the public headers.
+target_link_libraries(ssl_tracking PUBLIC ssl::base ssl::ssl ssl::geometry Eigen3::Eigen
+  PRIVATE ssl::warnings)

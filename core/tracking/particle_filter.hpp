@@ -1,0 +1,184 @@
+// ParticleFilter: the target tracker, a particle filter over the target's pose in the vehicle
+// frame.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "base/result.hpp"
+#include "geometry/camera_model.hpp"
+#include "geometry/landmark_pose.hpp"
+#include "ssl/landmark.hpp"
+#include "ssl/target.hpp"
+#include "tracking/landmark_likelihood.hpp"
+#include "tracking/motion_delta.hpp"
+#include "tracking/random.hpp"
+#include "tracking/target_projector.hpp"
+#include "tracking/track_estimate.hpp"
+#include "tracking/tracker_config.hpp"
+
+namespace ssl::tracking {
+
+// Frames (see also target_projector.hpp):
+//  - vehicle: x forward, y right, z down (NED body frame, as ArduSub and Fossen use);
+//  - camera: OpenCV, x right, y down, z forward; T_vehicle_cam maps camera coordinates to
+//    vehicle ones (X_vehicle = T_vehicle_cam X_cam);
+//  - target: x right, y down on the sheet, z into the sheet, origin at the centroid of the
+//    three pattern centres (ssl/target.hpp).
+// Each particle is the target's pose in the vehicle frame, as in the paper: a unit
+// quaternion q_vehicle_target and the position t_vehicle_target_m of the target origin
+// (X_vehicle = R(q) X_target + t). The target does not move in the water but for a small
+// random walk; the vehicle does, and predict() applies its motion to every particle.
+struct Particle {
+  Eigen::Quaterniond q_vehicle_target = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d t_vehicle_target_m = Eigen::Vector3d::Zero();
+};
+
+// What happened, for telemetry (each counter only grows).
+struct TrackerCounters {
+  std::uint64_t predictions = 0;
+  std::uint64_t updates = 0;
+  std::uint64_t resamples = 0;
+  std::uint64_t initialisations = 0;          // all particles drawn from a pose estimate
+  std::uint64_t reinitialisations = 0;        // a fraction redrawn while tracking
+  std::uint64_t confirmations = 0;            // kTentative -> kTracking
+  std::uint64_t losses = 0;                   // kTracking -> kLost
+  std::uint64_t rejected_motions = 0;         // predict() refused its input
+  std::uint64_t rejected_updates = 0;         // update() refused its input (time going backwards)
+  std::uint64_t rejected_landmarks = 0;       // non-finite centre, or beyond max_landmarks
+  std::uint64_t rejected_pose_estimates = 0;  // not usable to (re)initialise
+};
+
+// Use, from one thread (the filter takes no locks and is not thread-safe):
+//   auto pf = ParticleFilter::create(config, camera, target, T_vehicle_cam);  // allocates
+//   each frame:  pf->predict(motion since the previous frame);
+//                pf->update(frame_t_ns, landmarks, estimatePose(landmarks));
+//                TrackEstimate e = pf->estimate();   // pose, covariance, ROI hints
+// Between frames, predict() may be called several times (IMU at a higher rate); estimate()
+// after a predict() gives the ROI hints for the coming frame. predict(), update() and
+// estimate() allocate nothing, take no locks and throw nothing on valid input; errors are
+// returned as Status (building the message is the only allocation, on that path alone).
+// Deterministic: the same config (seed) and the same calls give the same particles.
+//
+// Life of a track:
+//   kNoTarget / kLost --landmarks (any pose estimate)--> kTentative (all particles drawn
+//     around the pose estimate: every P3P candidate in case 3; along the bearing and range,
+//     facing the camera at any roll, in cases 1 and 2)
+//   kTentative --confirm_updates supported updates--> kTracking
+//   kTentative --unsupported update with landmarks--> redrawn from that frame (kTentative)
+//   kTracking / kTentative --no support for loss_timeout_s--> kLost (kNoTarget if it never
+//     tracked)
+//   kTracking --pose estimate with more landmarks than the support, target predicted in view,
+//     reinit_after_updates times in a row--> reinit_fraction of the particles redrawn.
+// Resampling is systematic (one uniform draw, N evenly spaced pointers) when the effective
+// sample size falls below resample_ess_fraction.
+class ParticleFilter {
+ public:
+  // Validates the config (validateConfig), the target (validateTarget) and the extrinsics;
+  // allocates every buffer (particles, weights, their resampling copies, per-particle
+  // association scratch).
+  static Result<ParticleFilter> create(const TrackerConfig& config,
+                                       const geometry::CameraModel& camera,
+                                       const TargetGeometry& target,
+                                       const Eigen::Isometry3d& T_vehicle_cam);
+
+  ParticleFilter(ParticleFilter&&) noexcept = default;
+  ParticleFilter& operator=(ParticleFilter&&) noexcept = default;
+  ParticleFilter(const ParticleFilter&) = delete;
+  ParticleFilter& operator=(const ParticleFilter&) = delete;
+  ~ParticleFilter() = default;
+
+  // Moves every particle by the vehicle's motion, with the motion's noise and the target's
+  // random walk (rotations perturbed on the manifold: small-angle, renormalised). Refused
+  // (nothing changes, counted) when dt_s is negative or non-finite, q_prev_curr is not a
+  // unit quaternion to 1e-3 or non-finite, or a sigma is negative or non-finite.
+  Status predict(const MotionDelta& motion);
+
+  // Weighs the particles by the frame's landmarks (LandmarkLikelihood: every landmark tried
+  // against every pattern, roles and radii as evidence, misses and false landmarks in the
+  // model), resamples, and runs the life of the track above. `pose` is estimatePose() of the
+  // same landmarks; it is used only to (re)initialise. Zero landmarks is a valid frame (how
+  // loss is detected). Landmarks with a non-finite centre are skipped and counted; beyond
+  // max_landmarks, the lowest scores are dropped (counted). Refused when t_ns is before the
+  // previous update's.
+  Status update(std::int64_t t_ns, const LandmarkList& landmarks,
+                const geometry::PoseEstimate& pose);
+
+  // The estimate of the current particles (see TrackEstimate). Costs about as much as an
+  // update (it projects every particle for the ROI hints); allocates nothing.
+  void estimate(TrackEstimate& out) const noexcept;
+  [[nodiscard]] TrackEstimate estimate() const noexcept {
+    TrackEstimate e;
+    estimate(e);
+    return e;
+  }
+
+  // Back to kNoTarget (the PRNG keeps its state; counters are kept).
+  void reset() noexcept;
+
+  [[nodiscard]] TrackStatus status() const noexcept { return status_; }
+  [[nodiscard]] const TrackerCounters& counters() const noexcept { return counters_; }
+  [[nodiscard]] const TrackerConfig& config() const noexcept { return config_; }
+  [[nodiscard]] const TargetProjector& projector() const noexcept { return projector_; }
+  // The particles and their normalised weights (for tests and telemetry).
+  [[nodiscard]] std::span<const Particle> particles() const noexcept { return particles_; }
+  [[nodiscard]] std::span<const double> weights() const noexcept { return weights_; }
+
+ private:
+  ParticleFilter(const TrackerConfig& config, TargetProjector projector,
+                 const LandmarkLikelihood& likelihood);
+
+  // Copies the usable landmarks into obs_; returns how many were rejected.
+  void prepareObservations(const LandmarkList& landmarks);
+  [[nodiscard]] bool poseUsable(const geometry::PoseEstimate& pose) const noexcept;
+  // Redraws the particles selected by `fraction` (1: all) around the pose estimate; all
+  // weights become uniform.
+  void drawFromPose(const geometry::PoseEstimate& pose, const LandmarkList& landmarks,
+                    double fraction) noexcept;
+  void drawAroundCandidates(const geometry::PoseEstimate& pose, double fraction) noexcept;
+  void drawAlongBearing(const geometry::PoseEstimate& pose, const LandmarkList& landmarks,
+                        double fraction) noexcept;
+  [[nodiscard]] bool selected(int k, double fraction) const noexcept;
+  // Multiplies the weights by the likelihood of obs_ and normalises them; fills the
+  // per-pattern support posterior and the prior probability that the target is in view.
+  void weigh() noexcept;
+  void normalise() noexcept;
+  // Redraws every particle's roll about the line of sight to `pattern`, uniformly, keeping
+  // that pattern where it is (see update()).
+  void spreadRoll(std::size_t pattern) noexcept;
+  void resampleSystematic() noexcept;
+  // q Exp(omega) with the small-angle map, renormalised.
+  static Eigen::Quaterniond perturb(const Eigen::Quaterniond& q, const Eigen::Vector3d& omega);
+
+  TrackerConfig config_;
+  TargetProjector projector_;
+  LandmarkLikelihood likelihood_;
+  Rng rng_;
+
+  std::vector<Particle> particles_;
+  std::vector<Particle> scratch_particles_;      // resampling target, swapped with particles_
+  std::vector<double> log_weights_;              // unnormalised, max 0 after normalise()
+  std::vector<double> weights_;                  // normalised
+  std::vector<std::array<double, 3>> detected_;  // per particle: P(pattern i was detected)
+  ObservationSet obs_{};
+
+  TrackStatus status_ = TrackStatus::kNoTarget;
+  bool ever_tracked_ = false;   // a loss of a tentative track goes back to kLost, not kNoTarget
+  bool roll_observed_ = false;  // two patterns have supported the track since it started
+  bool has_update_ = false;
+  std::int64_t last_update_ns_ = 0;
+  std::int64_t last_support_ns_ = 0;
+  int num_supported_ = 0;
+  int tentative_hits_ = 0;
+  int reinit_streak_ = 0;
+  double ess_fraction_ = 0.0;
+  double prior_in_view_ = 0.0;       // weighted fraction of particles expecting a pattern
+  std::array<double, 3> support_{};  // posterior probability each pattern was detected
+  TrackerCounters counters_{};
+};
+
+}  // namespace ssl::tracking

@@ -1,0 +1,103 @@
+// TrackerConfig: every parameter of the particle filter, with units, meaning and defaults.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace ssl::tracking {
+
+struct TrackerConfig {
+  // --- Size and reproducibility ---------------------------------------------------------
+  // Particles, fixed at create(). Cost is linear (tracker-bench: step time per count).
+  int num_particles = 1000;
+  // PRNG seed: the same seed and inputs give the same particles (random.hpp says how far).
+  std::uint64_t seed = 1;
+
+  // --- Measurement model (per frame; see landmark_likelihood.hpp) -----------------------
+  // 1-sigma of a landmark centre about its predicted pixel (px). Larger than the detector's
+  // ~0.5 px on purpose: it also absorbs what the motion model gets wrong in one step, and a
+  // likelihood much sharper than the particle spacing starves the filter.
+  double pixel_sigma_px = 1.5;
+  // 1-sigma of log(measured radius / predicted radius): ~10% relative (the detector's radius
+  // is good to ~5%, plus what tilt does to the outer radius).
+  double radius_log_sigma = 0.1;
+  // Probability that a pattern predicted detectable is detected (the rest are misses).
+  double detection_probability = 0.8;
+  // Expected number of false landmarks per frame, spread uniformly over the image.
+  double false_landmarks_per_frame = 1.0;
+  // Probability that a landmark's large/small role is the wrong one (kUnknown carries no
+  // role information).
+  double role_error_probability = 0.1;
+  // Patterns predicted smaller than this (apparent outer radius, px) or seen at more than
+  // max_view_angle_rad from their normal are marginally detectable: their detection
+  // probability is detection_probability times marginal_detectability; it ramps up to full
+  // at 1.5 times the radius. Why not 0: a detection there must still count as support, and
+  // a miss must not cost much. With a steep detectability curve, whether a marginal pattern
+  // was seen becomes strong evidence on range (seen: closer; missed: farther), and any
+  // mismatch with the real detector's curve becomes a range bias; 0.5 keeps that evidence
+  // within a factor 2 (measured on the search-and-home sequence: 0.05 gave range errors of
+  // ~5% at the 6 m where the small patterns appear).
+  double min_detectable_radius_px = 4.0;
+  double max_view_angle_rad = 1.3;  // ~75 degrees
+  double marginal_detectability = 0.5;
+  // Pattern centres this close to the image border (px) are not expected.
+  double edge_margin_px = 2.0;
+  // At most this many landmarks of a frame are used (the highest scores), <= 32.
+  int max_landmarks = 16;
+
+  // --- Motion model ---------------------------------------------------------------------
+  // The target drifts (paper anchored in current): a random walk of its position (m per
+  // sqrt(s)) and orientation (rad per sqrt(s)), added to the vehicle motion's own noise.
+  // Heavy-tailed: each step, each particle walks with the manoeuvre sigma with probability
+  // target_manoeuvre_fraction, else with the small one. The small walk lets a still target
+  // be averaged over many frames; the manoeuvring particles follow a target that is being
+  // moved (measured: a single 0.1 m/sqrt(s) walk gave twice the range error on a still
+  // target, and a single 0.03 m/sqrt(s) walk lagged 0.25 m/s moves by more than 0.1 m).
+  double target_position_walk_m_per_sqrt_s = 0.03;
+  double target_manoeuvre_walk_m_per_sqrt_s = 0.3;
+  double target_manoeuvre_fraction = 0.1;
+  double target_rotation_walk_rad_per_sqrt_s = 0.05;
+
+  // --- Resampling, loss, (re)initialisation ---------------------------------------------
+  // Systematic resampling when the effective sample size falls below this fraction of the
+  // particle count.
+  double resample_ess_fraction = 0.5;
+  // Loss is declared when no pattern has been supported by a landmark for this long (s).
+  double loss_timeout_s = 3.0;
+  // While tracking, when the frame's pose estimate rests on more landmarks than the filter's
+  // estimate is supported by, with the target predicted in view, for this many consecutive
+  // updates, a fraction of the particles is redrawn from that pose estimate (a target that
+  // jumped, or a first full pose after bearing-only tracking).
+  // Only pose estimates resting on at least reinit_min_case landmarks (geometry's
+  // landmark_case) do this while tracking: one lone landmark is too often a false one, and
+  // would pull the track onto clutter after the target has gone.
+  int reinit_after_updates = 2;
+  double reinit_fraction = 0.5;
+  int reinit_min_case = 2;
+  // A new track (from kNoTarget or kLost, any landmark_case >= 1) is kTentative until this
+  // many later updates have supported it; an unsupported tentative track is redrawn from the
+  // frame's pose estimate at once, so a false landmark does not become a target.
+  int confirm_updates = 3;
+  // Initial spread around a pose estimate: range sigma is the estimate's range_sigma_m, but
+  // at least this fraction of the range; lateral sigma as an angle about the camera (rad).
+  double init_range_sigma_fraction = 0.03;
+  double init_lateral_sigma_rad = 0.005;
+  // Rotation sigma about each pose candidate (case 3, rad).
+  double init_rotation_sigma_rad = 0.05;
+  // Cases 1 and 2 (bearing and range only): the target is drawn facing the camera, tilted
+  // by this sigma about both axes across the line of sight (rad); its roll about the line
+  // of sight is uniform.
+  double init_tilt_sigma_rad = 0.35;
+
+  // --- Output ---------------------------------------------------------------------------
+  // Confidence falls to exp(-1/2) when the position spread (1-sigma, RMS of the axes)
+  // reaches this fraction of the range (see TrackEstimate::confidence).
+  double confidence_relative_sigma = 0.05;
+};
+
+// Checks every field; returns a message naming the first offending one (e.g.
+// "num_particles: must be in [1, 1000000], got 0") or nothing when the config is valid.
+std::optional<std::string> validateConfig(const TrackerConfig& config);
+
+}  // namespace ssl::tracking
