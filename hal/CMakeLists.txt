@@ -2,6 +2,14 @@
 # Pure code: standard library only (and ssl::base), no OS headers, no threads.
 add_library(ssl_hal
   src/gpio_debouncer.cpp
+  src/dronecan/bit_stream.cpp
+  src/dronecan/float16.cpp
+  src/dronecan/transfer_encoder.cpp
+  src/dronecan/transfer_receiver.cpp
+  src/dronecan/msg/ahrs.cpp
+  src/dronecan/msg/air_data.cpp
+  src/dronecan/msg/esc.cpp
+  src/dronecan/msg/protocol.cpp
 )
 add_library(ssl::hal ALIAS ssl_hal)
 target_include_directories(ssl_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,16 @@
+// DataType: what a DroneCAN receiver and sender need to know about a message type.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace ssl::hal::dronecan {
+
+struct DataType {
+  std::uint16_t id = 0;               // message type id (0..65535; vendor range 20000..20999)
+  std::uint64_t signature = 0;        // data type signature: seeds the transfer CRC
+  std::size_t max_payload_bytes = 0;  // longest serialized form (with the tail array full)
+  const char* name = "";              // full DSDL name, for logs and reports
+};
+
+}  // namespace ssl::hal::dronecan
