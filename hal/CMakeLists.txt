@@ -10,8 +10,13 @@ add_library(ssl_hal
   src/dronecan/msg/air_data.cpp
   src/dronecan/msg/esc.cpp
   src/dronecan/msg/protocol.cpp
+  src/dronecan/node.cpp
+  src/dronecan/node_monitor.cpp
+  src/rx_check.cpp
 )
 add_library(ssl::hal ALIAS ssl_hal)
 target_include_directories(ssl_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ssl_hal PUBLIC ssl::base PRIVATE ssl::warnings)
 target_compile_features(ssl_hal PUBLIC cxx_std_20)
+
+add_subdirectory(mock)

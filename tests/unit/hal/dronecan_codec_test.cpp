@@ -32,6 +32,8 @@ template <typename Msg>
 Bytes encoded(const Msg& m) {
   std::array<std::uint8_t, 128> buf{};
   const std::size_t n = m.encode(buf);
+  EXPECT_NE(n, kEncodeError);
+  if (n == kEncodeError) return {};
   return Bytes(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(n));
 }
 

@@ -6,6 +6,10 @@
 
 namespace ssl::hal::dronecan {
 
+// What a message's encode() returns when it cannot serialize (buffer too small, a count
+// beyond the array's capacity). 0 is a valid length: an empty RawCommand has no bytes.
+inline constexpr std::size_t kEncodeError = ~std::size_t{0};
+
 struct DataType {
   std::uint16_t id = 0;               // message type id (0..65535; vendor range 20000..20999)
   std::uint64_t signature = 0;        // data type signature: seeds the transfer CRC

@@ -36,7 +36,7 @@ std::size_t AhrsSolution::encode(std::span<std::uint8_t> out) const {
   if (orientation_covariance.count > kMaxCovariance ||
       angular_velocity_covariance.count > kMaxCovariance ||
       linear_acceleration_covariance.count > kMaxCovariance) {
-    return 0;
+    return kEncodeError;
   }
   BitWriter w(out);
   w.writeUnsigned(timestamp_usec, Timestamp::kBits);  // truncated
@@ -48,7 +48,7 @@ std::size_t AhrsSolution::encode(std::span<std::uint8_t> out) const {
   writeCovariance(w, angular_velocity_covariance, false);
   for (const float a : linear_acceleration_m_s2) w.writeFloat16(a);
   writeCovariance(w, linear_acceleration_covariance, true);
-  return w.overflow() ? 0 : w.byteLength();
+  return w.overflow() ? kEncodeError : w.byteLength();
 }
 
 bool AhrsSolution::decode(std::span<const std::uint8_t> payload, AhrsSolution& out) {
@@ -67,7 +67,7 @@ bool AhrsSolution::decode(std::span<const std::uint8_t> payload, AhrsSolution& o
 }
 
 std::size_t RawImu::encode(std::span<std::uint8_t> out) const {
-  if (covariance_count > kMaxCovariance) return 0;
+  if (covariance_count > kMaxCovariance) return kEncodeError;
   BitWriter w(out);
   w.writeUnsigned(timestamp_usec, Timestamp::kBits);
   w.writeFloat32(integration_interval_s);
@@ -76,7 +76,7 @@ std::size_t RawImu::encode(std::span<std::uint8_t> out) const {
   for (const float v : accelerometer_latest_m_s2) w.writeFloat16(v);
   for (const float v : accelerometer_integral_m_s) w.writeFloat32(v);
   for (std::size_t i = 0; i < covariance_count; ++i) w.writeFloat16(covariance[i]);  // tail
-  return w.overflow() ? 0 : w.byteLength();
+  return w.overflow() ? kEncodeError : w.byteLength();
 }
 
 bool RawImu::decode(std::span<const std::uint8_t> payload, RawImu& out) {

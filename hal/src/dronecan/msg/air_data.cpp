@@ -9,7 +9,7 @@ std::size_t StaticPressure::encode(std::span<std::uint8_t> out) const {
   BitWriter w(out);
   w.writeFloat32(static_pressure_pa);
   w.writeFloat16(static_pressure_variance_pa2);
-  return w.overflow() ? 0 : w.byteLength();
+  return w.overflow() ? kEncodeError : w.byteLength();
 }
 
 bool StaticPressure::decode(std::span<const std::uint8_t> payload, StaticPressure& out) {
@@ -24,7 +24,7 @@ std::size_t StaticTemperature::encode(std::span<std::uint8_t> out) const {
   BitWriter w(out);
   w.writeFloat16(static_temperature_k);
   w.writeFloat16(static_temperature_variance_k2);
-  return w.overflow() ? 0 : w.byteLength();
+  return w.overflow() ? kEncodeError : w.byteLength();
 }
 
 bool StaticTemperature::decode(std::span<const std::uint8_t> payload, StaticTemperature& out) {

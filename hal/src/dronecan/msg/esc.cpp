@@ -11,10 +11,10 @@ constexpr std::size_t kEscStatusBytes = 14;  // 110 bits
 }  // namespace
 
 std::size_t RawCommand::encode(std::span<std::uint8_t> out) const {
-  if (count > kMaxCommands) return 0;
+  if (count > kMaxCommands) return kEncodeError;
   BitWriter w(out);
   for (std::size_t i = 0; i < count; ++i) w.writeSignedSaturated(cmd[i], kCmdBits);
-  return w.overflow() ? 0 : w.byteLength();
+  return w.overflow() ? kEncodeError : w.byteLength();
 }
 
 bool RawCommand::decode(std::span<const std::uint8_t> payload, RawCommand& out) {
@@ -37,7 +37,7 @@ std::size_t EscStatus::encode(std::span<std::uint8_t> out) const {
   w.writeSignedSaturated(rpm, 18);
   w.writeUnsignedSaturated(power_rating_pct, 7);
   w.writeUnsignedSaturated(esc_index, 5);
-  return w.overflow() ? 0 : w.byteLength();
+  return w.overflow() ? kEncodeError : w.byteLength();
 }
 
 bool EscStatus::decode(std::span<const std::uint8_t> payload, EscStatus& out) {

@@ -14,7 +14,7 @@ std::size_t NodeStatus::encode(std::span<std::uint8_t> out) const {
   w.writeUnsignedSaturated(static_cast<std::uint8_t>(mode), 3);
   w.writeUnsignedSaturated(sub_mode, 3);
   w.writeUnsigned(vendor_specific_status_code, 16);
-  return w.overflow() ? 0 : w.byteLength();
+  return w.overflow() ? kEncodeError : w.byteLength();
 }
 
 bool NodeStatus::decode(std::span<const std::uint8_t> payload, NodeStatus& out) {
@@ -36,13 +36,13 @@ bool KeyValue::setKey(std::string_view k) {
 }
 
 std::size_t KeyValue::encode(std::span<std::uint8_t> out) const {
-  if (key_length > kMaxKey) return 0;
+  if (key_length > kMaxKey) return kEncodeError;
   BitWriter w(out);
   w.writeFloat32(value);
   for (std::size_t i = 0; i < key_length; ++i) {
     w.writeUnsigned(static_cast<std::uint8_t>(key[i]), 8);  // tail array: no length
   }
-  return w.overflow() ? 0 : w.byteLength();
+  return w.overflow() ? kEncodeError : w.byteLength();
 }
 
 bool KeyValue::decode(std::span<const std::uint8_t> payload, KeyValue& out) {
