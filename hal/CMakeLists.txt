@@ -13,6 +13,11 @@ add_library(ssl_hal
   src/dronecan/node.cpp
   src/dronecan/node_monitor.cpp
   src/rx_check.cpp
+  src/vehicle/collision_sensor.cpp
+  src/vehicle/depth_sensor.cpp
+  src/vehicle/gpio_devices.cpp
+  src/vehicle/imu.cpp
+  src/vehicle/thrusters.cpp
 )
 add_library(ssl::hal ALIAS ssl_hal)
 target_include_directories(ssl_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
