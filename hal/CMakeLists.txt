@@ -1,6 +1,7 @@
 # ssl::hal: hardware interfaces and value types, the DroneCAN protocol, vehicle devices, mocks.
 # Pure code: standard library only (and ssl::base), no OS headers, no threads.
 add_library(ssl_hal
+  src/candump_log.cpp
   src/gpio_debouncer.cpp
   src/dronecan/bit_stream.cpp
   src/dronecan/float16.cpp

@@ -10,6 +10,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format clang-tidy
   python3-skimage gnome-backgrounds webp
+  # can-utils: the hal tests check our candump logs against log2asc/asc2log.
+  can-utils
 )
 
 missing=()

@@ -5,3 +5,4 @@ ssl_add_test(ssl_dronecan_node_test SOURCES node_test.cpp LIBS ssl::hal ssl::hal
 ssl_add_test(ssl_rx_check_test SOURCES rx_check_test.cpp LIBS ssl::hal LABELS unit)
 ssl_add_test(ssl_hal_mocks_test SOURCES mocks_test.cpp LIBS ssl::hal_mock LABELS unit)
 ssl_add_test(ssl_hal_vehicle_test SOURCES vehicle_test.cpp LIBS ssl::hal ssl::hal_mock LABELS unit)
+ssl_add_test(ssl_candump_log_test SOURCES candump_log_test.cpp LIBS ssl::hal LABELS unit)
