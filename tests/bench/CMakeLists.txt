@@ -6,3 +6,7 @@ target_link_libraries(ssl-bench PRIVATE ssl::ssl ssl::render benchmark::benchmar
 # p3p-bench: the P3P solver's time per solve.
 add_executable(p3p-bench p3p_bench.cpp)
 target_link_libraries(p3p-bench PRIVATE ssl::geometry benchmark::benchmark ssl::warnings)
+
+# can-bench: DroneCAN RawCommand encode + send (mock bus) and reassembly.
+add_executable(can-bench can_bench.cpp)
+target_link_libraries(can-bench PRIVATE ssl::hal ssl::hal_mock benchmark::benchmark ssl::warnings)

@@ -1,6 +1,7 @@
 // TransferCrc: the CRC of DroneCAN multi-frame transfers (CRC-16-CCITT-FALSE).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -24,12 +25,10 @@ class TransferCrc {
     return crc;
   }
 
+  // Byte-at-a-time with a 256-entry table (the bitwise form of the specification's
+  // reference code, unrolled at compile time): a RawCommand CRC costs ~22 lookups.
   constexpr void add(std::uint8_t byte) {
-    value_ = static_cast<std::uint16_t>(value_ ^ (static_cast<std::uint16_t>(byte) << 8));
-    for (int bit = 0; bit < 8; ++bit) {
-      value_ = (value_ & 0x8000u) != 0 ? static_cast<std::uint16_t>((value_ << 1) ^ 0x1021u)
-                                       : static_cast<std::uint16_t>(value_ << 1);
-    }
+    value_ = static_cast<std::uint16_t>((value_ << 8) ^ kTable[((value_ >> 8) ^ byte) & 0xFFu]);
   }
   constexpr void add(std::span<const std::uint8_t> bytes) {
     for (const std::uint8_t b : bytes) add(b);
@@ -37,6 +36,18 @@ class TransferCrc {
   [[nodiscard]] constexpr std::uint16_t value() const { return value_; }
 
  private:
+  static constexpr std::array<std::uint16_t, 256> kTable = [] {
+    std::array<std::uint16_t, 256> t{};
+    for (unsigned i = 0; i < 256; ++i) {
+      auto v = static_cast<std::uint16_t>(i << 8);
+      for (int bit = 0; bit < 8; ++bit) {
+        v = (v & 0x8000u) != 0 ? static_cast<std::uint16_t>((v << 1) ^ 0x1021u)
+                               : static_cast<std::uint16_t>(v << 1);
+      }
+      t[i] = v;
+    }
+    return t;
+  }();
   std::uint16_t value_ = 0xFFFFu;
 };
 
