@@ -8,3 +8,4 @@ ssl_add_test(ssl_hal_vehicle_test SOURCES vehicle_test.cpp LIBS ssl::hal ssl::ha
 ssl_add_test(ssl_candump_log_test SOURCES candump_log_test.cpp LIBS ssl::hal LABELS unit)
 # Replaces the global operator new to count allocations: must be its own executable.
 ssl_add_test(ssl_hal_alloc_test SOURCES hal_alloc_test.cpp LIBS ssl::hal ssl::hal_mock LABELS unit)
+ssl_add_test(ssl_hal_purity_test SOURCES hal_purity_test.cpp LABELS unit)
