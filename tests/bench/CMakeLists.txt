@@ -13,3 +13,7 @@ target_link_libraries(p3p-bench PRIVATE ssl::geometry ssl::render benchmark::ben
 find_package(Threads REQUIRED)
 add_executable(rt-bench rt_bench.cpp)
 target_link_libraries(rt-bench PRIVATE ssl::rt benchmark::benchmark Threads::Threads ssl::warnings)
+
+# can-bench: DroneCAN RawCommand encode + send (mock bus) and reassembly.
+add_executable(can-bench can_bench.cpp)
+target_link_libraries(can-bench PRIVATE ssl::hal ssl::hal_mock benchmark::benchmark ssl::warnings)
