@@ -4,12 +4,18 @@ set -euo pipefail
 
 # Build and test toolchain, then the photographs the quality tests use as backgrounds:
 # scikit-image's sample images, GNOME's wallpapers and dwebp to decode the .webp ones.
+# Drivers: libgpiod 1.6 and libjpeg-turbo (MJPEG). Kernel-test VM (scripts/vm/): qemu, a
+# static busybox for the initramfs, cpio and kmod to build it, xz and make for the
+# out-of-tree gpio-sim, can-utils (cansend/candump as a real CAN peer inside the VM). The
+# Debian kernel, its headers and source are downloaded by scripts/vm/setup.sh, not installed.
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libpng-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format clang-tidy
   python3-skimage gnome-backgrounds webp
+  libgpiod-dev libturbojpeg0-dev
+  qemu-system-x86 busybox-static cpio kmod xz-utils make can-utils
 )
 
 missing=()

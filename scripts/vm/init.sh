@@ -1,0 +1,89 @@
+#!/bin/busybox sh
+# /init of the kernel-test VM: load the drivers, set up vcan0 and a gpio-sim chip, run the test.
+#
+# Runs as PID 1 from the initramfs that scripts/vm/setup.sh builds. The host's / arrives
+# read-only over virtio-9p (tag hostroot) and becomes the test's root through chroot, so the
+# project's normal, dynamically linked test binaries run unchanged. The run directory (tag
+# vmrun) holds cmd.sh (what to run) and mounts (writable shares: "TAG PATH" lines, mounted at
+# the same absolute path as on the host); the exit code goes back in vmrun/rc and on the
+# console as the line "ssl-vm: result rc=N".
+/bin/busybox --install -s /bin
+export PATH=/bin
+mount -t proc proc /proc
+mount -t sysfs sys /sys
+mount -t devtmpfs dev /dev
+# Kernel messages at warning level and above only: the console is the test's output.
+echo 4 >/proc/sys/kernel/printk
+
+fail() {
+  echo "ssl-vm: init: $*"
+  echo "ssl-vm: result rc=125"
+  poweroff -f
+}
+
+kv="$(uname -r)"
+while read -r ko; do
+  args=""
+  case "$ko" in
+    # One vivid instance with only the video capture node: /dev/video0. Error injection
+    # controls (Disconnect, Inject V4L2_BUF_FLAG_ERROR) are on by default (no_error_inj=0).
+    */vivid.ko) args="n_devs=1 node_types=0x1" ;;
+  esac
+  # shellcheck disable=SC2086
+  insmod "$ko" $args || fail "insmod $ko failed"
+done </modules.order
+
+# 9p shares: the host's / (read-only), the run directory and the writable build directories.
+p9="trans=virtio,version=9p2000.L,msize=262144"
+mount -t 9p -o "$p9,ro" hostroot /host || fail "cannot mount the host's / over 9p"
+for d in run tmp var/tmp; do mount -t tmpfs tmpfs "/host/$d" || fail "tmpfs on /$d"; done
+mkdir -p /host/run/ssl-vm
+mount -t 9p -o "$p9" vmrun /host/run/ssl-vm || fail "cannot mount the run directory"
+while read -r tag path; do
+  [ -n "$tag" ] || continue
+  mount -t 9p -o "$p9" "$tag" "/host$path" || fail "cannot mount $tag at $path"
+done </host/run/ssl-vm/mounts
+mount -t proc proc /host/proc
+mount -t sysfs sys /host/sys
+mount -t devtmpfs dev /host/dev
+mount -t configfs configfs /host/sys/kernel/config || fail "configfs"
+mount -t debugfs debugfs /host/sys/kernel/debug 2>/dev/null
+
+# CAN: one virtual bus.
+ip link add dev vcan0 type vcan || fail "ip link add vcan0"
+ip link set up vcan0 || fail "ip link set up vcan0"
+
+# GPIO: one simulated chip with 8 lines, 0-3 named (the tests look lines up by name too).
+sim=/host/sys/kernel/config/gpio-sim/ssl-sim
+mkdir -p "$sim/bank0" || fail "gpio-sim configfs"
+echo 8 >"$sim/bank0/num_lines"
+for i in 0 1 2 3; do
+  mkdir "$sim/bank0/line$i"
+  echo "ssl-line$i" >"$sim/bank0/line$i/name"
+done
+echo 1 >"$sim/live" || fail "gpio-sim: cannot bring the chip live"
+chip="$(cat "$sim/bank0/chip_name")"
+dev_name="$(cat "$sim/dev_name")"
+[ -c "/dev/$chip" ] || fail "gpio-sim: /dev/$chip missing"
+
+# The tests also reload vivid (to come back after its Disconnect control), so the modules
+# stay reachable from the chroot.
+mkdir -p /host/run/ssl-vm-modules
+mount --bind /lib/modules /host/run/ssl-vm-modules
+
+# What the tests need to know, and the proof that they run here and not on the host.
+export SSL_IN_VM=1
+export SSL_VM_KERNEL="$kv"
+export SSL_VM_VIDEO=/dev/video0
+export SSL_VM_CAN=vcan0
+export SSL_VM_GPIOCHIP="$chip"
+export SSL_VM_GPIO_SIM_SYSFS="/sys/devices/platform/$dev_name/$chip"
+export SSL_VM_MODULES="/run/ssl-vm-modules/$kv"
+echo "ssl-vm: ready: kernel $kv, /dev/video0, vcan0, $chip ($dev_name)"
+
+chroot /host /bin/bash /run/ssl-vm/cmd.sh
+rc=$?
+echo "$rc" >/host/run/ssl-vm/rc
+sync
+echo "ssl-vm: result rc=$rc"
+poweroff -f
