@@ -30,6 +30,7 @@ find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(hal)
+add_subdirectory(drivers)
 add_subdirectory(app)
 
 if(SSL_BUILD_TESTS)

@@ -1,4 +1,4 @@
-# tests/: GoogleTest suites (one label each: unit, quality, ablation) and the benchmark.
+# tests/: GoogleTest suites (one label each: unit, quality, ablation, kernel) and the benchmark.
 include(GoogleTest)
 
 # ssl_add_test(NAME SOURCES a.cpp b.cpp LIBS ssl::x LABELS unit)
@@ -16,6 +16,8 @@ add_subdirectory(unit/render)
 add_subdirectory(unit/app)
 add_subdirectory(unit/geometry)
 add_subdirectory(unit/hal)
+add_subdirectory(unit/drivers)
+add_subdirectory(kernel)
 add_subdirectory(quality)
 if(SSL_BUILD_BENCH)
   add_subdirectory(bench)

@@ -142,8 +142,9 @@ depmod -b "$kdir/root" "$kv"
 t_modules=$(date +%s.%N)
 
 # --- Initramfs: busybox, the modules in dependency order, /init ------------------------------
-# virtio_pci + 9p reach the host's /, then CAN, V4L2 (vivid) and GPIO (gpio-sim).
-wanted=(virtio_pci 9pnet_virtio 9p vcan can-raw can-bcm vivid configfs gpio-sim)
+# virtio_pci + 9p reach the host's /, then CAN (sch_tbf: a queue that fills, for ENOBUFS),
+# V4L2 (vivid) and GPIO (gpio-sim).
+wanted=(virtio_pci 9pnet_virtio 9p vcan can-raw can-bcm sch_tbf vivid configfs gpio-sim)
 ird="$kdir/initramfs"
 mkdir -p "$ird"/{bin,dev,proc,sys,host,lib/modules}
 cp /bin/busybox "$ird/bin/busybox"

@@ -1,0 +1,33 @@
+# tests/kernel: the drivers against real Linux drivers (vcan, vivid, gpio-sim) in a VM.
+#
+# Each test binary is one ctest test, label `kernel`, that boots the VM once
+# (scripts/vm/run-in-vm.sh) and runs the binary there. Without qemu or the Debian kernel the
+# test is reported as skipped (exit 77), never passed; SSL_VM_REQUIRED=1 (CI) makes it fail.
+# The binaries refuse to run outside the VM (kernel_test_main.cpp).
+set(SSL_VM_DIR ${PROJECT_SOURCE_DIR}/scripts/vm)
+
+# The one-time set-up (kernel download, gpio-sim build, initramfs) as its own test, so its
+# time is not charged to the first driver test; it is a no-op when the cache is ready.
+add_test(NAME kernel.vm_setup COMMAND ${SSL_VM_DIR}/setup.sh)
+set_tests_properties(kernel.vm_setup PROPERTIES
+  LABELS kernel FIXTURES_SETUP ssl_vm SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+add_library(ssl_kernel_test_main STATIC kernel_test_main.cpp)
+target_link_libraries(ssl_kernel_test_main PUBLIC GTest::gtest PRIVATE ssl::warnings)
+
+# ssl_add_kernel_test(NAME SOURCES a.cpp LIBS ssl::x): a GoogleTest binary run in the VM.
+function(ssl_add_kernel_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} ssl_kernel_test_main ssl::warnings)
+  target_compile_definitions(${name} PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME kernel.${name}
+    COMMAND ${SSL_VM_DIR}/run-in-vm.sh --share ${PROJECT_BINARY_DIR} --
+      $<TARGET_FILE:${name}> --gtest_output=xml:${CMAKE_CURRENT_BINARY_DIR}/${name}.xml)
+  set_tests_properties(kernel.${name} PROPERTIES
+    LABELS kernel SKIP_RETURN_CODE 77 FIXTURES_REQUIRED ssl_vm TIMEOUT 600)
+endfunction()
+
+ssl_add_kernel_test(ssl_socketcan_kernel_test
+  SOURCES socketcan_kernel_test.cpp
+  LIBS ssl::socketcan)
