@@ -2,9 +2,9 @@
 # ssl::drivers links them all for the application.
 add_subdirectory(common)
 add_subdirectory(socketcan)
-#TMP add_subdirectory(gpiod)
+add_subdirectory(gpiod)
 #TMP add_subdirectory(v4l2)
 
 add_library(ssl_drivers INTERFACE)
 add_library(ssl::drivers ALIAS ssl_drivers)
-target_link_libraries(ssl_drivers INTERFACE ssl::socketcan)
+target_link_libraries(ssl_drivers INTERFACE ssl::socketcan ssl::gpiod)

@@ -31,3 +31,7 @@ endfunction()
 ssl_add_kernel_test(ssl_socketcan_kernel_test
   SOURCES socketcan_kernel_test.cpp
   LIBS ssl::socketcan)
+
+ssl_add_kernel_test(ssl_gpiod_kernel_test
+  SOURCES gpiod_kernel_test.cpp
+  LIBS ssl::gpiod)
