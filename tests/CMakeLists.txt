@@ -1,4 +1,4 @@
-# tests/: GoogleTest suites (one label each: unit, quality, ablation) and the benchmark.
+# tests/: GoogleTest suites (one label each: unit, quality, ablation, kernel) and the benchmark.
 include(GoogleTest)
 
 # ssl_add_test(NAME SOURCES a.cpp b.cpp LIBS ssl::x LABELS unit)
@@ -19,6 +19,8 @@ add_subdirectory(unit/rt)
 add_subdirectory(unit/control)
 add_subdirectory(unit/tracking)
 add_subdirectory(unit/hal)
+add_subdirectory(unit/drivers)
+add_subdirectory(kernel)
 add_subdirectory(quality)
 if(SSL_BUILD_BENCH)
   add_subdirectory(bench)
