@@ -29,6 +29,7 @@ find_package(PNG REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(sim)
 add_subdirectory(app)
 
 if(SSL_BUILD_TESTS)

@@ -1,0 +1,100 @@
+// SimCamera: the vehicle's forward camera, rendering the target with core/render.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "base/image.hpp"
+#include "base/image_view.hpp"
+#include "base/result.hpp"
+#include "render/target_renderer.hpp"
+#include "sim/target_track.hpp"
+#include "sim/vehicle_model.hpp"
+#include "ssl/target.hpp"
+
+namespace ssl::sim {
+
+// The water's optics (a property of the world, not of the camera): Beer-Lambert attenuation
+// and the veiling light it tends to (core/render's model).
+struct WaterOptics {
+  double attenuation_per_m = 0.0;  // c (1/m); scenario D uses 0.3
+  double backscatter_dn = 0.0;     // B_inf (DN)
+};
+
+// The camera and what it does to the image. The camera frame is OpenCV's (x right, y down,
+// z forward). Mounted with zero angles it looks along the body's x axis, image x along body
+// y (right) and image y along body z (down); the mounting angles turn it from there.
+struct CameraParams {
+  render::PinholeIntrinsics intrinsics;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // optical centre, body frame
+  // Mounting angles about the body axes: heading about z (positive: looks to the right),
+  // pitch about y (positive: looks up, as a vehicle's nose-up pitch), roll about x.
+  double heading_rad = 0.0;
+  double pitch_rad = 0.0;
+  double roll_rad = 0.0;
+  double fps = 20.0;
+  // Image model (see render::RenderOptions): samples per pixel per axis (n x n), printed
+  // intensities, the background where rays miss the target, the lights' falloff towards
+  // the image corners, optical blur and sensor noise (added after rendering, per frame).
+  int supersample = 2;
+  double paper_dn = 230.0;
+  double ink_dn = 25.0;
+  double background_dn = 90.0;
+  double spot_falloff = 0.0;
+  double blur_sigma_px = 0.0;
+  double noise_sigma_dn = 0.0;
+};
+
+std::optional<std::string> validateCamera(const CameraParams& params);
+std::optional<std::string> validateOptics(const WaterOptics& optics);
+
+// A frame that is due: when it was taken and what the camera saw then. Rendering it is a
+// separate, costly step (render()), so a caller that drops frames does not pay for them.
+struct FrameEvent {
+  std::uint32_t sequence = 0;  // 0, 1, 2, ... per run
+  std::int64_t t_sample_ns = 0;
+  bool target_present = false;
+  Eigen::Isometry3d T_cam_target = Eigen::Isometry3d::Identity();  // X_cam = T X_target
+  Eigen::Isometry3d T_world_cam = Eigen::Isometry3d::Identity();
+};
+
+class SimCamera {
+ public:
+  SimCamera() = default;
+  SimCamera(const CameraParams& params, const WaterOptics& optics, TargetGeometry target,
+            std::uint64_t seed);
+
+  // Camera-to-body extrinsics: X_body = T_body_cam X_cam.
+  [[nodiscard]] const Eigen::Isometry3d& T_body_cam() const { return T_body_cam_; }
+  [[nodiscard]] const CameraParams& params() const { return params_; }
+  [[nodiscard]] const TargetGeometry& target() const { return target_; }
+  [[nodiscard]] std::int64_t periodNs() const;
+
+  // The frame taken at t_ns from `vehicle`, the target as `target` says.
+  [[nodiscard]] FrameEvent frame(std::uint32_t sequence, std::int64_t t_ns,
+                                 const VehicleState& vehicle,
+                                 const TargetTrack::State& target) const;
+
+  // Renders `frame` (width x height 8-bit). The noise of frame n is drawn from its own
+  // stream, so a frame renders the same whether or not the frames before it were rendered.
+  // Allocates the image (and the renderer's work buffers): a simulator path, not the
+  // vehicle's real-time one.
+  [[nodiscard]] Image<std::uint8_t> render(const FrameEvent& frame) const;
+
+  // An image shown where rays miss the target (resampled to the frame size); empty: the
+  // uniform background_dn. The camera keeps its own copy.
+  void setBackground(const Image<std::uint8_t>& background) { background_ = background; }
+
+ private:
+  CameraParams params_;
+  WaterOptics optics_;
+  TargetGeometry target_;
+  std::uint64_t seed_ = 0;
+  Eigen::Isometry3d T_body_cam_ = Eigen::Isometry3d::Identity();
+  Image<std::uint8_t> background_;
+};
+
+}  // namespace ssl::sim
