@@ -3,3 +3,24 @@ ssl_add_test(ssl_sim_vehicle_test
   SOURCES vehicle_model_test.cpp
   LIBS ssl::sim
   LABELS unit)
+
+ssl_add_test(ssl_sim_sensors_test
+  SOURCES sensors_test.cpp
+  LIBS ssl::sim
+  LABELS unit)
+
+ssl_add_test(ssl_sim_target_track_test
+  SOURCES target_track_test.cpp
+  LIBS ssl::sim
+  LABELS unit)
+
+# The camera test runs the detector on the rendered frames.
+ssl_add_test(ssl_sim_camera_test
+  SOURCES sim_camera_test.cpp
+  LIBS ssl::sim ssl::ssl
+  LABELS unit)
+
+ssl_add_test(ssl_sim_world_test
+  SOURCES sim_world_test.cpp
+  LIBS ssl::sim
+  LABELS unit)

@@ -2,6 +2,9 @@
 // geometry: surge thrusters at the CG's height, the lateral one at the CG).
 #pragma once
 
+#include <cmath>
+
+#include "sim/sim_world.hpp"
 #include "sim/vehicle_params.hpp"
 
 namespace ssl::sim::testing {
@@ -49,6 +52,23 @@ inline VehicleParams testVehicle() {
 inline double terminalSpeed(double lin, double quad, double force) {
   if (quad == 0.0) return force / lin;
   return (-lin + std::sqrt(lin * lin + 4.0 * quad * force)) / (2.0 * quad);
+}
+
+// A world for the world and camera tests: the test vehicle at (0, 0, 1) heading north, its
+// camera on the nose, the default target `target_range_m` ahead (north) at the same depth,
+// facing it; still, clear water; no sway, no schedule.
+inline SimConfig testConfig(double target_range_m = 5.0) {
+  SimConfig c;
+  c.vehicle.vehicle = testVehicle();
+  c.vehicle.camera.position_m = Eigen::Vector3d(0.6, 0.0, 0.0);
+  c.vehicle.camera.fps = 20.0;
+  c.vehicle.camera.supersample = 2;
+  c.vehicle.camera.noise_sigma_dn = 2.0;
+  c.vehicle.camera.blur_sigma_px = 0.6;
+  c.world.start.position_world_m = Eigen::Vector3d(0.0, 0.0, 1.0);
+  c.world.start.heading_rad = 0.0;
+  c.world.placement.pose.position_world_m = Eigen::Vector3d(target_range_m, 0.0, 1.0);
+  return c;
 }
 
 }  // namespace ssl::sim::testing
