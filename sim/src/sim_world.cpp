@@ -114,6 +114,9 @@ Result<SimWorld> SimWorld::create(const SimConfig& config, std::uint64_t seed) {
   w.collision_ = CollisionSensor(config.vehicle.collision, deriveSeed(seed, kStreamCollision));
   w.camera_ = SimCamera(config.vehicle.camera, config.world.optics, config.world.target,
                         deriveSeed(seed, kStreamCamera));
+  if (config.world.background_image.width() > 0) {
+    w.camera_.setBackground(config.world.background_image);
+  }
   w.board_ = boardOf(config.world.target, config.vehicle.collision.board_margin_m);
 
   w.state_.p_world_m = config.world.start.position_world_m;

@@ -46,6 +46,9 @@ struct WorldConfig {
   TargetGeometry target = TargetGeometry::defaultA3();
   TargetPlacement placement;
   std::vector<Distractor> distractors;  // held for scenario E; not rendered yet
+  // What the camera sees where its rays miss the target (resampled to the frame); empty:
+  // the camera's uniform background_dn.
+  Image<std::uint8_t> background_image;
   VehicleStart start;
   // Fixed integration step (ns), 1-5 ms sensible; sensor periods must be >= it. Sample
   // times fall on this grid: a sensor is sampled at the first step at or after it is due.

@@ -24,3 +24,13 @@ ssl_add_test(ssl_sim_world_test
   SOURCES sim_world_test.cpp
   LIBS ssl::sim
   LABELS unit)
+
+ssl_add_test(ssl_sim_yaml_test
+  SOURCES sim_yaml_test.cpp
+  LIBS ssl::sim_io
+  LABELS unit)
+
+ssl_add_test(ssl_sim_pacer_test
+  SOURCES real_time_pacer_test.cpp
+  LIBS ssl::sim_io
+  LABELS unit)
