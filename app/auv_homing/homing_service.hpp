@@ -1,0 +1,204 @@
+// HomingService: the homing program's work, as one step function per thread, and its handoffs.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "base/result.hpp"
+#include "control/homing_controller.hpp"
+#include "geometry/camera_model.hpp"
+#include "hal/camera.hpp"
+#include "hal/can_bus.hpp"
+#include "hal/dronecan/node.hpp"
+#include "hal/gpio.hpp"
+#include "hal/vehicle/collision_sensor.hpp"
+#include "hal/vehicle/depth_sensor.hpp"
+#include "hal/vehicle/imu.hpp"
+#include "hal/vehicle/kill_switch.hpp"
+#include "hal/vehicle/leak_sensor.hpp"
+#include "hal/vehicle/thrusters.hpp"
+#include "rt/latency_histogram.hpp"
+#include "rt/spsc_ring.hpp"
+#include "rt/triple_buffer.hpp"
+#include "service_messages.hpp"
+#include "ssl/detector.hpp"
+#include "ssl/target.hpp"
+#include "tracking/particle_filter.hpp"
+#include "tracking/tracker_config.hpp"
+
+namespace ssl::service {
+
+// ROI scheduling (issue 6): a full frame at least every full_frame_every frames and whenever
+// the tracker is not tracking with at least min_roi_confidence; otherwise one square ROI per
+// pattern the tracker predicts in the image, of side max(roi_size_px, roi_radius_scale x
+// predicted radius + 4 sigma), clipped to the frame.
+struct VisionConfig {
+  int full_frame_every = 10;
+  int roi_size_px = 100;
+  double roi_radius_scale = 3.0;
+  double min_roi_confidence = 0.3;
+};
+
+// Everything the service is built from (the configuration file gives it; tests fill it).
+struct ServiceParams {
+  std::optional<geometry::CameraModel> camera;  // required
+  TargetGeometry target = TargetGeometry::defaultA3();
+  Eigen::Isometry3d T_vehicle_cam = Eigen::Isometry3d::Identity();
+  DetectorConfig detector;
+  VisionConfig vision;
+  tracking::TrackerConfig tracker;
+  control::ControllerConfig controller;
+  hal::dronecan::NodeConfig node;
+  hal::ThrustersConfig thrusters;
+  hal::ImuConfig imu;
+  hal::DepthConfig depth;
+  hal::CollisionConfig collision;
+  hal::KillSwitchConfig kill_switch;
+  // The collision node reports volts (hal/vehicle/collision_sensor.hpp); the controller's
+  // threshold is in ADC counts: counts = volts x this (10-bit ADC on 3.3 V: 1023 / 3.3).
+  double collision_counts_per_volt = 1023.0 / 3.3;
+  // Horizontal motion the tracker assumes between frames when it has no velocity estimate:
+  // zero, with this 1-sigma speed (m/s) on each horizontal axis.
+  double motion_speed_sigma_m_s = 0.3;
+};
+
+// The hardware, as the HAL sees it. The service does not own these; they outlive it.
+// kill_switch and leak may be null only where the HAL has none (then they read as "never
+// received" and the failsafe trips on them, as it should).
+struct ServiceIo {
+  hal::Camera* camera = nullptr;
+  hal::CanBus* can = nullptr;
+  hal::GpioInput* kill_switch = nullptr;
+  hal::GpioInput* leak = nullptr;
+  hal::GpioOutput* lights = nullptr;
+};
+
+// Counters and latency, read at exit (and by tests) when the threads are stopped.
+struct ServiceStats {
+  std::uint64_t frames = 0;
+  std::uint64_t full_frames = 0;
+  std::uint64_t roi_frames = 0;
+  std::uint64_t frames_with_three = 0;  // frames where the pose came from three landmarks
+  std::uint64_t detect_errors = 0;      // frames dropped because detection failed
+  std::uint64_t pose_errors = 0;
+  std::uint64_t observations_dropped = 0;  // vision -> tracker ring full
+  std::uint64_t attitude_dropped = 0;
+  std::uint64_t records_dropped = 0;
+  std::uint64_t tracker_errors = 0;
+  std::uint64_t control_steps = 0;
+  std::uint64_t state_changes = 0;
+  // Frame capture -> the first RawCommand that carries a command computed from it.
+  rt::LatencyHistogram latency_full_ns;
+  rt::LatencyHistogram latency_roi_ns;
+  // Per-frame processing time on the vision thread (acquire done -> observation pushed).
+  rt::LatencyHistogram vision_full_ns;
+  rt::LatencyHistogram vision_roi_ns;
+  rt::LatencyHistogram tracker_ns;
+};
+
+// The program's work. One step function per thread; each is called by exactly one thread
+// (or, in lock-step, all by one), and the threads meet only in the lock-free handoffs:
+//   vision  --Observation (SPSC ring)-->   tracker   --TrackerOutput (triple buffer)--> controller
+//   tracker --TrackerOutput (triple buffer)--> vision (ROI hints)
+//   can     --AttitudeSample (SPSC ring)--> tracker
+//   can     --SensorSnapshot (triple buffer)--> controller --ThrusterDemand (triple buffer)--> can
+//   controller --ControlRecord (SPSC ring)--> telemetry (popRecord)
+// The CAN thread owns the bus, the DroneCAN node and every device on it; the vision thread
+// owns the camera and the detector; the tracker owns the particle filter; the controller
+// the state machine. Every buffer is sized in create(): the steps allocate nothing.
+class HomingService {
+ public:
+  static Result<std::unique_ptr<HomingService>> create(const ServiceParams& params,
+                                                       const ServiceIo& io, std::int64_t now_ns);
+  ~HomingService();
+  HomingService(const HomingService&) = delete;
+  HomingService& operator=(const HomingService&) = delete;
+
+  // Vision thread: waits up to timeout_ns for a frame, detects (full frame or ROIs), estimates
+  // the pose, hands the observation over, releases the frame. False if no frame came.
+  bool visionStep(std::int64_t timeout_ns, std::int64_t now_ns);
+  // Tracker thread: folds in the attitude samples and observations waiting. False if there
+  // was nothing to do.
+  bool trackerStep();
+  // Controller thread: one control step at now_ns on the latest estimate and sensors.
+  void controlStep(std::int64_t now_ns);
+  // Whether the tracker published an estimate the controller has not used yet (the control
+  // thread steps at once on it, besides its fixed rate: the frame-to-command latency).
+  [[nodiscard]] bool estimatePending() const;
+  // CAN thread: reads the bus (sensors), the GPIO inputs, sends the thruster command when
+  // its slot is due and the heartbeat.
+  void canStep(std::int64_t now_ns);
+  // CAN thread: thrusters to zero and disarmed (every exit path ends here).
+  void stopThrusters(std::int64_t now_ns);
+  // Telemetry thread: the next controller record, if any.
+  bool popRecord(ControlRecord& out);
+
+  [[nodiscard]] const ServiceStats& stats() const { return stats_; }
+  [[nodiscard]] control::HomingState state() const { return state_.load(); }
+  [[nodiscard]] const hal::Thrusters& thrusters() const { return *thrusters_; }
+  [[nodiscard]] const tracking::ParticleFilter& tracker() const { return *filter_; }
+  [[nodiscard]] const hal::dronecan::DroneCanNode& node() const { return *node_; }
+
+ private:
+  HomingService(const ServiceParams& params, const ServiceIo& io);
+  int scheduleRois(const TrackerOutput& hint, int width, int height);
+  tracking::MotionDelta motionBetween(std::int64_t t0_ns, std::int64_t t1_ns) const;
+  [[nodiscard]] const AttitudeSample* attitudeAt(std::int64_t t_ns) const;
+
+  ServiceParams params_;
+  ServiceIo io_;
+
+  // Vision thread.
+  std::optional<Detector> detector_;
+  std::uint64_t frame_count_ = 0;
+  std::array<Rect, 3> rois_{};
+  Observation obs_scratch_;
+
+  // Tracker thread.
+  std::optional<tracking::ParticleFilter> filter_;
+  std::array<AttitudeSample, 128> attitude_history_{};
+  std::size_t attitude_count_ = 0;
+  std::size_t attitude_head_ = 0;
+  std::int64_t last_update_ns_ = 0;
+  bool have_update_ = false;
+  TrackerOutput tracker_scratch_;
+
+  // Controller thread.
+  std::optional<control::HomingController> controller_;
+  std::uint64_t last_estimate_generation_ = 0;
+  ControlRecord record_scratch_;
+
+  // CAN thread.
+  std::unique_ptr<hal::dronecan::DroneCanNode> node_;
+  std::unique_ptr<hal::Thrusters> thrusters_;
+  std::unique_ptr<hal::Imu> imu_;
+  std::unique_ptr<hal::DepthSensor> depth_;
+  std::unique_ptr<hal::CollisionSensor> collision_;
+  std::unique_ptr<hal::KillSwitch> kill_;
+  std::unique_ptr<hal::LeakSensor> leak_;
+  SensorSnapshot sensors_;
+  std::uint64_t last_demand_generation_ = 0;
+  std::uint64_t last_commands_sent_ = 0;
+  ThrusterDemand pending_latency_;  // demand whose first RawCommand is awaited
+  bool latency_pending_ = false;
+  std::atomic<double> last_latency_ms_{0.0};  // CAN thread writes, controller reads
+
+  // Handoffs.
+  rt::SpscRing<Observation, 8> observations_;
+  rt::SpscRing<AttitudeSample, 256> attitudes_;
+  rt::TripleBuffer<TrackerOutput> estimate_for_control_;
+  rt::TripleBuffer<TrackerOutput> estimate_for_vision_;
+  rt::TripleBuffer<SensorSnapshot> sensors_for_control_;
+  rt::TripleBuffer<ThrusterDemand> demand_;
+  rt::SpscRing<ControlRecord, 256> records_;
+  std::atomic<control::HomingState> state_{control::HomingState::kSearch};
+  std::atomic<std::uint64_t> estimate_seq_{0};  // tracker: estimates published
+
+  ServiceStats stats_;
+};
+
+}  // namespace ssl::service

@@ -1,0 +1,136 @@
+// The service's threads (real time) and the single-threaded lock-step loop.
+#include "service_runner.hpp"
+
+#include <chrono>
+#include <thread>
+
+namespace ssl::service {
+namespace {
+
+constexpr std::int64_t kIdleSleepNs = 1'000'000;  // idle threads look again after 1 ms
+
+void sleepNs(std::int64_t ns) { std::this_thread::sleep_for(std::chrono::nanoseconds(ns)); }
+
+void drainRecords(HomingService& service, const RunOptions& options) {
+  ControlRecord r;
+  while (service.popRecord(r)) {
+    if (options.on_record) options.on_record(r);
+  }
+}
+
+// The control schedule shared by both runners: a fixed period, plus an immediate step when
+// a new estimate is waiting. Missed periods are skipped, not caught up (a burst of control
+// steps after a stall would only repeat the same command), and counted.
+class ControlSchedule {
+ public:
+  ControlSchedule(double rate_hz, std::int64_t start_ns)
+      : period_ns_(static_cast<std::int64_t>(1e9 / rate_hz)), next_ns_(start_ns) {}
+
+  bool due(std::int64_t now_ns, bool estimate_pending, RunSummary& summary) {
+    if (now_ns >= next_ns_) {
+      ++summary.control_cycles;
+      if (now_ns - next_ns_ > period_ns_) {
+        ++summary.control_deadline_misses;
+        next_ns_ = now_ns + period_ns_;
+      } else {
+        next_ns_ += period_ns_;
+      }
+      return true;
+    }
+    return estimate_pending;
+  }
+
+ private:
+  std::int64_t period_ns_;
+  std::int64_t next_ns_;
+};
+
+}  // namespace
+
+RunSummary runThreads(HomingService& service, const hal::Clock& clock, const RunOptions& options,
+                      const std::atomic<bool>& stop) {
+  RunSummary summary;
+  const std::int64_t t0 = clock.nowNs();
+  std::atomic<bool> stop_pipeline{false};
+  std::atomic<bool> stop_can{false};
+  auto started = [&](const char* name) {
+    if (options.on_thread_start) options.on_thread_start(name);
+  };
+  std::thread vision([&] {
+    started("vision");
+    while (!stop_pipeline.load(std::memory_order_relaxed)) {
+      (void)service.visionStep(100'000'000, clock.nowNs());
+    }
+  });
+  std::thread tracker([&] {
+    started("tracker");
+    while (!stop_pipeline.load(std::memory_order_relaxed)) {
+      if (!service.trackerStep()) sleepNs(kIdleSleepNs / 2);
+    }
+  });
+  RunSummary control_summary;
+  std::thread control([&] {
+    started("control");
+    ControlSchedule schedule(options.control_rate_hz, clock.nowNs());
+    while (!stop_pipeline.load(std::memory_order_relaxed)) {
+      const std::int64_t now = clock.nowNs();
+      if (schedule.due(now, service.estimatePending(), control_summary)) {
+        service.controlStep(now);
+      } else {
+        sleepNs(kIdleSleepNs / 2);
+      }
+    }
+  });
+  std::thread can([&] {
+    started("can");
+    while (!stop_can.load(std::memory_order_relaxed)) {
+      service.canStep(clock.nowNs());
+      sleepNs(kIdleSleepNs);
+    }
+    // Every way out of the run ends here: zero to the thrusters, disarmed.
+    service.stopThrusters(clock.nowNs());
+  });
+  while (!stop.load(std::memory_order_relaxed) &&
+         (options.duration_ns <= 0 || clock.nowNs() - t0 < options.duration_ns)) {
+    drainRecords(service, options);
+    sleepNs(20'000'000);
+  }
+  stop_pipeline.store(true);
+  vision.join();
+  tracker.join();
+  control.join();
+  // One more CAN cycle sees the controller's last demand; then the CAN thread stops it.
+  stop_can.store(true);
+  can.join();
+  drainRecords(service, options);
+  summary = control_summary;
+  summary.ran_ns = clock.nowNs() - t0;
+  return summary;
+}
+
+RunSummary runLockstep(HomingService& service, const hal::Clock& clock,
+                       const std::function<void(std::int64_t dt_ns)>& advance,
+                       const RunOptions& options, const std::atomic<bool>& stop,
+                       std::int64_t tick_ns) {
+  RunSummary summary;
+  const std::int64_t t0 = clock.nowNs();
+  ControlSchedule schedule(options.control_rate_hz, t0);
+  while (!stop.load(std::memory_order_relaxed) &&
+         (options.duration_ns <= 0 || clock.nowNs() - t0 < options.duration_ns)) {
+    advance(tick_ns);
+    const std::int64_t now = clock.nowNs();
+    service.canStep(now);
+    while (service.visionStep(0, now)) {
+    }
+    (void)service.trackerStep();
+    if (schedule.due(now, service.estimatePending(), summary)) service.controlStep(now);
+    service.canStep(now);
+    drainRecords(service, options);
+  }
+  service.stopThrusters(clock.nowNs());
+  drainRecords(service, options);
+  summary.ran_ns = clock.nowNs() - t0;
+  return summary;
+}
+
+}  // namespace ssl::service
