@@ -6,3 +6,8 @@ target_link_libraries(ssl-bench PRIVATE ssl::ssl ssl::render benchmark::benchmar
 # p3p-bench: the P3P solver's time per solve.
 add_executable(p3p-bench p3p_bench.cpp)
 target_link_libraries(p3p-bench PRIVATE ssl::geometry benchmark::benchmark ssl::warnings)
+
+# sim-bench: the simulator's camera frame (per supersampling), integration step, simulated second.
+add_executable(sim-bench sim_bench.cpp)
+target_link_libraries(sim-bench PRIVATE ssl::sim ssl::sim_io benchmark::benchmark ssl::warnings)
+target_compile_definitions(sim-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
