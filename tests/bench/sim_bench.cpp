@@ -64,7 +64,9 @@ void BM_RenderFrame(benchmark::State& state) {
   state.SetLabel(std::to_string(ss) + "x" + std::to_string(ss) + " samples, target at " +
                  std::to_string(state.range(1)) + " cm");
 }
-BENCHMARK(BM_RenderFrame)->ArgsProduct({{1, 2, 3, 4}, {2, 8}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderFrame)
+    ->ArgsProduct({{1, 2, 3, 4}, {50, 200, 800}})
+    ->Unit(benchmark::kMillisecond);
 
 // The same frame with core/render's own noise (std::normal_distribution) instead of the
 // camera's: why SimCamera adds the noise itself.
