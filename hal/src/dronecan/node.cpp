@@ -9,7 +9,10 @@ namespace ssl::hal::dronecan {
 DroneCanNode::DroneCanNode(CanBus& bus, const NodeConfig& config) : bus_(bus), config_(config) {}
 
 bool DroneCanNode::subscribe(const DataType& type, TransferHandler& handler) {
-  if (n_subs_ == kMaxSubscriptions || !receiver_.accept(type)) return false;
+  if (n_subs_ == kMaxSubscriptions || !receiver_.accept(type)) {
+    ++counters_.subscribe_failures;
+    return false;
+  }
   subs_[n_subs_++] = Subscription{type.id, &handler};
   return true;
 }

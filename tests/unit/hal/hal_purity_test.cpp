@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <string>
 
@@ -24,7 +23,6 @@ const std::set<std::string> kStandard = {
 
 TEST(HalPurity, OnlyStandardAndProjectHeaders) {
   const std::filesystem::path root = std::filesystem::path(SSL_SOURCE_DIR) / "hal";
-  const std::regex include_re(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
   int files = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
     const std::string ext = entry.path().extension().string();
@@ -35,15 +33,21 @@ TEST(HalPurity, OnlyStandardAndProjectHeaders) {
     int n = 0;
     while (std::getline(in, line)) {
       ++n;
-      std::smatch m;
-      if (!std::regex_search(line, m, include_re)) continue;
+      // "#include <x>" or "#include \"x\"" (std::regex trips a GCC 12 warning under ASan).
+      const std::size_t hash = line.find_first_not_of(" \t");
+      if (hash == std::string::npos || line.compare(hash, 8, "#include") != 0) continue;
+      const std::size_t open = line.find_first_of("<\"", hash + 8);
+      if (open == std::string::npos) continue;
+      const std::size_t close = line.find(line[open] == '<' ? '>' : '"', open + 1);
+      if (close == std::string::npos) continue;
+      const bool angle = line[open] == '<';
+      const std::string name = line.substr(open + 1, close - open - 1);
       const std::string where = entry.path().string() + ":" + std::to_string(n);
-      if (m[1] == "<") {
-        EXPECT_TRUE(kStandard.count(m[2])) << where << ": <" << m[2] << "> is not allowed in hal/";
+      if (angle) {
+        EXPECT_TRUE(kStandard.count(name)) << where << ": <" << name << "> is not allowed in hal/";
       } else {
-        const std::string h = m[2];
-        EXPECT_TRUE(h.rfind("hal/", 0) == 0 || h.rfind("base/", 0) == 0)
-            << where << ": \"" << h << "\" is not a hal/ or base/ header";
+        EXPECT_TRUE(name.rfind("hal/", 0) == 0 || name.rfind("base/", 0) == 0)
+            << where << ": \"" << name << "\" is not a hal/ or base/ header";
       }
     }
   }

@@ -33,8 +33,9 @@ struct NodeCounters {
   std::uint64_t tx_frames = 0;
   std::uint64_t tx_incomplete = 0;  // transfers cut short: the bus refused a frame
   std::uint64_t tx_encode_errors = 0;
-  std::uint64_t rx_bus_errors = 0;  // receive() returned kError
-  std::uint64_t dispatched = 0;     // transfers handed to handlers
+  std::uint64_t rx_bus_errors = 0;       // receive() returned kError
+  std::uint64_t dispatched = 0;          // transfers handed to handlers
+  std::uint64_t subscribe_failures = 0;  // subscribe() refused: a table is full (set-up bug)
 };
 
 class DroneCanNode {
