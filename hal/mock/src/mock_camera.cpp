@@ -65,6 +65,8 @@ IoResult MockCamera::acquire(std::int64_t /*timeout_ns*/, CameraFrame& frame) {
         ++counters_.dropped_size;
         continue;
       case FrameFault::kNone:
+      case FrameFault::kDuplicate:
+      case FrameFault::kCorrupt:
         break;
     }
     if (s.image.width() != format_.width || s.image.height() != format_.height) {
@@ -82,13 +84,23 @@ IoResult MockCamera::acquire(std::int64_t /*timeout_ns*/, CameraFrame& frame) {
     Image<std::uint8_t>& buf = buffers_[index];
     for (int y = 0; y < format_.height; ++y) {
       std::copy_n(s.image.view().row(y), format_.width, buf.view().row(y));
+      if (s.fault == FrameFault::kCorrupt && y % 7 == 3) {
+        std::uint8_t* row = buf.view().row(y);
+        for (int x = 0; x < format_.width; ++x) row[x] = static_cast<std::uint8_t>(x * 37 + y * 11);
+      }
     }
     held_[index] = true;
     frame.image = buf.view();
-    frame.sequence = sequence_++;
     frame.t_capture_ns = s.t_capture_ns;
     frame.buffer_index = static_cast<int>(index);
-    ++next_;
+    if (s.fault == FrameFault::kDuplicate && !repeat_pending_) {
+      repeat_pending_ = true;  // same frame, same sequence, once more on the next acquire
+      frame.sequence = sequence_;
+    } else {
+      repeat_pending_ = false;
+      frame.sequence = sequence_++;
+      ++next_;
+    }
     ++counters_.frames_ok;
     return IoResult::kOk;
   }

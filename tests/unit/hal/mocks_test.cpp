@@ -129,6 +129,28 @@ TEST(MockCamera, BadFramesAreDroppedAndCounted) {
   cam.release(f);
 }
 
+TEST(MockCamera, DuplicateAndCorruptFramesAreDeliveredAsGood) {
+  ManualClock clock(1000 * kMs);
+  MockCamera cam(clock, {8, 14, 30.0}, 2);
+  const Image<std::uint8_t> flat(8, 14, std::uint8_t{9});
+  cam.queue(flat.view(), 1, FrameFault::kDuplicate);
+  cam.queue(flat.view(), 2, FrameFault::kCorrupt);
+  CameraFrame a;
+  CameraFrame b;
+  ASSERT_EQ(cam.acquire(0, a), IoResult::kOk);
+  ASSERT_EQ(cam.acquire(0, b), IoResult::kOk);
+  EXPECT_EQ(a.sequence, b.sequence);  // the consumer must notice the repeat
+  EXPECT_EQ(a.t_capture_ns, b.t_capture_ns);
+  cam.release(a);
+  cam.release(b);
+  ASSERT_EQ(cam.acquire(0, a), IoResult::kOk);
+  EXPECT_EQ(a.sequence, 1u);
+  EXPECT_EQ(a.image.at(5, 0), 9);  // clean row
+  EXPECT_NE(a.image.at(5, 3), 9);  // garbage row
+  EXPECT_EQ(cam.counters().frames_ok, 3u);
+  cam.release(a);
+}
+
 TEST(MockCamera, DisconnectReopenAndStarvation) {
   ManualClock clock(1000 * kMs);
   MockCamera cam(clock, {8, 4, 30.0}, 1);

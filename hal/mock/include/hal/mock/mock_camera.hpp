@@ -19,6 +19,8 @@ enum class FrameFault : std::uint8_t {
   kShort,       // bytesused below the frame size: dropped_short
   kWrongSize,   // a frame of another size: dropped_size
   kDisconnect,  // the camera disappears here; it comes back after `reconnect_after` polls
+  kDuplicate,   // delivered twice with the same sequence number (a driver requeue bug)
+  kCorrupt,     // delivered as good, but every 7th row is garbage (unflagged corruption)
 };
 
 struct MockCameraCounters {
@@ -61,6 +63,7 @@ class MockCamera final : public Camera {
   CameraFormat format_;
   std::vector<Scripted> script_;
   std::size_t next_ = 0;
+  bool repeat_pending_ = false;  // the second delivery of a kDuplicate frame
   std::vector<Image<std::uint8_t>> buffers_;
   std::vector<bool> held_;
   std::uint32_t sequence_ = 0;
