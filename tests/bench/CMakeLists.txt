@@ -7,6 +7,10 @@ target_link_libraries(ssl-bench PRIVATE ssl::ssl ssl::render benchmark::benchmar
 add_executable(p3p-bench p3p_bench.cpp)
 target_link_libraries(p3p-bench PRIVATE ssl::geometry benchmark::benchmark ssl::warnings)
 
+# can-bench: DroneCAN RawCommand encode + send (mock bus) and reassembly.
+add_executable(can-bench can_bench.cpp)
+target_link_libraries(can-bench PRIVATE ssl::hal ssl::hal_mock benchmark::benchmark ssl::warnings)
+
 # sim-bench: the simulator's camera frame (per supersampling), integration step, simulated second.
 add_executable(sim-bench sim_bench.cpp)
 target_link_libraries(sim-bench PRIVATE ssl::sim ssl::sim_io benchmark::benchmark ssl::warnings)
