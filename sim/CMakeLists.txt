@@ -1,6 +1,7 @@
 # sim/: the simulated world (vehicle physics, water, target, sensors, camera). ssl::sim is pure
 # (standard library, Eigen and core only: no I/O, no clock, deterministic for a seed);
-# ssl::sim_io (sim/io) loads its YAML files and paces it against real time.
+# ssl::sim_io (sim/io) loads its YAML files and paces it against real time; ssl::sim_hal
+# (sim/hal) puts it behind the HAL interfaces (DroneCAN nodes on a virtual bus, a camera).
 add_library(ssl_sim
   src/random.cpp
   src/vehicle_params.cpp
@@ -17,3 +18,4 @@ target_link_libraries(ssl_sim PUBLIC ssl::render ssl::ssl ssl::base Eigen3::Eige
   PRIVATE ssl::warnings)
 
 add_subdirectory(io)
+add_subdirectory(hal)

@@ -34,3 +34,9 @@ ssl_add_test(ssl_sim_pacer_test
   SOURCES real_time_pacer_test.cpp
   LIBS ssl::sim_io
   LABELS unit)
+
+# The simulator behind the HAL, read by hal/vehicle's devices.
+ssl_add_test(ssl_sim_hal_test
+  SOURCES sim_hal_test.cpp
+  LIBS ssl::sim_hal ssl::hal
+  LABELS unit)

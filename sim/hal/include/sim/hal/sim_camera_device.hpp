@@ -1,0 +1,76 @@
+// SimCameraDevice: the simulated camera behind hal::Camera (rendered frames in a buffer pool).
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+
+#include "base/image.hpp"
+#include "hal/camera.hpp"
+#include "hal/clock.hpp"
+#include "sim/hal/spsc_ring.hpp"
+#include "sim/sim_world.hpp"
+
+namespace ssl::sim {
+
+// As a V4L2 camera with kBuffers mmap buffers: the simulator's thread renders each due
+// frame into a free buffer and queues it (deliver()); the consumer acquires the oldest
+// queued frame, reads it in place and releases it. When the consumer holds every buffer a
+// frame is dropped (counted; the sequence number has a gap), never blocking the simulator.
+// Buffers are allocated once; views stay valid from acquire() to release().
+//
+// acquire(timeout) with nothing queued: in lock-step (no `sleep_for`) it returns
+// kWouldBlock at once, since only the caller's own stepping can produce a frame; in real
+// time, with a `sleep_for(ns)` given (e.g. std::this_thread::sleep_for), it polls every
+// millisecond until the timeout on `clock`.
+class SimCameraDevice final : public hal::Camera {
+ public:
+  static constexpr int kBuffers = 4;
+  using SleepFn = std::function<void(std::int64_t ns)>;
+
+  SimCameraDevice(const CameraParams& params, const hal::Clock& clock, SleepFn sleep_for = {});
+
+  // Simulator thread: renders `frame` from `world` into a free buffer and queues it,
+  // stamped with the clock's time now (t_capture_ns). False (and counted) if no buffer is
+  // free. Rendering allocates (core/render); the buffers do not move.
+  bool deliver(const FrameEvent& frame, const SimWorld& world);
+
+  hal::IoResult acquire(std::int64_t timeout_ns, hal::CameraFrame& frame) override;
+  void release(const hal::CameraFrame& frame) override;
+  [[nodiscard]] hal::CameraFormat format() const override { return format_; }
+  [[nodiscard]] hal::CameraState state() const override { return hal::CameraState::kConnected; }
+  [[nodiscard]] hal::CameraCounters counters() const override;
+
+  // release() calls for a buffer not held (twice, or never acquired).
+  [[nodiscard]] std::uint64_t badReleases() const {
+    return bad_releases_.load(std::memory_order_relaxed);
+  }
+  // Frames dropped because the consumer held every buffer.
+  [[nodiscard]] std::uint64_t droppedNoBuffer() const {
+    return dropped_no_buffer_.load(std::memory_order_relaxed);
+  }
+
+ private:
+  struct Ready {
+    int index = -1;
+    std::uint32_t sequence = 0;
+    std::int64_t t_capture_ns = 0;
+  };
+
+  const hal::Clock& clock_;
+  SleepFn sleep_for_;
+  hal::CameraFormat format_;
+  std::array<Image<std::uint8_t>, kBuffers> buffers_;
+  SpscRing<Ready, 8> ready_;  // simulator -> consumer
+  SpscRing<int, 8> free_;     // consumer -> simulator
+  // Set from acquire() to release(): a second release of the same buffer is ignored
+  // (counted), so a consumer's bug cannot queue one buffer twice.
+  std::array<std::atomic<bool>, kBuffers> held_{};
+  std::atomic<std::uint64_t> frames_ok_{0};
+  std::atomic<std::uint64_t> bad_releases_{0};
+  std::atomic<std::uint64_t> dropped_no_buffer_{0};
+  std::atomic<std::uint64_t> dropped_size_{0};
+};
+
+}  // namespace ssl::sim
