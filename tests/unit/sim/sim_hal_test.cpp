@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <thread>
 #include <vector>
@@ -371,6 +372,50 @@ TEST(SimCanNetwork, CrossesThreadsWithoutLoss) {
   EXPECT_EQ(to_node.load(), kFrames);
   EXPECT_EQ(vehicle.counters().rx_overflow, 0U);
   EXPECT_EQ(node->counters().rx_overflow, 0U);
+}
+
+// The camera across threads: the simulator renders and delivers, the service acquires with
+// a timeout (sleeping), reads and releases. Every frame is either received, in order, or
+// counted as dropped (run under ThreadSanitizer by the tsan preset).
+TEST(SimCameraDevice, HandsFramesAcrossThreads) {
+  SimConfig c = testConfig(2.6);
+  c.vehicle.camera.intrinsics = render::PinholeIntrinsics{80, 60, 62.5, 62.5, 39.5, 29.5};
+  c.vehicle.camera.supersample = 1;
+  c.vehicle.camera.fps = 500.0;
+  Result<SimWorld> world = SimWorld::create(c, 5);
+  ASSERT_TRUE(world.ok()) << world.error().message;
+  const hal::SteadyClock clock;
+  SimHal sim(*world, clock, SimNodesConfig{},
+             [](std::int64_t ns) { std::this_thread::sleep_for(std::chrono::nanoseconds(ns)); });
+  constexpr std::uint32_t kFrames = 300;
+  std::atomic<bool> stop{false};
+  std::vector<std::uint32_t> received;
+  std::uint64_t checksum_errors = 0;
+  std::thread service([&] {
+    hal::Camera& cam = sim.camera();
+    hal::CameraFrame f;
+    while (!stop.load()) {
+      if (cam.acquire(5 * kMs, f) != hal::IoResult::kOk) continue;
+      received.push_back(f.sequence);
+      // The frame is whole: the target's paper is brighter than the background.
+      if (f.image.at(40, 30) < 100) ++checksum_errors;
+      cam.release(f);
+    }
+  });
+  while (world->counters().frames < kFrames) sim.advance(2 * kMs);
+  // Let the consumer drain what is queued, then stop it.
+  for (int i = 0;
+       i < 1000 &&
+       sim.cameraDevice().counters().frames_ok + sim.cameraDevice().droppedNoBuffer() < kFrames;
+       ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  stop = true;
+  service.join();
+  EXPECT_EQ(received.size() + sim.cameraDevice().droppedNoBuffer(), kFrames);
+  for (std::size_t i = 1; i < received.size(); ++i) ASSERT_GT(received[i], received[i - 1]);
+  EXPECT_EQ(checksum_errors, 0U);
+  EXPECT_EQ(sim.cameraDevice().badReleases(), 0U);
 }
 
 }  // namespace
