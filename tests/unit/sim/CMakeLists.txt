@@ -40,3 +40,7 @@ ssl_add_test(ssl_sim_hal_test
   SOURCES sim_hal_test.cpp
   LIBS ssl::sim_hal ssl::hal
   LABELS unit)
+
+ssl_add_test(ssl_sim_purity_test
+  SOURCES sim_purity_test.cpp
+  LABELS unit)

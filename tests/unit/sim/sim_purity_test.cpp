@@ -1,0 +1,69 @@
+// sim/ is pure where it must be: the world (sim/include, sim/src) includes only C++ standard
+// headers without clocks, threads or I/O, Eigen, and core's headers; the HAL adapters
+// (sim/hal) also hal/'s, and atomics, but no OS headers. sim/io is where I/O and the clock live.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::set<std::string> kPureStandard = {
+    "algorithm",        "array",  "cassert", "cmath",    "cstddef", "cstdint",
+    "cstring",          "limits", "numbers", "optional", "span",    "sstream",
+    "initializer_list", "string", "utility", "vector",   "memory",  "variant"};
+
+struct Rule {
+  std::string folder;                 // under sim/
+  std::set<std::string> extra_std;    // standard headers allowed on top of kPureStandard
+  std::vector<std::string> projects;  // allowed "..." prefixes
+};
+
+int scan(const Rule& rule) {
+  const std::filesystem::path root = std::filesystem::path(SSL_SOURCE_DIR) / "sim" / rule.folder;
+  int files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".hpp" && ext != ".cpp") continue;
+    ++files;
+    std::ifstream in(entry.path());
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+      ++n;
+      const std::size_t hash = line.find_first_not_of(" \t");
+      if (hash == std::string::npos || line.compare(hash, 8, "#include") != 0) continue;
+      const std::size_t open = line.find_first_of("<\"", hash + 8);
+      if (open == std::string::npos) continue;
+      const std::size_t close = line.find(line[open] == '<' ? '>' : '"', open + 1);
+      if (close == std::string::npos) continue;
+      const std::string name = line.substr(open + 1, close - open - 1);
+      const std::string where = entry.path().string() + ":" + std::to_string(n);
+      if (line[open] == '<') {
+        const bool ok = kPureStandard.count(name) != 0 || rule.extra_std.count(name) != 0 ||
+                        name.rfind("Eigen/", 0) == 0;
+        EXPECT_TRUE(ok) << where << ": <" << name << "> is not allowed in sim/" << rule.folder;
+      } else {
+        bool ok = false;
+        for (const std::string& p : rule.projects) ok = ok || name.rfind(p, 0) == 0;
+        EXPECT_TRUE(ok) << where << ": \"" << name << "\" is not allowed in sim/" << rule.folder;
+      }
+    }
+  }
+  return files;
+}
+
+TEST(SimPurity, TheWorldHasNoClockThreadsOrIo) {
+  const std::vector<std::string> core{"sim/", "base/", "render/", "ssl/"};
+  const int files = scan({"include", {}, core}) + scan({"src", {}, core});
+  EXPECT_GT(files, 15);  // the scan found the sources
+}
+
+TEST(SimPurity, TheHalAdaptersHaveNoOsHeaders) {
+  EXPECT_GT(scan({"hal", {"atomic", "functional"}, {"sim/", "base/", "hal/"}}), 8);
+}
+
+}  // namespace
