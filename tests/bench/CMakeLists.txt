@@ -13,5 +13,6 @@ target_link_libraries(can-bench PRIVATE ssl::hal ssl::hal_mock benchmark::benchm
 
 # sim-bench: the simulator's camera frame (per supersampling), integration step, simulated second.
 add_executable(sim-bench sim_bench.cpp)
-target_link_libraries(sim-bench PRIVATE ssl::sim ssl::sim_io benchmark::benchmark ssl::warnings)
+target_link_libraries(sim-bench PRIVATE ssl::sim ssl::sim_io ssl::sim_hal ssl::hal benchmark::benchmark
+  ssl::warnings)
 target_compile_definitions(sim-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

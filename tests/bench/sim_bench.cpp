@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "hal/can_bus.hpp"
+#include "sim/hal/sim_hal.hpp"
 #include "sim/io/sim_yaml.hpp"
 #include "sim/sim_world.hpp"
 
@@ -118,6 +120,26 @@ void BM_SimulatedSecondWithoutRendering(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SimulatedSecondWithoutRendering)->Unit(benchmark::kMillisecond);
+
+// The same second behind the HAL: every sample encoded as DroneCAN frames on the virtual
+// bus (and drained on the vehicle's side), the ESCs' status and heartbeats; no rendering.
+void BM_SimulatedSecondOnTheCanBus(benchmark::State& state) {
+  ssl::Result<SimWorld> w = SimWorld::create(starbugInTank(), 1);
+  ssl::sim::SimTimeClock clock(*w);
+  ssl::sim::SimHal sim(*w, clock);
+  sim.setRenderFrames(false);
+  std::uint64_t frames = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < 500; ++i) {
+      sim.advance(2'000'000);
+      ssl::hal::CanFrame f;
+      while (sim.canBus().receive(f) == ssl::hal::IoResult::kOk) ++frames;
+    }
+  }
+  state.counters["can_frames_per_sim_s"] =
+      static_cast<double>(frames) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_SimulatedSecondOnTheCanBus)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
