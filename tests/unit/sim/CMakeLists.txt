@@ -44,3 +44,9 @@ ssl_add_test(ssl_sim_hal_test
 ssl_add_test(ssl_sim_purity_test
   SOURCES sim_purity_test.cpp
   LABELS unit)
+
+# Replaces the global operator new to count allocations: its own executable.
+ssl_add_test(ssl_sim_alloc_test
+  SOURCES sim_alloc_test.cpp
+  LIBS ssl::sim_hal
+  LABELS unit)
