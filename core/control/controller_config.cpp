@@ -55,6 +55,7 @@ PidConfig defaultYawPid() {
   c.output_max = 10.0;
   c.rate_limit_per_s = 40.0;
   c.derivative_filter_s = 0.1;
+  c.integral_zone = 0.2;  // rad
   c.wrap_angle = true;
   return c;
 }
@@ -68,6 +69,7 @@ PidConfig defaultDepthPid() {
   c.output_max = 40.0;
   c.rate_limit_per_s = 100.0;
   c.derivative_filter_s = 0.15;
+  c.integral_zone = 0.3;  // m
   return c;
 }
 
@@ -81,6 +83,7 @@ PidConfig defaultSurgePid() {
   c.rate_limit_per_s = 60.0;
   c.derivative_filter_s = 0.2;
   c.integral_limit = 10.0;
+  c.integral_zone = 0.3;  // m
   return c;
 }
 

@@ -156,16 +156,19 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
     return std::clamp(d, c.depth.min_depth_m, c.depth.max_depth_m);
   };
 
-  // ---- Transitions (at most one per step, except into and out of SAFE).
+  // ---- Transitions: at most one per step (leaving SAFE is one: SEARCH runs a step first).
   const bool safe = fs.action == FailsafeAction::kKill || fs.action == FailsafeAction::kSafeStop ||
                     fs.action == FailsafeAction::kSafeSurface;
+  bool transitioned = false;
   if (safe) {
     if (state_ != HomingState::kSafe) enter(HomingState::kSafe, now, yaw);
+    transitioned = true;
   } else if (state_ == HomingState::kSafe) {
     enter(HomingState::kSearch, now, yaw);
+    transitioned = true;
   }
   const bool dock = c.home.standoff_m == 0.0;
-  switch (state_) {
+  switch (transitioned ? HomingState::kSafe : state_) {
     case HomingState::kSearch:
       if (seen) enter(HomingState::kAlign, now, yaw);
       break;
@@ -226,7 +229,10 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
       double lead = wrapPi(yaw_demand_rad_ + rate * dt_s - yaw);
       lead = std::clamp(lead, -c.search.max_yaw_lead_rad, c.search.max_yaw_lead_rad);
       if (std::isfinite(yaw)) yaw_demand_rad_ = wrapPi(yaw + lead);
-      if (std::isfinite(yaw)) turned_rad_ += wrapPi(yaw - last_yaw_rad_);
+      if (std::isfinite(yaw)) {
+        turned_rad_ += wrapPi(yaw - last_yaw_rad_);
+        last_yaw_rad_ = yaw;
+      }
       bool next_depth = false;
       if (c.search.depth_step == DepthStep::kFullTurn) {
         if (std::abs(turned_rad_) >= kTwoPi) {

@@ -26,17 +26,25 @@ Status nonNegative(double v, const std::string& field) {
 
 Status validatePid(const PidConfig& c, const std::string& prefix) {
   const std::string p = prefix.empty() ? "" : prefix + ".";
-  for (const auto& [v, name] : {std::pair{c.kp, "kp"}, std::pair{c.ki, "ki"}, std::pair{c.kd, "kd"},
-                                std::pair{c.rate_limit_per_s, "rate_limit_per_s"},
-                                std::pair{c.derivative_filter_s, "derivative_filter_s"},
-                                std::pair{c.tracking_gain_per_s, "tracking_gain_per_s"},
-                                std::pair{c.integral_limit, "integral_limit"}}) {
+  const std::pair<double, const char*> non_negative[] = {
+      {c.kp, "kp"},
+      {c.ki, "ki"},
+      {c.kd, "kd"},
+      {c.rate_limit_per_s, "rate_limit_per_s"},
+      {c.derivative_filter_s, "derivative_filter_s"},
+      {c.tracking_gain_per_s, "tracking_gain_per_s"},
+      {c.integral_limit, "integral_limit"},
+      {c.integral_zone, "integral_zone"},
+  };
+  for (const auto& [v, name] : non_negative) {
     if (Status s = nonNegative(v, p + name); !s) return s;
   }
-  if (!std::isfinite(c.output_min))
+  if (!std::isfinite(c.output_min)) {
     return Error{p + "output_min: must be finite, got " + num(c.output_min)};
-  if (!std::isfinite(c.output_max))
+  }
+  if (!std::isfinite(c.output_max)) {
     return Error{p + "output_max: must be finite, got " + num(c.output_max)};
+  }
   if (!(c.output_min < c.output_max)) {
     return Error{p + "output_max: must be > output_min (" + num(c.output_min) + "), got " +
                  num(c.output_max)};
@@ -105,8 +113,9 @@ double Pid::step(double setpoint, double measurement, double rate, bool have_rat
   t.output = out;
 
   // Integrate after computing the output (the output uses the integral so far). With ki = 0
-  // there is no integral action at all (back-calculation would otherwise build a term).
-  if (c.ki > 0.0) {
+  // there is no integral action at all (back-calculation would otherwise build a term);
+  // outside the integral zone neither.
+  if (c.ki > 0.0 && (c.integral_zone <= 0.0 || std::abs(error) <= c.integral_zone)) {
     switch (c.anti_windup) {
       case AntiWindup::kNone:
         integral_ += c.ki * error * dt_s;
@@ -125,8 +134,9 @@ double Pid::step(double setpoint, double measurement, double rate, bool have_rat
       }
     }
   }
-  if (c.integral_limit > 0.0)
+  if (c.integral_limit > 0.0) {
     integral_ = std::clamp(integral_, -c.integral_limit, c.integral_limit);
+  }
   terms_ = t;
   return out;
 }

@@ -35,6 +35,11 @@ struct PidConfig {
   double tracking_gain_per_s = 0.0;
   // |integral term| bound (output units); 0: none besides the anti-windup.
   double integral_limit = 0.0;
+  // Integrate only while |error| <= this (error units); 0: always. The integral is for the
+  // small steady error a disturbance leaves (current, buoyancy); during a large transient (a
+  // 4 m approach, a 1 m depth step) it would only build up a term that then takes a long
+  // time to unwind and overshoots. Outside the zone the integral is kept, not cleared.
+  double integral_zone = 0.0;
   // The error and measurement differences are angles: wrapped to (-pi, pi].
   bool wrap_angle = false;
 };

@@ -197,6 +197,21 @@ TEST(Pid, IntegralLimitBoundsTheIntegralTerm) {
   EXPECT_DOUBLE_EQ(pid.integral(), 0.5);
 }
 
+// Outside the integral zone the integral is held (not integrated, not cleared).
+TEST(Pid, IntegralZoneIntegratesOnlySmallErrors) {
+  PidConfig c = pd(0.0, 0.0);
+  c.ki = 1.0;
+  c.integral_zone = 0.5;
+  c.anti_windup = AntiWindup::kNone;
+  Pid pid(c);
+  for (int i = 0; i < 20; ++i) pid.update(0.4, 0.0, kDt);  // inside: 20 * 0.05 * 0.4
+  EXPECT_NEAR(pid.integral(), 0.4, 1e-12);
+  for (int i = 0; i < 20; ++i) pid.update(3.0, 0.0, kDt);  // outside: held
+  EXPECT_NEAR(pid.integral(), 0.4, 1e-12);
+  for (int i = 0; i < 20; ++i) pid.update(-0.5, 0.0, kDt);  // the edge counts as inside
+  EXPECT_NEAR(pid.integral(), -0.1, 1e-12);
+}
+
 TEST(Pid, NoIntegralActionWhenKiIsZero) {
   PidConfig c = pd(1.0, 0.0);
   c.output_max = 0.5;

@@ -88,8 +88,7 @@ TEST(ThrusterAllocator, SaturationKeepsYawAndScalesSurge) {
   // Max surge with 10 N m of yaw on the four horizontal thrusters: each gives
   // 25 * sqrt(0.5) N of surge per unit; yaw takes 10 / (4 * 25 * 0.3536) = 0.283 of the
   // command on each, leaving 0.717: surge = 4 * 0.717 * 17.68 N = 50.7 N.
-  EXPECT_NEAR(out.achieved[kSurge], 4.0 * (1.0 - 10.0 / (4 * 25 * 0.35355339)) * 17.6776695,
-              1e-3);
+  EXPECT_NEAR(out.achieved[kSurge], 4.0 * (1.0 - 10.0 / (4 * 25 * 0.35355339)) * 17.6776695, 1e-3);
   EXPECT_EQ(out.level_scale[0], 1.0);  // the yaw level
   EXPECT_LT(out.level_scale[2], 1.0);  // surge and sway
 }

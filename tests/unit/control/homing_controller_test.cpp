@@ -1,0 +1,523 @@
+// HomingController: each state transition and each failsafe with its expected outcome, then
+// closed-loop scenarios on the test plant (the paper's experiments A and C, with a current).
+#include "control/homing_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "control/angle.hpp"
+#include "vehicle_fixture.hpp"
+
+namespace ssl::control {
+namespace {
+
+using test::kPi;
+using test::Sim;
+using test::testConfig;
+
+constexpr double kDeg = kPi / 180.0;
+
+// Puts the target at `bearing_rad` and `range_m` from the plant's current pose, at the
+// plant's depth.
+void placeTarget(Sim& sim, double bearing_rad, double range_m) {
+  const double heading = sim.plant.yaw_rad + bearing_rad;
+  sim.world.target_m = {sim.plant.north_m + range_m * std::cos(heading),
+                        sim.plant.east_m + range_m * std::sin(heading), sim.plant.depth_m};
+}
+
+bool allZero(const ControllerOutput& out) { return out.thrusters.isZero(0.0); }
+
+// ---- Configuration --------------------------------------------------------------------------
+
+TEST(ControllerConfig, DefaultsWithAnAllocationAreValid) {
+  EXPECT_TRUE(testConfig().validate().ok()) << testConfig().validate().error().message;
+  // Without an allocation matrix the configuration is refused.
+  EXPECT_EQ(ControllerConfig{}.validate().error().message,
+            "allocation.thruster_count: must be in 1..8, got 0");
+}
+
+TEST(ControllerConfig, ValidateNamesTheField) {
+  ControllerConfig c = testConfig();
+  c.search.depths_m = {1.0, 2.0, 12.0};
+  EXPECT_EQ(c.validate().error().message,
+            "search.depths_m[2]: must be within 0.3..10 (depth.min_depth_m..depth.max_depth_m), "
+            "got 12");
+  c = testConfig();
+  c.search.depths_m.clear();
+  EXPECT_EQ(c.validate().error().message, "search.depths_m: must list at least one depth");
+  c = testConfig();
+  c.yaw_pid.wrap_angle = false;
+  EXPECT_EQ(c.validate().error().message, "yaw_pid.wrap_angle: must be true (yaw is an angle)");
+  c = testConfig();
+  c.surge_pid.kd = -1.0;
+  EXPECT_EQ(c.validate().error().message, "surge_pid.kd: must be finite and >= 0, got -1");
+  c = testConfig();
+  c.depth.max_depth_m = 25.0;
+  EXPECT_EQ(c.validate().error().message,
+            "depth.max_depth_m: must be <= failsafe.max_depth_m (20), got 25");
+  c = testConfig();
+  c.target.min_confidence = 1.5;
+  EXPECT_EQ(c.validate().error().message, "target.min_confidence: must be within 0..1, got 1.5");
+  c = testConfig();
+  c.failsafe.camera_timeout_s = -2.0;
+  EXPECT_EQ(c.validate().error().message,
+            "failsafe.camera_timeout_s: must be finite and > 0, got -2");
+  // Thrusters that cannot yaw (only the two vertical ones and one pushing forward).
+  c = testConfig();
+  c.allocation.thruster_count = 3;
+  c.allocation.matrix.col(0) = c.allocation.matrix.col(4);
+  c.allocation.matrix.col(1) = c.allocation.matrix.col(5);
+  c.allocation.matrix.col(2) << 25, 0, 0, 0, 0, 0;
+  EXPECT_EQ(c.validate().error().message,
+            "allocation.matrix: the thrusters cannot command yaw on its own (homing needs surge, "
+            "heave and yaw)");
+  EXPECT_FALSE(HomingController::create(c).ok());
+}
+
+// ---- SEARCH ---------------------------------------------------------------------------------
+
+// Nothing in view: the vehicle spins at the search rate (after the start transient).
+TEST(HomingController, SearchSpinsAtTheConfiguredRate) {
+  Sim sim(testConfig());
+  sim.world.target_present = false;
+  sim.run(20.0);
+  const double r = sim.plant.r;
+  EXPECT_NEAR(r, 0.2, 0.01);
+  EXPECT_EQ(sim.history.back().state, HomingState::kSearch);
+  EXPECT_DOUBLE_EQ(sim.history.back().out.wrench[kSurge], 0.0);
+}
+
+// The depth list is stepped through after each full turn: 1 m, then 2 m after 2 pi of yaw.
+TEST(HomingController, SearchStepsDepthAfterEachFullTurn) {
+  Sim sim(testConfig());
+  sim.world.target_present = false;
+  double turned = 0.0;
+  double last_yaw = sim.plant.yaw_rad;
+  int index = 0;
+  int steps = 0;
+  while (index == 0 && steps++ < 2000) {
+    const auto& rec = sim.step();
+    turned += wrapPi(sim.plant.yaw_rad - last_yaw);
+    last_yaw = sim.plant.yaw_rad;
+    index = static_cast<int>(rec.out.search_depth_index);
+    if (index == 0) {
+      EXPECT_EQ(rec.out.depth_demand_m, 1.0);
+    }
+  }
+  ASSERT_EQ(index, 1);
+  EXPECT_NEAR(turned, 2 * kPi, 0.05);  // stepped when the measured yaw completed a turn
+  EXPECT_EQ(sim.history.back().out.depth_demand_m, 2.0);
+  // The depth controller takes the vehicle there.
+  sim.run(15.0);
+  EXPECT_NEAR(sim.plant.depth_m, 2.0, 0.1);
+}
+
+TEST(HomingController, SearchStepsDepthOnATimerAndWrapsAround) {
+  ControllerConfig c = testConfig();
+  c.search.depth_step = DepthStep::kTimer;
+  c.search.step_period_s = 5.0;
+  Sim sim(c);
+  sim.world.target_present = false;
+  sim.run(4.9);
+  EXPECT_EQ(sim.history.back().out.search_depth_index, 0U);
+  sim.run(0.2);
+  EXPECT_EQ(sim.history.back().out.search_depth_index, 1U);
+  sim.run(10.0);
+  EXPECT_EQ(sim.history.back().out.search_depth_index, 0U);  // 3 depths: 0, 1, 2, 0
+}
+
+// The yaw demand never leads the vehicle by more than max_yaw_lead_rad, even if the vehicle
+// cannot turn (here: the plant's yaw is frozen).
+TEST(HomingController, SearchYawDemandWaitsForTheVehicle) {
+  Sim sim(testConfig());
+  sim.world.target_present = false;
+  for (int i = 0; i < 200; ++i) {
+    const auto& rec = sim.step([](ControllerInputs& in) {
+      in.attitude.yaw_rad = 0.3;
+      in.attitude.yaw_rate_rad_s = 0.0;
+    });
+    ASSERT_LE(std::abs(wrapPi(rec.out.yaw_demand_rad - 0.3)), 0.5 + 1e-12);
+  }
+}
+
+// ---- Transitions ------------------------------------------------------------------------------
+
+TEST(HomingController, SearchGoesToAlignOnlyOnAConfidentFreshEstimate) {
+  Sim sim(testConfig());
+  placeTarget(sim, 10 * kDeg, 5.0);
+  // Low confidence: not seen.
+  EXPECT_EQ(sim.step([](ControllerInputs& in) { in.target.confidence = 0.3; }).state,
+            HomingState::kSearch);
+  // Stale estimate (0.6 s old, limit 0.5 s): not seen.
+  EXPECT_EQ(sim.step([](ControllerInputs& in) { in.target.t_ns -= 600'000'000; }).state,
+            HomingState::kSearch);
+  // Fresh and confident: ALIGN, and the yaw demand points at the target.
+  const auto& rec = sim.step();
+  EXPECT_EQ(rec.state, HomingState::kAlign);
+  EXPECT_TRUE(rec.out.target_seen);
+  EXPECT_NEAR(rec.out.bearing_rad, 10 * kDeg, 0.01);
+  EXPECT_NEAR(wrapPi(rec.out.yaw_demand_rad - (sim.plant.yaw_rad + 10 * kDeg)), 0.0, 0.02);
+}
+
+// ALIGN -> HOME needs |bearing| within tolerance for the whole dwell (1 s); leaving the
+// tolerance restarts the dwell.
+TEST(HomingController, AlignNeedsTheBearingWithinToleranceForTheDwell) {
+  ControllerConfig c = testConfig();
+  Sim sim(c);
+  placeTarget(sim, 2 * kDeg, 5.0);
+  auto at_bearing = [&](double bearing) {
+    return sim.step([&](ControllerInputs& in) {
+      in.target.p_vehicle_target_m = {5.0 * std::cos(bearing), 5.0 * std::sin(bearing), 0.0};
+    });
+  };
+  EXPECT_EQ(at_bearing(2 * kDeg).state, HomingState::kAlign);
+  for (int i = 0; i < 15; ++i) EXPECT_EQ(at_bearing(2 * kDeg).state, HomingState::kAlign);
+  EXPECT_EQ(at_bearing(8 * kDeg).state, HomingState::kAlign);  // out: dwell restarts
+  // Within tolerance from this step: 20 more steps (0.95 s later) is not enough...
+  for (int i = 0; i < 20; ++i) ASSERT_EQ(at_bearing(-3 * kDeg).state, HomingState::kAlign) << i;
+  EXPECT_EQ(at_bearing(-3 * kDeg).state, HomingState::kHome);  // ...1.0 s later is
+}
+
+TEST(HomingController, AlignLosesTheTargetToLostThenBackToAlign) {
+  Sim sim(testConfig());
+  placeTarget(sim, 20 * kDeg, 5.0);
+  ASSERT_EQ(sim.step().state, HomingState::kAlign);
+  const double demand = sim.history.back().out.yaw_demand_rad;
+  sim.world.target_present = false;
+  const auto& lost = sim.step();
+  EXPECT_EQ(lost.state, HomingState::kLost);
+  // LOST holds the heading demanded last and demands no surge or sway.
+  EXPECT_DOUBLE_EQ(lost.out.yaw_demand_rad, demand);
+  EXPECT_EQ(lost.out.wrench[kSurge], 0.0);
+  EXPECT_EQ(lost.out.wrench[kSway], 0.0);
+  sim.world.target_present = true;
+  EXPECT_EQ(sim.step().state, HomingState::kAlign);
+}
+
+TEST(HomingController, LostGoesBackToSearchAfterTheTimeout) {
+  Sim sim(testConfig());  // lost.timeout_s = 10
+  placeTarget(sim, 0.0, 5.0);
+  ASSERT_EQ(sim.step().state, HomingState::kAlign);
+  sim.world.target_present = false;
+  ASSERT_EQ(sim.step().state, HomingState::kLost);
+  sim.run(9.9);
+  EXPECT_EQ(sim.history.back().state, HomingState::kLost);
+  sim.run(0.15);
+  EXPECT_EQ(sim.history.back().state, HomingState::kSearch);
+}
+
+// The collision sensor must exceed the threshold (300): 300 itself is not contact.
+TEST(HomingController, HomeGoesToDockedWhenTheCollisionAdcExceedsTheThreshold) {
+  Sim sim(testConfig());
+  placeTarget(sim, 0.0, 3.0);
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 5.0));
+  EXPECT_EQ(sim.step([](ControllerInputs& in) { in.collision_adc = 300; }).state,
+            HomingState::kHome);
+  EXPECT_EQ(sim.step([](ControllerInputs& in) { in.collision_adc = 301; }).state,
+            HomingState::kDocked);
+  // DOCKED is final: the target disappearing does not change it.
+  sim.world.target_present = false;
+  sim.run(20.0);
+  EXPECT_EQ(sim.history.back().state, HomingState::kDocked);
+}
+
+TEST(HomingController, DockedActions) {
+  for (const DockedAction action :
+       {DockedAction::kStop, DockedAction::kHold, DockedAction::kBackOff}) {
+    ControllerConfig c = testConfig();
+    c.docked.action = action;
+    Sim sim(c);
+    placeTarget(sim, 0.0, 3.0);
+    ASSERT_TRUE(sim.runUntil(HomingState::kHome, 5.0));
+    const auto& docked = sim.step([](ControllerInputs& in) { in.collision_adc = 900; });
+    ASSERT_EQ(docked.state, HomingState::kDocked);
+    switch (action) {
+      case DockedAction::kStop:
+        EXPECT_TRUE(allZero(docked.out));
+        break;
+      case DockedAction::kHold:
+        EXPECT_EQ(docked.out.wrench[kSurge], 0.0);
+        break;
+      case DockedAction::kBackOff: {
+        EXPECT_EQ(docked.out.wrench[kSurge], -c.docked.backoff_surge_n);
+        sim.run(c.docked.backoff_s - 0.1);
+        EXPECT_EQ(sim.history.back().out.wrench[kSurge], -c.docked.backoff_surge_n);
+        sim.run(0.2);
+        EXPECT_EQ(sim.history.back().out.wrench[kSurge], 0.0);
+        EXPECT_LT(sim.plant.u, 0.0);  // it did move back
+        break;
+      }
+    }
+  }
+}
+
+// ---- Failsafes through the controller -----------------------------------------------------
+
+// From full-power homing, the kill switch zeroes every thruster in the same step, and SAFE
+// stays (latched) after the switch is released, until the latch is cleared.
+TEST(HomingController, KillSwitchZeroesThrustersAtOnceAndLatches) {
+  Sim sim(testConfig());
+  placeTarget(sim, 0.0, 8.0);
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 5.0));
+  sim.run(1.0);
+  ASSERT_GT(sim.history.back().out.thrusters.cwiseAbs().maxCoeff(), 0.3);
+  const auto& killed = sim.step([](ControllerInputs& in) { in.kill_switch = true; });
+  EXPECT_EQ(killed.state, HomingState::kSafe);
+  EXPECT_TRUE(allZero(killed.out));
+  EXPECT_EQ(killed.out.failsafe.action, FailsafeAction::kKill);
+  sim.run(5.0);  // released
+  EXPECT_EQ(sim.history.back().state, HomingState::kSafe);
+  EXPECT_TRUE(allZero(sim.history.back().out));
+  sim.controller().clearFailsafeLatches();
+  EXPECT_EQ(sim.step().state, HomingState::kSearch);  // a fresh start, one step of it
+  EXPECT_EQ(sim.step().state, HomingState::kAlign);   // the target is in view
+}
+
+TEST(HomingController, LeakSurfacesWithUpThrustOnly) {
+  Sim sim(testConfig());
+  sim.plant.depth_m = 3.0;
+  sim.world.target_present = false;
+  const auto& rec = sim.step([](ControllerInputs& in) { in.leak = true; });
+  EXPECT_EQ(rec.state, HomingState::kSafe);
+  EXPECT_EQ(rec.out.wrench[kHeave], -testConfig().safe.surface_heave_n);
+  EXPECT_NEAR(rec.out.achieved[kHeave], -testConfig().safe.surface_heave_n, 1e-9);
+  for (const int axis : {kSurge, kSway, kYaw}) EXPECT_NEAR(rec.out.achieved[axis], 0.0, 1e-9);
+  sim.run(20.0);
+  EXPECT_EQ(sim.plant.depth_m, 0.0);  // at the surface
+  EXPECT_EQ(sim.history.back().state, HomingState::kSafe);
+}
+
+TEST(HomingController, EachSilentSensorLeadsToSafe) {
+  using Edit = void (*)(ControllerInputs&, std::int64_t);
+  const Edit edits[] = {
+      [](ControllerInputs& in, std::int64_t since) { in.attitude.t_ns = since; },
+      [](ControllerInputs& in, std::int64_t since) { in.depth_t_ns = since; },
+      [](ControllerInputs& in, std::int64_t since) { in.camera_t_ns = since; },
+  };
+  for (const Edit edit : edits) {
+    Sim sim(testConfig());
+    placeTarget(sim, 0.0, 4.0);
+    ASSERT_TRUE(sim.runUntil(HomingState::kHome, 5.0));
+    const std::int64_t since = static_cast<std::int64_t>(sim.nowS() * 1e9);
+    // Silent for 0.45 s: fine (the shortest timeout, the IMU's, is 0.5 s)...
+    for (int i = 0; i < 9; ++i) {
+      ASSERT_NE(sim.step([&](ControllerInputs& in) { edit(in, since); }).state, HomingState::kSafe);
+    }
+    // ...silent for 1.05 s: SAFE (every timeout passed), thrusters off (sensor_silent_action).
+    for (int i = 0; i < 13; ++i) sim.step([&](ControllerInputs& in) { edit(in, since); });
+    EXPECT_EQ(sim.history.back().state, HomingState::kSafe);
+    EXPECT_TRUE(allZero(sim.history.back().out));
+  }
+}
+
+TEST(HomingController, CanBusOffIsSafeAndRecoversToSearch) {
+  Sim sim(testConfig());
+  placeTarget(sim, 0.0, 4.0);
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 5.0));
+  for (int i = 0; i < 10; ++i) {
+    const auto& rec = sim.step([](ControllerInputs& in) { in.can_bus_off = true; });
+    ASSERT_EQ(rec.state, HomingState::kSafe);
+    ASSERT_TRUE(allZero(rec.out));
+  }
+  // The bus is back: SAFE for can_recovery_s (1 s: 20 steps), then a fresh SEARCH, which
+  // finds the target in view at the next step.
+  for (int i = 0; i < 20; ++i) ASSERT_EQ(sim.step().state, HomingState::kSafe) << i;
+  EXPECT_EQ(sim.step().state, HomingState::kSearch);
+  EXPECT_EQ(sim.step().state, HomingState::kAlign);
+}
+
+// Over the depth limit the heave becomes an ascent while the state (here HOME) carries on.
+TEST(HomingController, DepthLimitAscendsWithoutChangingState) {
+  Sim sim(testConfig());
+  placeTarget(sim, 0.0, 4.0);
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 5.0));
+  const auto& rec = sim.step([](ControllerInputs& in) { in.depth_m = 20.5; });
+  EXPECT_EQ(rec.state, HomingState::kHome);
+  EXPECT_EQ(rec.out.failsafe.action, FailsafeAction::kAscend);
+  EXPECT_EQ(rec.out.wrench[kHeave], -testConfig().depth.ascend_heave_n);
+}
+
+TEST(HomingController, MissionTimeLimitEndsInSafe) {
+  ControllerConfig c = testConfig();
+  c.failsafe.mission_time_limit_s = 30.0;
+  Sim sim(c);
+  sim.world.target_present = false;
+  sim.run(29.9);
+  EXPECT_EQ(sim.history.back().state, HomingState::kSearch);
+  sim.run(0.2);
+  EXPECT_EQ(sim.history.back().state, HomingState::kSafe);
+  EXPECT_EQ(sim.history.back().out.failsafe.cause, kReasonMissionTime);
+}
+
+TEST(HomingController, AbortIsSafe) {
+  Sim sim(testConfig());
+  sim.step();
+  sim.controller().abort();
+  EXPECT_EQ(sim.step().state, HomingState::kSafe);
+}
+
+// ---- Closed loop on the plant ---------------------------------------------------------------
+
+// Every thruster command of a run within [-1, 1].
+void expectCommandsInRange(const std::vector<test::Record>& h) {
+  double worst = 0.0;
+  for (const auto& r : h) worst = std::max(worst, r.out.thrusters.cwiseAbs().maxCoeff());
+  EXPECT_LE(worst, 1.0);
+}
+
+double maxAbs(const std::vector<test::Record>& h, std::size_t from, double test::Record::*field) {
+  double m = 0.0;
+  for (std::size_t i = from; i < h.size(); ++i) m = std::max(m, std::abs(h[i].*field));
+  return m;
+}
+
+// The target 6 m away at a bearing of 120 degrees, outside the camera's view: the search
+// spin finds it, ALIGN turns to it, HOME closes in and holds the 2 m stand-off.
+TEST(HomingClosedLoop, SearchFindsAlignsAndHoldsTheStandoff) {
+  Sim sim(testConfig());
+  placeTarget(sim, 120 * kDeg, 6.0);
+  ASSERT_TRUE(sim.runUntil(HomingState::kAlign, 30.0));
+  const double found_s = sim.nowS();
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 20.0));
+  const double home_s = sim.nowS();
+  sim.run(60.0);
+  const std::size_t last20 = sim.history.size() - 400;
+  const double worst_range = maxAbs(sim.history, last20, &test::Record::range_m);
+  double worst_range_err = 0.0;
+  for (std::size_t i = last20; i < sim.history.size(); ++i) {
+    worst_range_err = std::max(worst_range_err, std::abs(sim.history[i].range_m - 2.0));
+    ASSERT_EQ(sim.history[i].state, HomingState::kHome);
+  }
+  const double worst_bearing = maxAbs(sim.history, last20, &test::Record::bearing_rad);
+  std::printf(
+      "[homing] found at %.1f s, HOME at %.1f s; last 20 s: range error <= %.3f m "
+      "(max range %.2f), |bearing| <= %.2f deg\n",
+      found_s - 1.0, home_s - 1.0, worst_range_err, worst_range, worst_bearing / kDeg);
+  EXPECT_LE(worst_range_err, 0.2);
+  EXPECT_LE(worst_bearing, testConfig().align.tolerance_rad);
+  expectCommandsInRange(sim.history);
+}
+
+// The paper's experiment B: during the stand-off the target moves 1.5 m to the left, then to
+// the right, then back, at 0.1 m/s; the yaw keeps it ahead and the range stays near 2 m.
+TEST(HomingClosedLoop, FollowsATargetMovingSideways) {
+  Sim sim(testConfig());
+  placeTarget(sim, 0.0, 4.0);
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
+  sim.run(30.0);
+  const Eigen::Vector3d start = sim.world.target_m;
+  const double speed = 0.1;
+  double worst_bearing = 0.0;
+  double worst_range = 0.0;
+  // Left 15 s, right 30 s, left 15 s (east is the vehicle's right at heading 0).
+  for (int i = 0; i < 1200; ++i) {
+    const double t = i * 0.05;
+    const double offset = t < 15   ? -speed * t
+                          : t < 45 ? -1.5 + speed * (t - 15)
+                                   : 1.5 - speed * (t - 45);
+    sim.world.target_m.y() = start.y() + offset;
+    const auto& r = sim.step();
+    ASSERT_EQ(r.state, HomingState::kHome) << t;
+    worst_bearing = std::max(worst_bearing, std::abs(r.bearing_rad));
+    worst_range = std::max(worst_range, std::abs(r.range_m - 2.0));
+  }
+  std::printf(
+      "[homing] target moving sideways at 0.1 m/s: |bearing| <= %.2f deg, range error "
+      "<= %.3f m\n",
+      worst_bearing / kDeg, worst_range);
+  EXPECT_LE(worst_bearing, 10 * kDeg);
+  EXPECT_LE(worst_range, 0.3);
+  expectCommandsInRange(sim.history);
+}
+
+// A 0.15 m/s cross current pushes the vehicle sideways: the integrators and the sway loop
+// still hold the stand-off and keep the target ahead.
+TEST(HomingClosedLoop, HoldsTheStandoffInACrossCurrent) {
+  Sim sim(testConfig());
+  sim.plant.current_m_s = {0.0, 0.15};
+  placeTarget(sim, 0.0, 5.0);
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
+  sim.run(90.0);
+  double worst = 0.0;
+  double worst_bearing = 0.0;
+  for (std::size_t i = sim.history.size() - 400; i < sim.history.size(); ++i) {
+    worst = std::max(worst, std::abs(sim.history[i].range_m - 2.0));
+    worst_bearing = std::max(worst_bearing, std::abs(sim.history[i].bearing_rad));
+    ASSERT_EQ(sim.history[i].state, HomingState::kHome);
+  }
+  std::printf("[homing] cross current 0.15 m/s: range error <= %.3f m, |bearing| <= %.2f deg\n",
+              worst, worst_bearing / kDeg);
+  EXPECT_LE(worst, 0.2);
+  EXPECT_LE(worst_bearing, 10 * kDeg);
+}
+
+// The target deeper than the vehicle: HOME brings the vehicle to the target's depth.
+TEST(HomingClosedLoop, DepthFollowsTheTarget) {
+  Sim sim(testConfig());
+  placeTarget(sim, 0.0, 5.0);
+  sim.world.target_m.z() = 2.5;  // vehicle at 1 m
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
+  sim.run(40.0);
+  EXPECT_NEAR(sim.plant.depth_m, 2.5, 0.05);
+  EXPECT_NEAR(sim.history.back().out.depth_demand_m, 2.5, 0.05);
+}
+
+// The paper's experiment A: the target is removed during the stand-off (LOST, then SEARCH
+// after the timeout) and put back (found again, 2 m held again).
+TEST(HomingClosedLoop, TargetRemovedAndReplaced) {
+  Sim sim(testConfig());
+  placeTarget(sim, 0.0, 6.0);
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
+  sim.run(30.0);
+  EXPECT_NEAR(sim.history.back().range_m, 2.0, 0.2);
+  sim.world.target_present = false;
+  EXPECT_EQ(sim.step().state, HomingState::kLost);
+  ASSERT_TRUE(sim.runUntil(HomingState::kSearch, 10.5));
+  sim.run(5.0);
+  sim.world.target_present = true;
+  ASSERT_TRUE(sim.runUntil(HomingState::kAlign, 40.0));  // at most a turn and a bit
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 20.0));
+  sim.run(40.0);
+  EXPECT_EQ(sim.history.back().state, HomingState::kHome);
+  EXPECT_NEAR(sim.history.back().range_m, 2.0, 0.2);
+}
+
+// The paper's experiment C: stand-off 0 docks. The camera loses the target inside 0.4 m; the
+// controller keeps pushing (dock_min_surge_n) on the last heading until the collision sensor
+// reads contact, then DOCKED holds with no surge.
+TEST(HomingClosedLoop, StandoffZeroDocksOnContact) {
+  ControllerConfig c = testConfig();
+  c.home.standoff_m = 0.0;
+  Sim sim(c);
+  placeTarget(sim, 15 * kDeg, 5.0);
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
+  ASSERT_TRUE(sim.runUntil(HomingState::kDocked, 60.0));
+  const auto& rec = sim.history.back();
+  EXPECT_LE(rec.range_m, 0.15 + 0.01);
+  EXPECT_EQ(rec.out.wrench[kSurge], 0.0);
+  // It never went through LOST on the way in, though the camera lost the target.
+  bool lost = false;
+  for (const auto& r : sim.history) lost = lost || r.state == HomingState::kLost;
+  EXPECT_FALSE(lost);
+  std::printf("[homing] docked at %.1f s\n", sim.nowS() - 1.0);
+}
+
+// Docking with a target too far off to reach blind: lost near the target beyond the blind
+// timeout, the controller gives up to LOST.
+TEST(HomingClosedLoop, DockBlindApproachTimesOut) {
+  ControllerConfig c = testConfig();
+  c.home.standoff_m = 0.0;
+  c.home.dock_blind_timeout_s = 1.0;
+  Sim sim(c);
+  placeTarget(sim, 0.0, 3.0);
+  sim.world.contact_m = 0.0;  // no contact is ever sensed
+  sim.collision_adc_contact = 60;
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
+  ASSERT_TRUE(sim.runUntil(HomingState::kLost, 60.0));
+}
+
+}  // namespace
+}  // namespace ssl::control
