@@ -53,7 +53,7 @@ struct HomeConfig {
   double depth_offset_m = 0.0;     // added to the target's depth
   // DOCK only: the least forward force (N) while approaching, so the vehicle reaches contact
   // (the surge PID's output vanishes as the range does)...
-  double dock_min_surge_n = 5.0;
+  double dock_min_surge_n = 10.0;
   // ...and, when the target is lost within this range (m; the camera cannot see it that close),
   // keep the last heading and depth and that surge for up to dock_blind_timeout_s.
   double dock_blind_range_m = 0.6;

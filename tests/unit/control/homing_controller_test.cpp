@@ -505,6 +505,20 @@ TEST(HomingClosedLoop, StandoffZeroDocksOnContact) {
   std::printf("[homing] docked at %.1f s\n", sim.nowS() - 1.0);
 }
 
+// The field trial's failure: docking in a current. A 0.15 m/s cross current: the sway loop
+// and the yaw integrator keep the target ahead until contact.
+TEST(HomingClosedLoop, DocksInACrossCurrent) {
+  ControllerConfig c = testConfig();
+  c.home.standoff_m = 0.0;
+  Sim sim(c);
+  sim.plant.current_m_s = {0.0, 0.15};
+  placeTarget(sim, 0.0, 5.0);
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
+  ASSERT_TRUE(sim.runUntil(HomingState::kDocked, 60.0));
+  EXPECT_LE(sim.history.back().range_m, 0.16);
+  std::printf("[homing] docked in a 0.15 m/s cross current at %.1f s\n", sim.nowS() - 1.0);
+}
+
 // Docking with a target too far off to reach blind: lost near the target beyond the blind
 // timeout, the controller gives up to LOST.
 TEST(HomingClosedLoop, DockBlindApproachTimesOut) {
