@@ -55,7 +55,7 @@ PidConfig defaultYawPid() {
   c.output_max = 10.0;
   c.rate_limit_per_s = 40.0;
   c.derivative_filter_s = 0.1;
-  c.integral_zone = 0.2;  // rad
+  c.integral_zone = 0.35;  // rad
   c.wrap_angle = true;
   return c;
 }

@@ -269,7 +269,10 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
         sway = sway_pid_.update(0.0, -lateral, dt_s);
         last_range_m_ = range;
       } else if (blind_) {
-        surge = c.home.dock_min_surge_n;  // heading and depth demands held
+        // Heading and depth demands held; the last sway force too: it is what was holding
+        // the vehicle against a cross current when the target was last seen.
+        surge = c.home.dock_min_surge_n;
+        sway = sway_pid_.output();
       }
       break;
     case HomingState::kLost:
