@@ -2,6 +2,8 @@
 // baseline measured in the same run (ratios survive a noisy or different machine).
 #include <benchmark/benchmark.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <deque>
@@ -11,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "rt/latency_histogram.hpp"
 #include "rt/spsc_ring.hpp"
 #include "rt/triple_buffer.hpp"
 
@@ -165,6 +168,41 @@ class RecordingReporter : public benchmark::ConsoleReporter {
   std::map<std::string, double> rate_;
 };
 
+// ---- What matters to a real-time producer: how long one push can take while the consumer
+// is busy with the queue. Each push is timed (steady_clock, ~20 ns of overhead on both
+// sides); a push to a full queue is a drop in both cases (the producer never waits). The
+// mutex's tail is the consumer holding the lock when it is preempted: the producer then
+// waits for a whole scheduler slice.
+
+template <typename Queue, typename Push, typename Pop>
+ssl::rt::LatencyHistogram pushLatency(Queue& q, Push push, Pop pop, int messages) {
+  std::atomic<bool> done{false};
+  std::thread consumer([&] {
+    Sample out;
+    while (!done.load(std::memory_order_acquire)) {
+      if (!pop(q, &out)) std::this_thread::yield();
+      benchmark::DoNotOptimize(out);
+    }
+  });
+  ssl::rt::LatencyHistogram h;
+  for (int i = 0; i < messages; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    (void)push(q, makeSample(i));
+    const auto t1 = std::chrono::steady_clock::now();
+    h.record(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+  }
+  done.store(true, std::memory_order_release);
+  consumer.join();
+  return h;
+}
+
+void printLatency(const char* what, const ssl::rt::LatencyHistogram& h) {
+  std::printf("%-26s p50 %6lld ns  p99 %6lld ns  p99.9 %8lld ns  max %9lld ns\n", what,
+              static_cast<long long>(h.percentileNs(0.5)),
+              static_cast<long long>(h.percentileNs(0.99)),
+              static_cast<long long>(h.percentileNs(0.999)), static_cast<long long>(h.maxNs()));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -182,6 +220,26 @@ int main(int argc, char** argv) {
   ratio("one thread (push, pop)", "BM_SpscRing_SameThread", "BM_MutexDeque_SameThread");
   ratio("two threads (producer, consumer)", "BM_SpscRing_TwoThreads/real_time/threads:2",
         "BM_MutexDeque_TwoThreads/real_time/threads:2");
+
+  constexpr int kPushes = 1'000'000;
+  std::printf("\n== producer push latency, consumer draining concurrently (%d pushes) ==\n",
+              kPushes);
+  static ssl::rt::SpscRing<Sample, kCapacity> ring;
+  static MutexDeque deque;
+  const auto ring_h = pushLatency(
+      ring, [](auto& q, const Sample& v) { return q.tryPush(v); },
+      [](auto& q, Sample* out) { return q.tryPop(out); }, kPushes);
+  const auto deque_h = pushLatency(
+      deque, [](auto& q, const Sample& v) { return q.tryPush(v); },
+      [](auto& q, Sample* out) { return q.tryPop(out); }, kPushes);
+  printLatency("SpscRing::tryPush", ring_h);
+  printLatency("mutex + deque push", deque_h);
+  if (ring_h.percentileNs(0.999) > 0 && ring_h.maxNs() > 0) {
+    std::printf("mutex / ring: p99.9 x%.1f, max x%.1f\n",
+                static_cast<double>(deque_h.percentileNs(0.999)) /
+                    static_cast<double>(ring_h.percentileNs(0.999)),
+                static_cast<double>(deque_h.maxNs()) / static_cast<double>(ring_h.maxNs()));
+  }
   benchmark::Shutdown();
   return 0;
 }
