@@ -34,3 +34,9 @@ ssl_add_test(ssl_detect_tool_test
 # The test runs the built binary.
 target_compile_definitions(ssl_detect_tool_test PRIVATE SSL_DETECT_EXE="$<TARGET_FILE:ssl-detect>")
 add_dependencies(ssl_detect_tool_test ssl-detect)
+
+ssl_add_test(ssl_controller_yaml_test
+  SOURCES controller_yaml_test.cpp
+  LIBS ssl::config ssl::control
+  LABELS unit)
+target_include_directories(ssl_controller_yaml_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/control)
