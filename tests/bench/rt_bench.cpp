@@ -61,8 +61,10 @@ class MutexDeque {
 
 // ---- One thread: a push then a pop per iteration (the uncontended cost of each call).
 
+ssl::rt::SpscRing<Sample, kCapacity> g_same_thread_ring;
+
 void BM_SpscRing_SameThread(benchmark::State& state) {
-  static ssl::rt::SpscRing<Sample, kCapacity> ring;
+  auto& ring = g_same_thread_ring;
   Sample out;
   std::int64_t i = 0;
   for (auto _ : state) {
@@ -153,9 +155,12 @@ class RecordingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
-      if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
+      if (r.error_occurred) continue;
+      // A single run, or the median of repetitions (--benchmark_repetitions=N).
+      const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+      if (r.run_type != Run::RT_Iteration && !median) continue;
       const auto it = r.counters.find("items_per_second");
-      if (it != r.counters.end()) rate_[r.benchmark_name()] = it->second.value;
+      if (it != r.counters.end()) rate_[r.run_name.str()] = it->second.value;
     }
     ConsoleReporter::ReportRuns(runs);
   }
