@@ -294,6 +294,8 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
       break;
   }
   if (state_ != HomingState::kHome) last_range_m_ = seen ? range : last_range_m_;
+  // A non-finite yaw sample (a bad IMU frame) must not stick in the held demand.
+  if (!std::isfinite(yaw_demand_rad_)) yaw_demand_rad_ = std::isfinite(yaw) ? yaw : 0.0;
 
   out.state = state_;
   out.yaw_demand_rad = yaw_demand_rad_;

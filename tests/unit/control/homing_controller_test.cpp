@@ -352,6 +352,21 @@ TEST(HomingController, MissionTimeLimitEndsInSafe) {
   EXPECT_EQ(sim.history.back().out.failsafe.cause, kReasonMissionTime);
 }
 
+// One NaN yaw sample while aligning: no command goes non-finite, and the next good sample
+// steers at the target again.
+TEST(HomingController, ANonFiniteYawSampleDoesNotPoisonTheDemand) {
+  Sim sim(testConfig());
+  placeTarget(sim, 20 * kDeg, 5.0);
+  ASSERT_EQ(sim.step().state, HomingState::kAlign);
+  const auto& bad = sim.step([](ControllerInputs& in) { in.attitude.yaw_rad = NAN; });
+  EXPECT_TRUE(bad.out.thrusters.allFinite());
+  EXPECT_TRUE(std::isfinite(bad.out.yaw_demand_rad));
+  const auto& good = sim.step();
+  EXPECT_NEAR(wrapPi(good.out.yaw_demand_rad - (sim.plant.yaw_rad + good.out.bearing_rad)), 0.0,
+              0.05);
+  EXPECT_NE(good.out.wrench[kYaw], 0.0);
+}
+
 TEST(HomingController, AbortIsSafe) {
   Sim sim(testConfig());
   sim.step();
