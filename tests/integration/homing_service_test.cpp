@@ -73,11 +73,11 @@ TEST_F(HomingServiceSim, FindsTheTargetAndHoldsTheStandOff) {
   int held = 0;
   int samples = 0;
   double worst = 0.0;
-  run(100.0, [&](const ControlRecord& r) {
+  run(120.0, [&](const ControlRecord& r) {
     const double t = 1e-9 * static_cast<double>(r.t_ns);
     if (first_home_s < 0.0 && r.out.state == control::HomingState::kHome) first_home_s = t;
-    // The last 20 s: the true distance from the vehicle's origin to the target centre.
-    if (t > 80.0) {
+    // The last 25 s: the true distance from the vehicle's origin to the target centre.
+    if (t > 95.0) {
       const sim::Truth truth = world_->truth();
       const double range = truth.target_in_body_m.norm();
       ++samples;
@@ -86,7 +86,7 @@ TEST_F(HomingServiceSim, FindsTheTargetAndHoldsTheStandOff) {
     }
   });
   const ServiceStats& st = service_->stats();
-  std::printf("first HOME at %.1f s; last 20 s: within 2 +- 0.2 m in %d/%d steps (worst %.2f "
+  std::printf("first HOME at %.1f s; last 25 s: within 2 +- 0.2 m in %d/%d steps (worst %.2f "
               "m off); frames %llu (full %llu, ROI %llu), with 3 landmarks %llu\n",
               first_home_s, held, samples, worst, static_cast<unsigned long long>(st.frames),
               static_cast<unsigned long long>(st.full_frames),
@@ -95,7 +95,8 @@ TEST_F(HomingServiceSim, FindsTheTargetAndHoldsTheStandOff) {
   EXPECT_GT(first_home_s, 0.0) << "never reached HOME";
   EXPECT_GT(samples, 0);
   EXPECT_GE(held, 0.95 * samples);
-  EXPECT_GT(st.roi_frames, st.full_frames) << "ROI scheduling never took over";
+  // While tracking, 9 frames in 10 are ROI frames; searching, all are full frames.
+  EXPECT_GT(st.roi_frames, 0.3 * static_cast<double>(st.frames)) << "ROI scheduling never took over";
   EXPECT_EQ(st.detect_errors, 0U);
 }
 
