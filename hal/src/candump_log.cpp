@@ -70,14 +70,14 @@ std::size_t formatCandump(const CanFrame& frame, std::string_view iface, std::sp
   if (iface.empty() || iface.size() > 15 || out.size() < kCandumpMaxLine) return 0;
   std::size_t n = 0;
   auto put = [&](char c) { out[n++] = c; };
-  auto putDigits = [&](std::uint64_t v, int digits) {
+  auto put_digits = [&](std::uint64_t v, int digits) {
     for (int i = digits - 1; i >= 0; --i) {
       std::uint64_t p = 1;
       for (int k = 0; k < i; ++k) p *= 10;
       put(static_cast<char>('0' + (v / p) % 10));
     }
   };
-  auto putHex = [&](std::uint32_t v, int digits) {
+  auto put_hex = [&](std::uint32_t v, int digits) {
     for (int i = digits - 1; i >= 0; --i) put(kHex[(v >> (4 * i)) & 0xFu]);
   };
   // candump prints "(%010lu.%06lu)": seconds zero-padded to ten digits. Negative times
@@ -86,19 +86,19 @@ std::size_t formatCandump(const CanFrame& frame, std::string_view iface, std::sp
   const auto sec = static_cast<std::uint64_t>(t / 1'000'000'000);
   const auto usec = static_cast<std::uint64_t>((t % 1'000'000'000) / 1000);
   put('(');
-  putDigits(sec, 10);  // int64 nanoseconds reach 9.2e9 s: ten digits always suffice
+  put_digits(sec, 10);  // int64 nanoseconds reach 9.2e9 s: ten digits always suffice
   put('.');
-  putDigits(usec, 6);
+  put_digits(usec, 6);
   put(')');
   put(' ');
   for (const char c : iface) put(c);
   put(' ');
   if (frame.isError()) {
-    putHex((frame.id & CanFrame::kExtIdMask) | kCanErrFlag, 8);
+    put_hex((frame.id & CanFrame::kExtIdMask) | kCanErrFlag, 8);
   } else if (frame.isExtended()) {
-    putHex(frame.id & CanFrame::kExtIdMask, 8);
+    put_hex(frame.id & CanFrame::kExtIdMask, 8);
   } else {
-    putHex(frame.id & CanFrame::kStdIdMask, 3);
+    put_hex(frame.id & CanFrame::kStdIdMask, 3);
   }
   put('#');
   const std::uint8_t dlc = std::min(frame.dlc, CanFrame::kMaxDlc);

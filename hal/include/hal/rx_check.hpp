@@ -61,7 +61,7 @@ class RxCheckTable {
   // Worst health over the table: kTimedOut > kNeverSeen > kLagging > kOk.
   [[nodiscard]] RxHealth worst(std::int64_t now_ns) const;
   // Fills `out` with up to out.size() lines; returns how many.
-  std::size_t report(std::int64_t now_ns, std::span<RxCheckReport> out) const;
+  [[nodiscard]] std::size_t report(std::int64_t now_ns, std::span<RxCheckReport> out) const;
 
  private:
   struct Entry {

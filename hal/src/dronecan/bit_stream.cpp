@@ -74,7 +74,7 @@ void BitWriter::writeVoid(unsigned bits) {
 std::uint8_t BitReader::readChunk(unsigned bits) {
   const unsigned offset = bit_ % 8;
   const std::size_t byte = bit_ / 8;
-  std::uint16_t window = static_cast<std::uint16_t>(buf_[byte] << 8);
+  auto window = static_cast<std::uint16_t>(buf_[byte] << 8);
   if (offset + bits > 8) window = static_cast<std::uint16_t>(window | buf_[byte + 1]);
   bit_ += bits;
   return static_cast<std::uint8_t>(

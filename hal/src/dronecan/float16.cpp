@@ -6,7 +6,7 @@
 namespace ssl::hal::dronecan {
 
 std::uint16_t floatToHalf(float value) {
-  const std::uint32_t bits = std::bit_cast<std::uint32_t>(value);
+  const auto bits = std::bit_cast<std::uint32_t>(value);
   const auto sign = static_cast<std::uint16_t>((bits >> 16) & 0x8000u);
   const std::uint32_t magnitude = bits & 0x7FFFFFFFu;
   if (magnitude >= 0x7F800000u) {  // infinity or NaN: all exponent bits set

@@ -33,7 +33,7 @@ std::size_t encodeTransfer(const MessageHeader& header, std::span<const std::uin
   crc.add(payload);
   // The byte stream is CRC (LSB first) then payload; index i of the stream is read lazily.
   const std::size_t stream_len = payload.size() + 2;
-  auto streamByte = [&](std::size_t i) -> std::uint8_t {
+  auto stream_byte = [&](std::size_t i) -> std::uint8_t {
     if (i == 0) return static_cast<std::uint8_t>(crc.value() & 0xFFu);
     if (i == 1) return static_cast<std::uint8_t>(crc.value() >> 8);
     return payload[i - 2];
@@ -45,7 +45,7 @@ std::size_t encodeTransfer(const MessageHeader& header, std::span<const std::uin
     f = CanFrame{};
     f.id = can_id;
     f.flags = CanFrame::kFlagExtended;
-    while (f.dlc < kBytesPerFrame && pos < stream_len) f.data[f.dlc++] = streamByte(pos++);
+    while (f.dlc < kBytesPerFrame && pos < stream_len) f.data[f.dlc++] = stream_byte(pos++);
     f.data[f.dlc++] = TailByte{k == 0, k + 1 == n_frames, toggle, header.transfer_id}.pack();
     f.timestamp_ns = t_ns;
     toggle = !toggle;

@@ -87,7 +87,7 @@ bool TransferReceiver::push(const CanFrame& frame, RxTransfer& out) {
   const std::int64_t t_ns = frame.timestamp_ns;
   const bool single = tail.start && tail.end;
 
-  auto deliverSingle = [&](std::uint8_t tid) {
+  auto deliver_single = [&](std::uint8_t tid) {
     std::copy_n(frame.data.begin(), n, single_.begin());
     out = RxTransfer{id.kind,
                      id.data_type_id,
@@ -113,7 +113,7 @@ bool TransferReceiver::push(const CanFrame& frame, RxTransfer& out) {
       ++counters_.too_long;
       return false;
     }
-    return deliverSingle(tail.transfer_id);
+    return deliver_single(tail.transfer_id);
   }
 
   Session* s = findSession(id, t_ns);
@@ -174,7 +174,7 @@ bool TransferReceiver::push(const CanFrame& frame, RxTransfer& out) {
     s->priority = id.priority;
     s->transfer_id = static_cast<std::uint8_t>((s->transfer_id + 1) % kTransferIdModulo);
     s->toggle = false;
-    return deliverSingle(tail.transfer_id);
+    return deliver_single(tail.transfer_id);
   }
 
   // Multi-frame: every frame but the last is full; the last carries at least one byte.
@@ -202,7 +202,7 @@ bool TransferReceiver::push(const CanFrame& frame, RxTransfer& out) {
     return false;
   }
 
-  const std::uint16_t crc_rx =
+  const auto crc_rx =
       static_cast<std::uint16_t>(s->buffer[0] | (static_cast<std::uint16_t>(s->buffer[1]) << 8));
   TransferCrc crc = TransferCrc::seeded(type->signature);
   const std::span<const std::uint8_t> payload(s->buffer.data() + 2, s->length - 2);

@@ -44,7 +44,7 @@ struct AhrsSolution {
   std::array<float, 3> linear_acceleration_m_s2{};
   Covariance linear_acceleration_covariance;
 
-  std::size_t encode(std::span<std::uint8_t> out) const;
+  [[nodiscard]] std::size_t encode(std::span<std::uint8_t> out) const;
   static bool decode(std::span<const std::uint8_t> payload, AhrsSolution& out);
 };
 

@@ -28,7 +28,7 @@ struct EscStatus {
   std::uint8_t power_rating_pct = 0;  // 0..127
   std::uint8_t esc_index = 0;         // 0..31
 
-  std::size_t encode(std::span<std::uint8_t> out) const;
+  [[nodiscard]] std::size_t encode(std::span<std::uint8_t> out) const;
   static bool decode(std::span<const std::uint8_t> payload, EscStatus& out);  // exactly 14 B
 };
 

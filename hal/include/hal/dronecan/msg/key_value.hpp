@@ -29,7 +29,7 @@ struct KeyValue {
   [[nodiscard]] std::string_view keyView() const { return {key.data(), key_length}; }
   bool setKey(std::string_view k);  // false if longer than 58
 
-  std::size_t encode(std::span<std::uint8_t> out) const;
+  [[nodiscard]] std::size_t encode(std::span<std::uint8_t> out) const;
   static bool decode(std::span<const std::uint8_t> payload, KeyValue& out);  // >= 4 B
 };
 

@@ -38,7 +38,7 @@ struct NodeStatus {
   std::uint8_t sub_mode = 0;  // 0..7
   std::uint16_t vendor_specific_status_code = 0;
 
-  std::size_t encode(std::span<std::uint8_t> out) const;
+  [[nodiscard]] std::size_t encode(std::span<std::uint8_t> out) const;
   static bool decode(std::span<const std::uint8_t> payload, NodeStatus& out);  // exactly 7 B
 };
 

@@ -28,7 +28,7 @@ struct RawCommand {
   std::size_t count = 0;
 
   // Serialized bytes written to `out`, or kEncodeError if count > 20 or `out` is too small.
-  std::size_t encode(std::span<std::uint8_t> out) const;
+  [[nodiscard]] std::size_t encode(std::span<std::uint8_t> out) const;
   // False if the length is not that of a whole number of int14 (<= 20) plus padding.
   static bool decode(std::span<const std::uint8_t> payload, RawCommand& out);
 };

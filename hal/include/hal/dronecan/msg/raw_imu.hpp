@@ -36,7 +36,7 @@ struct RawImu {
   std::array<float, kMaxCovariance> covariance{};
   std::size_t covariance_count = 0;
 
-  std::size_t encode(std::span<std::uint8_t> out) const;
+  [[nodiscard]] std::size_t encode(std::span<std::uint8_t> out) const;
   static bool decode(std::span<const std::uint8_t> payload, RawImu& out);
 };
 

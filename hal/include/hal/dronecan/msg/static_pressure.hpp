@@ -24,7 +24,7 @@ struct StaticPressure {
   float static_pressure_pa = 0.0f;
   float static_pressure_variance_pa2 = 0.0f;
 
-  std::size_t encode(std::span<std::uint8_t> out) const;
+  [[nodiscard]] std::size_t encode(std::span<std::uint8_t> out) const;
   static bool decode(std::span<const std::uint8_t> payload, StaticPressure& out);  // exactly 6 B
 };
 

@@ -22,7 +22,7 @@ struct StaticTemperature {
   float static_temperature_k = 0.0f;
   float static_temperature_variance_k2 = 0.0f;
 
-  std::size_t encode(std::span<std::uint8_t> out) const;
+  [[nodiscard]] std::size_t encode(std::span<std::uint8_t> out) const;
   static bool decode(std::span<const std::uint8_t> payload, StaticTemperature& out);
 };
 
