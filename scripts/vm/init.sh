@@ -66,11 +66,6 @@ chip="$(cat "$sim/bank0/chip_name")"
 dev_name="$(cat "$sim/dev_name")"
 [ -c "/dev/$chip" ] || fail "gpio-sim: /dev/$chip missing"
 
-# The tests also reload vivid (to come back after its Disconnect control), so the modules
-# stay reachable from the chroot.
-mkdir -p /host/run/ssl-vm-modules
-mount --bind /lib/modules /host/run/ssl-vm-modules
-
 # What the tests need to know, and the proof that they run here and not on the host.
 export SSL_IN_VM=1
 export SSL_VM_KERNEL="$kv"
@@ -78,7 +73,6 @@ export SSL_VM_VIDEO=/dev/video0
 export SSL_VM_CAN=vcan0
 export SSL_VM_GPIOCHIP="$chip"
 export SSL_VM_GPIO_SIM_SYSFS="/sys/devices/platform/$dev_name/$chip"
-export SSL_VM_MODULES="/run/ssl-vm-modules/$kv"
 echo "ssl-vm: ready: kernel $kv, /dev/video0, vcan0, $chip ($dev_name)"
 
 chroot /host /bin/bash /run/ssl-vm/cmd.sh

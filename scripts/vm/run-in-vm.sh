@@ -13,9 +13,11 @@
 # Exit code: COMMAND's; 77 when the VM cannot run here (no qemu, no kernel) so that ctest
 # reports a skip, or 1 instead when SSL_VM_REQUIRED=1 (CI); 124 on timeout; 125 when the VM
 # failed before COMMAND ran.
-# Environment: SSL_VM_CACHE (see setup.sh), SSL_VM_ACCEL=auto|kvm|tcg (auto: KVM when
-# /dev/kvm is usable, else TCG), SSL_VM_SMP (vCPUs, 2), SSL_VM_MEM_MB (1024), SSL_VM_KEEP=1
-# keeps the run directory.
+# Environment: SSL_VM_CACHE (see setup.sh); SSL_VM_ACCEL=tcg|kvm|auto (default tcg: on the
+# development machines /dev/kvm opens but a KVM guest made no progress in 300 s; auto takes
+# KVM when /dev/kvm is usable); SSL_VM_SMP (vCPUs, 1: two were slower under TCG, 14.1 s
+# against 7.8 s for the same run); SSL_VM_MEM_MB (1024); SSL_VM_KEEP=1 keeps the run
+# directory; SSL_VM_QEMU (the qemu binary, for testing the skip path).
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -43,7 +45,7 @@ unavailable() {
   exit 77
 }
 
-qemu=qemu-system-x86_64
+qemu="${SSL_VM_QEMU:-qemu-system-x86_64}"
 command -v "$qemu" >/dev/null 2>&1 ||
   unavailable "$qemu not found: install qemu-system-x86 (scripts/install-deps.sh)"
 

@@ -54,7 +54,7 @@ use_previous() {
 # --- Resolve the kernel behind the metapackage -----------------------------------------------
 resolve() {
   apt-cache depends linux-image-amd64 2>/dev/null |
-    sed -n 's/^ *Depends: \(linux-image-[0-9][^ ]*-amd64\)$/\1/p' | head -n1
+    sed -n 's/^ *Depends: \(linux-image-[0-9][^ ]*-amd64\)$/\1/p' | head -n1 || true
 }
 image_pkg="${SSL_VM_KERNEL_PACKAGE:-$(resolve)}"
 if [ -z "$image_pkg" ] && [ "$(id -u)" -eq 0 ]; then
@@ -64,7 +64,8 @@ if [ -z "$image_pkg" ] && [ "$(id -u)" -eq 0 ]; then
 fi
 [ -n "$image_pkg" ] || use_previous "cannot resolve linux-image-amd64 with apt-cache"
 kv="${image_pkg#linux-image-}" # e.g. 6.1.0-58-amd64
-version="$(apt-cache show --no-all-versions "$image_pkg" 2>/dev/null | sed -n 's/^Version: //p' | head -n1)"
+version="$(apt-cache show --no-all-versions "$image_pkg" 2>/dev/null |
+  sed -n 's/^Version: //p' | head -n1 || true)"
 [ -n "$version" ] || use_previous "no version for $image_pkg"
 series="$(echo "$kv" | cut -d. -f1-2)" # 6.1
 abi="${kv%-amd64}"                      # 6.1.0-58
