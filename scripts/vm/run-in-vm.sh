@@ -50,7 +50,7 @@ command -v "$qemu" >/dev/null 2>&1 ||
   unavailable "$qemu not found: install qemu-system-x86 (scripts/install-deps.sh)"
 
 set +e
-kdir="$("$here/setup.sh" --print-dir)"
+kdir="$("$here/setup.sh" --print-dir --reuse)"
 rc=$?
 set -e
 [ $rc -eq 77 ] && unavailable "the test kernel cannot be obtained (see the vm-setup lines above)"

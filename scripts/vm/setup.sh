@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # One-time set-up of the kernel-test VM: Debian kernel, out-of-tree gpio-sim, initramfs (cached).
 #
-# Usage: scripts/vm/setup.sh [--print-dir]
+# Usage: scripts/vm/setup.sh [--print-dir] [--reuse]
+#   --print-dir  print the set-up's directory on stdout
+#   --reuse      take the current set-up if the scripts have not changed since it was made,
+#                without asking apt (run-in-vm.sh: ctest's kernel.vm_setup did the check)
 #
 # Everything is cached under $SSL_VM_CACHE (default ~/.cache/ssl-homing/vm), never in git:
 #   debs/                       the downloaded .deb files (image, headers, kbuild, source)
@@ -20,7 +23,14 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cache="${SSL_VM_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/ssl-homing/vm}"
 print_dir=0
-[ "${1:-}" = "--print-dir" ] && print_dir=1
+reuse=0
+for arg in "$@"; do
+  case "$arg" in
+    --print-dir) print_dir=1 ;;
+    --reuse) reuse=1 ;;
+    *) echo "vm-setup: unknown option $arg" >&2; exit 2 ;;
+  esac
+done
 
 log() { echo "vm-setup: $*" >&2; }
 unavailable() {
@@ -41,6 +51,12 @@ flock 9 # concurrent ctest jobs: one sets up, the others wait and reuse it
 
 # The stamp ties a set-up to the scripts that made it: editing init.sh rebuilds the initramfs.
 recipe_hash="$(cat "$here/setup.sh" "$here/init.sh" | sha256sum | cut -c1-16)"
+
+if [ "$reuse" = 1 ] && [ -f "$cache/current/ready" ] &&
+  [ "$(cut -d' ' -f2 "$cache/current/ready")" = "$recipe_hash" ]; then
+  [ "$print_dir" = 1 ] && readlink -f "$cache/current"
+  exit 0
+fi
 
 use_previous() {
   if [ -f "$cache/current/ready" ]; then
