@@ -6,7 +6,7 @@ set -euo pipefail
 # scikit-image's sample images, GNOME's wallpapers and dwebp to decode the .webp ones.
 # Drivers: libgpiod 1.6 and libjpeg-turbo (MJPEG). Kernel-test VM (scripts/vm/): qemu, a
 # static busybox for the initramfs, cpio and kmod to build it, xz and make for the
-# out-of-tree gpio-sim, can-utils (cansend/candump as a real CAN peer inside the VM). The
+# out-of-tree gpio-sim, iproute2 (tc: a full CAN queue for the ENOBUFS test). The
 # Debian kernel, its headers and source are downloaded by scripts/vm/setup.sh, not installed.
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -15,7 +15,10 @@ packages=(
   clang-format clang-tidy
   python3-skimage gnome-backgrounds webp
   libgpiod-dev libturbojpeg0-dev
-  qemu-system-x86 busybox-static cpio kmod xz-utils make can-utils
+  # can-utils: the hal tests check our candump logs against log2asc/asc2log, and the kernel
+  # tests use cansend/candump inside the VM as a real CAN peer.
+  can-utils
+  qemu-system-x86 busybox-static cpio kmod xz-utils make iproute2
 )
 
 missing=()
