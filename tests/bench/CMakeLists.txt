@@ -10,3 +10,10 @@ target_link_libraries(p3p-bench PRIVATE ssl::geometry benchmark::benchmark ssl::
 # can-bench: DroneCAN RawCommand encode + send (mock bus) and reassembly.
 add_executable(can-bench can_bench.cpp)
 target_link_libraries(can-bench PRIVATE ssl::hal ssl::hal_mock benchmark::benchmark ssl::warnings)
+
+# ssl-driver-bench: V4L2 capture latency and CPU per frame, CAN RawCommand encode + send.
+# Needs vivid and vcan0: run it in the VM (scripts/vm/run-in-vm.sh), see the source.
+add_executable(ssl-driver-bench driver_bench.cpp)
+pkg_check_modules(TURBOJPEG_BENCH REQUIRED IMPORTED_TARGET libturbojpeg)
+target_link_libraries(ssl-driver-bench PRIVATE ssl::v4l2 ssl::socketcan ssl::hal
+  PkgConfig::TURBOJPEG_BENCH benchmark::benchmark ssl::warnings)
