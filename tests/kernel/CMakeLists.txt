@@ -35,3 +35,11 @@ ssl_add_kernel_test(ssl_socketcan_kernel_test
 ssl_add_kernel_test(ssl_gpiod_kernel_test
   SOURCES gpiod_kernel_test.cpp
   LIBS ssl::gpiod)
+
+ssl_add_kernel_test(ssl_v4l2_kernel_test
+  SOURCES v4l2_kernel_test.cpp
+  LIBS ssl::v4l2)
+
+ssl_add_kernel_test(ssl_dronecan_vcan_kernel_test
+  SOURCES dronecan_vcan_kernel_test.cpp
+  LIBS ssl::socketcan ssl::hal)
