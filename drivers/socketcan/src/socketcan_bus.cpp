@@ -241,7 +241,6 @@ void SocketCanBus::onErrorFrame(const hal::CanFrame& frame, std::int64_t now_ns)
   if (!next) return;
   if (*next == hal::CanBusState::kBusOff && state_ != hal::CanBusState::kBusOff) {
     ++counters_.bus_off_count;
-    bus_off_since_ns_ = now_ns;
     next_restart_ns_ = now_ns + config_.bus_off_restart_ns;
   }
   state_ = *next;

@@ -84,7 +84,6 @@ class SocketCanBus final : public hal::CanBus {
   hal::CanBusCounters counters_;
   SocketCanStats stats_;
   std::uint32_t last_drop_count_ = 0;
-  std::int64_t bus_off_since_ns_ = 0;
   std::int64_t next_restart_ns_ = 0;
   std::uint32_t netlink_seq_ = 0;
 };
