@@ -111,7 +111,15 @@ if [ ${#need[@]} -gt 0 ]; then
   apt-get download "${need[@]}" 2>&1 | grep -v -e 'unsandboxed' >&2 ||
     true
   for p in "${pkgs[@]}"; do
-    ls "${p}_${version}_"*.deb >/dev/null 2>&1 || use_previous "apt-get download $p=$version failed"
+    if ! ls "${p}_${version}_"*.deb >/dev/null 2>&1; then
+      # Stale apt lists name packages the mirror no longer has: refresh once and start over.
+      if [ "$(id -u)" -eq 0 ] && [ "${SSL_VM_APT_UPDATED:-0}" = 0 ]; then
+        log "apt-get download $p=$version failed: apt-get update, then again"
+        apt-get update -qq >&2 || true
+        SSL_VM_APT_UPDATED=1 exec "$here/setup.sh" "$@"
+      fi
+      use_previous "apt-get download $p=$version failed"
+    fi
   done
 fi
 t_download=$(date +%s.%N)
