@@ -59,7 +59,9 @@ void captureFrames(benchmark::State& state, std::uint32_t fourcc) {
     return;
   }
   if (const auto* dev = cam.value()->device(); dev != nullptr) {
-    if (auto src = dev->findControl("Timestamp Source"); src.ok()) dev->setControl(src->id, 1);
+    if (auto src = dev->findControl("Timestamp Source"); src.ok()) {
+      (void)dev->setControl(src->id, 1);
+    }
   }
   double latency_sum_ns = 0.0;
   std::int64_t frames = 0;

@@ -2,7 +2,8 @@
 #include "drivers/gpiod_line.hpp"
 
 #include <poll.h>
-#include <time.h>
+
+#include <ctime>
 
 #include "drivers/sys_error.hpp"
 #include "line_request.hpp"

@@ -10,11 +10,11 @@
 #include <net/if.h>
 #include <poll.h>
 #include <sys/socket.h>
-#include <time.h>
 
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <ctime>
 #include <utility>
 
 #include "drivers/sys_error.hpp"
@@ -88,7 +88,7 @@ Result<std::unique_ptr<SocketCanBus>> SocketCanBus::open(const SocketCanConfig& 
   const unsigned ifindex = ::if_nametoindex(config.interface.c_str());
   if (ifindex == 0) return sysError(config, "no such interface (if_nametoindex)", errno);
 
-  const auto setOpt = [&fd](int level, int name, const void* value, socklen_t len) {
+  const auto set_opt = [&fd](int level, int name, const void* value, socklen_t len) {
     return ::setsockopt(fd.get(), level, name, value, len) == 0 ? 0 : errno;
   };
   if (!config.filters.empty()) {
@@ -100,26 +100,26 @@ Result<std::unique_ptr<SocketCanBus>> SocketCanBus::open(const SocketCanConfig& 
       kf.can_mask = f.mask | CAN_EFF_FLAG | CAN_RTR_FLAG;
       filters.push_back(kf);
     }
-    if (int e = setOpt(SOL_CAN_RAW, CAN_RAW_FILTER, filters.data(),
-                       static_cast<socklen_t>(filters.size() * sizeof(can_filter)))) {
+    if (int e = set_opt(SOL_CAN_RAW, CAN_RAW_FILTER, filters.data(),
+                        static_cast<socklen_t>(filters.size() * sizeof(can_filter)))) {
       return sysError(config, "setsockopt(CAN_RAW_FILTER)", e);
     }
   }
   // Every error class: state changes (bus-off, passive) are what the failsafe needs, and the
   // rest is counted. Bus errors can flood, but each one is only a counter increment here.
   const can_err_mask_t err_mask = CAN_ERR_MASK;
-  if (int e = setOpt(SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask)) {
+  if (int e = set_opt(SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask)) {
     return sysError(config, "setsockopt(CAN_RAW_ERR_FILTER)", e);
   }
   const int on = 1;
-  if (int e = setOpt(SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on)) {
+  if (int e = set_opt(SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on)) {
     return sysError(config, "setsockopt(SO_TIMESTAMPNS)", e);
   }
-  if (int e = setOpt(SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on)) {
+  if (int e = set_opt(SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on)) {
     return sysError(config, "setsockopt(SO_RXQ_OVFL)", e);
   }
   if (config.receive_buffer_bytes > 0) {
-    if (int e = setOpt(SOL_SOCKET, SO_RCVBUF, &config.receive_buffer_bytes, sizeof(int))) {
+    if (int e = set_opt(SOL_SOCKET, SO_RCVBUF, &config.receive_buffer_bytes, sizeof(int))) {
       return sysError(config, "setsockopt(SO_RCVBUF)", e);
     }
   }

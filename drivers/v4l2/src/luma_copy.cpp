@@ -8,7 +8,7 @@ void copyPackedLuma(const std::uint8_t* src, std::ptrdiff_t src_stride, int y_of
   for (int y = 0; y < dst.height; ++y) {
     const std::uint8_t* s = src + y * src_stride + y_offset;
     std::uint8_t* d = dst.row(y);
-    for (int x = 0; x < dst.width; ++x) d[x] = s[2 * x];
+    for (int x = 0; x < dst.width; ++x) d[x] = s[2 * static_cast<std::ptrdiff_t>(x)];
   }
 }
 

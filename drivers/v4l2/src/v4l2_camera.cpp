@@ -4,11 +4,12 @@
 #include <linux/videodev2.h>
 #include <poll.h>
 #include <sys/mman.h>
-#include <time.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
+#include <ctime>
 #include <utility>
 
 #include "drivers/buffer_check.hpp"
@@ -93,7 +94,9 @@ Result<std::unique_ptr<V4l2Camera>> V4l2Camera::create(const V4l2CameraConfig& c
     }
   }
   std::unique_ptr<V4l2Camera> cam(new V4l2Camera(config));
-  if (cam->config_.pixel_formats.empty()) cam->config_.pixel_formats = kDefaultFormats;
+  if (cam->config_.pixel_formats.empty()) {
+    cam->config_.pixel_formats.assign(kDefaultFormats.begin(), kDefaultFormats.end());
+  }
   if (Status s = cam->open(); !s.ok()) return s.error();
   return cam;
 }
@@ -205,8 +208,8 @@ Status V4l2Camera::open() {
   }
 
   // --- Controls, only those the configuration sets.
-  const auto setControl = [&](std::uint32_t id, const char* name, std::int32_t value,
-                              std::uint32_t auto_id, std::int32_t manual) -> Status {
+  const auto set_control = [&](std::uint32_t id, const char* name, std::int32_t value,
+                               std::uint32_t auto_id, std::int32_t manual) -> Status {
     auto info = dev.queryControl(id);
     if (!info.ok() || info->disabled || info->read_only) {
       return Error{who + ": has no settable " + name +
@@ -216,20 +219,20 @@ Status V4l2Camera::open() {
       return Error{who + ": " + name + " " + std::to_string(value) + " is outside " +
                    std::to_string(info->minimum) + ".." + std::to_string(info->maximum)};
     }
-    if (dev.queryControl(auto_id).ok()) dev.setControl(auto_id, manual);  // automatic off
+    if (dev.queryControl(auto_id).ok()) (void)dev.setControl(auto_id, manual);  // auto off
     if (const int r = dev.setControl(id, value); r < 0) {
       return Error{who + ": setting " + name + ": " + errnoText(-r)};
     }
     return {};
   };
   if (config_.gain) {
-    if (Status s = setControl(V4L2_CID_GAIN, "gain", *config_.gain, V4L2_CID_AUTOGAIN, 0); !s) {
+    if (Status s = set_control(V4L2_CID_GAIN, "gain", *config_.gain, V4L2_CID_AUTOGAIN, 0); !s) {
       return s;
     }
   }
   if (config_.exposure_100us) {
-    if (Status s = setControl(V4L2_CID_EXPOSURE_ABSOLUTE, "exposure", *config_.exposure_100us,
-                              V4L2_CID_EXPOSURE_AUTO, V4L2_EXPOSURE_MANUAL);
+    if (Status s = set_control(V4L2_CID_EXPOSURE_ABSOLUTE, "exposure", *config_.exposure_100us,
+                               V4L2_CID_EXPOSURE_AUTO, V4L2_EXPOSURE_MANUAL);
         !s) {
       return s;
     }

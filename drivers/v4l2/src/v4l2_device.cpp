@@ -18,7 +18,7 @@ namespace {
 
 std::string fixedString(const unsigned char* s, std::size_t n) {
   const auto* c = reinterpret_cast<const char*>(s);
-  return std::string(c, strnlen(c, n));
+  return {c, strnlen(c, n)};
 }
 
 V4l2ControlInfo toInfo(const v4l2_queryctrl& q) {

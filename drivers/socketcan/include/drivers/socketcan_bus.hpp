@@ -65,6 +65,7 @@ class SocketCanBus final : public hal::CanBus {
   [[nodiscard]] hal::CanBusCounters counters() const override { return counters_; }
 
   // Sleeps until a frame (data or error) is pending or timeout_ns passed. kOk: readable.
+  // NOLINTNEXTLINE(modernize-use-nodiscard): waiting without asking why is a normal use.
   hal::IoResult waitReadable(std::int64_t timeout_ns) const;
   [[nodiscard]] const SocketCanStats& stats() const { return stats_; }
   [[nodiscard]] int fd() const { return fd_.get(); }  // for an owner's epoll set

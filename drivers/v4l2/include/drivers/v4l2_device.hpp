@@ -51,8 +51,8 @@ class V4l2Device {
   // Controls (start-up and diagnostics; they allocate names).
   [[nodiscard]] Result<V4l2ControlInfo> queryControl(std::uint32_t id) const;
   [[nodiscard]] Result<V4l2ControlInfo> findControl(std::string_view name) const;
-  int getControl(std::uint32_t id, std::int32_t& value) const;  // 0 or -errno
-  int setControl(std::uint32_t id, std::int32_t value) const;   // 0 or -errno
+  [[nodiscard]] int getControl(std::uint32_t id, std::int32_t& value) const;  // 0 or -errno
+  [[nodiscard]] int setControl(std::uint32_t id, std::int32_t value) const;   // 0 or -errno
 
  private:
   V4l2Device(std::string path, UniqueFd fd) : path_(std::move(path)), fd_(std::move(fd)) {}
