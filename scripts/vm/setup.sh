@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # One-time set-up of the kernel-test VM: Debian kernel, out-of-tree gpio-sim, initramfs (cached).
 #
-# Usage: scripts/vm/setup.sh [--print-dir]
+# Usage: scripts/vm/setup.sh [--print-dir] [--reuse]
+#   --print-dir  print the set-up's directory on stdout
+#   --reuse      take the current set-up if the scripts have not changed since it was made,
+#                without asking apt (run-in-vm.sh: ctest's kernel.vm_setup did the check)
 #
 # Everything is cached under $SSL_VM_CACHE (default ~/.cache/ssl-homing/vm), never in git:
 #   debs/                       the downloaded .deb files (image, headers, kbuild, source)
@@ -20,7 +23,14 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cache="${SSL_VM_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/ssl-homing/vm}"
 print_dir=0
-[ "${1:-}" = "--print-dir" ] && print_dir=1
+reuse=0
+for arg in "$@"; do
+  case "$arg" in
+    --print-dir) print_dir=1 ;;
+    --reuse) reuse=1 ;;
+    *) echo "vm-setup: unknown option $arg" >&2; exit 2 ;;
+  esac
+done
 
 log() { echo "vm-setup: $*" >&2; }
 unavailable() {
@@ -42,6 +52,12 @@ flock 9 # concurrent ctest jobs: one sets up, the others wait and reuse it
 # The stamp ties a set-up to the scripts that made it: editing init.sh rebuilds the initramfs.
 recipe_hash="$(cat "$here/setup.sh" "$here/init.sh" | sha256sum | cut -c1-16)"
 
+if [ "$reuse" = 1 ] && [ -f "$cache/current/ready" ] &&
+  [ "$(cut -d' ' -f2 "$cache/current/ready")" = "$recipe_hash" ]; then
+  [ "$print_dir" = 1 ] && readlink -f "$cache/current"
+  exit 0
+fi
+
 use_previous() {
   if [ -f "$cache/current/ready" ]; then
     log "$* - using the previous set-up $(readlink "$cache/current")"
@@ -54,7 +70,7 @@ use_previous() {
 # --- Resolve the kernel behind the metapackage -----------------------------------------------
 resolve() {
   apt-cache depends linux-image-amd64 2>/dev/null |
-    sed -n 's/^ *Depends: \(linux-image-[0-9][^ ]*-amd64\)$/\1/p' | head -n1
+    sed -n 's/^ *Depends: \(linux-image-[0-9][^ ]*-amd64\)$/\1/p' | head -n1 || true
 }
 image_pkg="${SSL_VM_KERNEL_PACKAGE:-$(resolve)}"
 if [ -z "$image_pkg" ] && [ "$(id -u)" -eq 0 ]; then
@@ -64,7 +80,8 @@ if [ -z "$image_pkg" ] && [ "$(id -u)" -eq 0 ]; then
 fi
 [ -n "$image_pkg" ] || use_previous "cannot resolve linux-image-amd64 with apt-cache"
 kv="${image_pkg#linux-image-}" # e.g. 6.1.0-58-amd64
-version="$(apt-cache show --no-all-versions "$image_pkg" 2>/dev/null | sed -n 's/^Version: //p' | head -n1)"
+version="$(apt-cache show --no-all-versions "$image_pkg" 2>/dev/null |
+  sed -n 's/^Version: //p' | head -n1 || true)"
 [ -n "$version" ] || use_previous "no version for $image_pkg"
 series="$(echo "$kv" | cut -d. -f1-2)" # 6.1
 abi="${kv%-amd64}"                      # 6.1.0-58
@@ -94,7 +111,15 @@ if [ ${#need[@]} -gt 0 ]; then
   apt-get download "${need[@]}" 2>&1 | grep -v -e 'unsandboxed' >&2 ||
     true
   for p in "${pkgs[@]}"; do
-    ls "${p}_${version}_"*.deb >/dev/null 2>&1 || use_previous "apt-get download $p=$version failed"
+    if ! ls "${p}_${version}_"*.deb >/dev/null 2>&1; then
+      # Stale apt lists name packages the mirror no longer has: refresh once and start over.
+      if [ "$(id -u)" -eq 0 ] && [ "${SSL_VM_APT_UPDATED:-0}" = 0 ]; then
+        log "apt-get download $p=$version failed: apt-get update, then again"
+        apt-get update -qq >&2 || true
+        SSL_VM_APT_UPDATED=1 exec "$here/setup.sh" "$@"
+      fi
+      use_previous "apt-get download $p=$version failed"
+    fi
   done
 fi
 t_download=$(date +%s.%N)

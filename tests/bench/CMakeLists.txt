@@ -23,3 +23,9 @@ add_executable(sim-bench sim_bench.cpp)
 target_link_libraries(sim-bench PRIVATE ssl::sim ssl::sim_io ssl::sim_hal ssl::hal benchmark::benchmark
   ssl::warnings)
 target_compile_definitions(sim-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ssl-driver-bench: V4L2 capture latency and CPU per frame, CAN RawCommand encode + send.
+# Needs vivid and vcan0: run it in the VM (scripts/vm/run-in-vm.sh), see the source.
+add_executable(ssl-driver-bench driver_bench.cpp)
+pkg_check_modules(TURBOJPEG_BENCH REQUIRED IMPORTED_TARGET libturbojpeg)
+target_link_libraries(ssl-driver-bench PRIVATE ssl::v4l2 ssl::socketcan ssl::hal
+  PkgConfig::TURBOJPEG_BENCH benchmark::benchmark ssl::warnings)
