@@ -1,0 +1,30 @@
+// Real-time set-up of the process and its threads: scheduling, CPU affinity, locked memory.
+#pragma once
+
+#include "auv_homing/thread_policy.hpp"
+#include "base/result.hpp"
+
+namespace ssl::service {
+
+// Applies `policy` to the calling thread: its name (pthread_setname_np), then its CPU
+// affinity (pthread_setaffinity_np; -1 leaves it alone), then its scheduling policy and
+// priority (pthread_setschedparam). Every part is attempted even when an earlier one failed;
+// the Status lists what could not be done and why, e.g.
+//   "SCHED_FIFO 80 for 'vision' refused (EPERM): RLIMIT_RTPRIO is 0 and the process lacks
+//    CAP_SYS_NICE; run with CAP_SYS_NICE or LimitRTPRIO=80 (systemd) / ulimit -r 80"
+//   "CPU 3 for 'vision' refused (EINVAL): CPUs available to the process: 0-1"
+// so the service can log it and carry on (unless threads.require_rt). A failed name is not an
+// error (names are cosmetic). Not for the loop: it allocates (messages) and makes system calls.
+Status applyThreadPolicy(const ThreadPolicy& policy);
+
+// mlockall(MCL_CURRENT | MCL_FUTURE): every page of the process, present and future, stays in
+// RAM (no page fault on the real-time path after start-up). The error says why it failed and
+// what would let it succeed, e.g. "mlockall refused (ENOMEM): RLIMIT_MEMLOCK is 8 MiB, the
+// process maps 212 MiB; run with CAP_IPC_LOCK or LimitMEMLOCK=infinity (systemd) / ulimit -l
+// unlimited".
+Status lockMemory();
+
+// munlockall() (tests; a service keeps its memory locked until it exits).
+Status unlockMemory();
+
+}  // namespace ssl::service
