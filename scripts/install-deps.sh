@@ -18,6 +18,9 @@ packages=(
   can-utils
   libgpiod-dev libturbojpeg0-dev
   qemu-system-x86 busybox-static cpio kmod xz-utils make
+  # The homing service: sd_notify (libsystemd), systemd-analyze for the unit's tests, and
+  # matplotlib for scripts/plot-telemetry.py (run by a test: it must be there).
+  libsystemd-dev systemd python3-matplotlib
 )
 
 missing=()

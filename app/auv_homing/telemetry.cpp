@@ -21,7 +21,11 @@ std::string expandLogPath(const std::string& pattern, std::time_t t) {
   // strftime returns 0 both for "too small" and for an empty result: grow until it fits.
   for (std::size_t size = pattern.size() * 4 + 64; size <= 65536; size *= 2) {
     std::string out(size, '\0');
+    // The pattern comes from the configuration: a format taken from data is the point here.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
     const std::size_t n = std::strftime(out.data(), out.size(), pattern.c_str(), &utc);
+#pragma GCC diagnostic pop
     if (n > 0) {
       out.resize(n);
       return out;
@@ -80,15 +84,15 @@ Result<TelemetryWriter> TelemetryWriter::open(const std::string& path, const Opt
 Status TelemetryWriter::write(const TelemetryRecord& r) {
   if (!file_) return Error{path_ + ": write after close"};
   if (options_.rate_hz > 0.0) {
-    const double period_s = 1.0 / options_.rate_hz;
-    if (have_written_ && r.t_s < next_due_s_ - 0.25 * period_s) {
+    // One row per slot of the 1 / rate_hz grid, a record belonging to its nearest grid
+    // point: at the controller's own rate every record has its own slot unless jitter
+    // exceeds half a period; at a lower rate the first record of each slot is written.
+    const auto slot = static_cast<std::int64_t>(std::llround(r.t_s * options_.rate_hz));
+    if (have_written_ && slot <= last_slot_) {
       ++skipped_;
       return Status::okStatus();
     }
-    // Next row one period after this one's slot; a gap longer than a period restarts the
-    // grid at this record instead of writing a burst.
-    next_due_s_ = have_written_ ? next_due_s_ + period_s : r.t_s + period_s;
-    if (next_due_s_ < r.t_s) next_due_s_ = r.t_s + period_s;
+    last_slot_ = slot;
     have_written_ = true;
   }
   // One row in a stack buffer: no allocation per record. 24 numbers at most ~24 characters

@@ -74,8 +74,9 @@ class TelemetryWriter {
   struct Options {
     int thruster_count = 8;  // thruster columns written (1..8)
     // Rows per second at most (the configuration's telemetry.rate_hz); 0: every record.
-    // A record is written when it is due on a grid of 1 / rate_hz, with a quarter period of
-    // tolerance, so jitter of the controller's steps does not drop rows at equal rates.
+    // Time is cut in slots of 1 / rate_hz centred on its multiples, and the first record of
+    // each slot is written: at the controller's own rate, jitter of the steps up to half a
+    // period drops no row.
     double rate_hz = 0.0;
   };
 
@@ -110,7 +111,7 @@ class TelemetryWriter {
   std::unique_ptr<char[]> buffer_;  // the FILE's buffer (setvbuf): declared first, freed last
   std::unique_ptr<std::FILE, FileCloser> file_;
   Options options_;
-  double next_due_s_ = 0.0;
+  std::int64_t last_slot_ = 0;
   bool have_written_ = false;
   std::uint64_t rows_ = 0;
   std::uint64_t skipped_ = 0;

@@ -8,3 +8,15 @@ ssl_add_test(ssl_systemd_notify_test
   SOURCES systemd_notify_test.cpp
   LIBS ssl::os_support
   LABELS unit)
+
+ssl_add_test(ssl_telemetry_test
+  SOURCES telemetry_test.cpp
+  LIBS ssl::telemetry
+  LABELS unit)
+
+# Runs scripts/plot-telemetry.py as a user does (its #!/usr/bin/python3, the Debian interpreter
+# that python3-matplotlib from install-deps.sh installs into) on a generated log.
+ssl_add_test(ssl_plot_telemetry_test
+  SOURCES plot_telemetry_test.cpp
+  LIBS ssl::telemetry ssl::appcommon
+  LABELS unit)
