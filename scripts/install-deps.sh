@@ -19,6 +19,9 @@ packages=(
   # tests use cansend/candump inside the VM as a real CAN peer.
   can-utils
   qemu-system-x86 busybox-static cpio kmod xz-utils make iproute2
+  # The homing service: sd_notify (libsystemd), systemd-analyze for the unit's tests, and
+  # matplotlib for scripts/plot-telemetry.py (run by a test: it must be there).
+  libsystemd-dev systemd python3-matplotlib
 )
 
 missing=()

@@ -44,6 +44,7 @@ ssl_add_test(ssl_extrinsics_yaml_test
   SOURCES extrinsics_yaml_test.cpp
   LIBS ssl::config
   LABELS unit)
+
 ssl_add_test(ssl_controller_yaml_test
   SOURCES controller_yaml_test.cpp
   LIBS ssl::config ssl::control
