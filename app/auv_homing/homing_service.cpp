@@ -137,8 +137,8 @@ bool HomingService::visionStep(std::int64_t timeout_ns, std::int64_t /*now_ns*/)
   Observation& o = obs_scratch_;
   o.landmarks.clear();
   o.pose = geometry::PoseEstimate{};
-  const Status det = detector_->detect(frame.image, std::span<const Rect>(rois_.data(), n),
-                                       o.landmarks);
+  const Status det =
+      detector_->detect(frame.image, std::span<const Rect>(rois_.data(), n), o.landmarks);
   o.t_capture_ns = frame.t_capture_ns;
   o.sequence = frame.sequence;
   o.full_frame = full;
@@ -306,8 +306,8 @@ void HomingService::canStep(std::int64_t now_ns) {
     sensors_.depth_t_ns = depth_->latest().t_ns;
   }
   if (collision_->lastNs() > 0) {
-    sensors_.collision_adc =
-        static_cast<int>(std::lround(double{collision_->voltage()} * params_.collision_counts_per_volt));
+    sensors_.collision_adc = static_cast<int>(
+        std::lround(double{collision_->voltage()} * params_.collision_counts_per_volt));
     sensors_.collision_t_ns = collision_->lastNs();
   }
   if (kill_) {
@@ -329,8 +329,8 @@ void HomingService::canStep(std::int64_t now_ns) {
       if (thrusters_->armed()) thrusters_->disarm(now_ns);
     } else {
       if (!thrusters_->armed()) thrusters_->arm();
-      thrusters_->setCommand(std::span<const float>(d.command.data(), static_cast<std::size_t>(d.count)),
-                             now_ns);
+      thrusters_->setCommand(
+          std::span<const float>(d.command.data(), static_cast<std::size_t>(d.count)), now_ns);
       if (d.frame_t_ns > pending_latency_.frame_t_ns) {
         pending_latency_ = d;
         latency_pending_ = true;

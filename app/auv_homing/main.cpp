@@ -1,13 +1,13 @@
 // auv-homing: the homing service. Runs against the simulator (default) or the vehicle's HAL.
 #include <atomic>
 #include <chrono>
-#include <thread>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "hal/clock.hpp"
@@ -98,9 +98,11 @@ void printRecord(const ssl::service::ControlRecord& r, ssl::control::HomingState
   if (r.out.state == last) return;
   std::printf("[%8.2f s] %s -> %s", 1e-9 * static_cast<double>(r.t_ns - t0_ns),
               ssl::control::stateName(last), ssl::control::stateName(r.out.state));
-  if (r.out.target_seen) std::printf("  (target at %.2f m, bearing %.1f deg)", r.out.range_m,
-                                     r.out.bearing_rad * 57.29577951308232);
-  if (r.out.failsafe.cause != 0) std::printf("  failsafe: %s", ssl::control::reasonName(r.out.failsafe.cause));
+  if (r.out.target_seen)
+    std::printf("  (target at %.2f m, bearing %.1f deg)", r.out.range_m,
+                r.out.bearing_rad * 57.29577951308232);
+  if (r.out.failsafe.cause != 0)
+    std::printf("  failsafe: %s", ssl::control::reasonName(r.out.failsafe.cause));
   std::printf("\n");
   std::fflush(stdout);
   last = r.out.state;
@@ -109,32 +111,32 @@ void printRecord(const ssl::service::ControlRecord& r, ssl::control::HomingState
 void printSummary(const ssl::service::HomingService& s, const ssl::service::RunSummary& run) {
   const ssl::service::ServiceStats& st = s.stats();
   auto ms = [](std::int64_t ns) { return 1e-6 * static_cast<double>(ns); };
-  std::printf("auv-homing: ran %.1f s: %llu frames (%llu full, %llu ROI, %llu with 3 landmarks), "
-              "%llu detect errors, %llu observations dropped\n",
-              1e-9 * static_cast<double>(run.ran_ns), static_cast<unsigned long long>(st.frames),
-              static_cast<unsigned long long>(st.full_frames),
-              static_cast<unsigned long long>(st.roi_frames),
-              static_cast<unsigned long long>(st.frames_with_three),
-              static_cast<unsigned long long>(st.detect_errors),
-              static_cast<unsigned long long>(st.observations_dropped));
-  std::printf("auv-homing: frame -> thruster command latency: full frames p50 %.2f p99 %.2f "
-              "max %.2f ms (%llu); ROI frames p50 %.2f p99 %.2f max %.2f ms (%llu)\n",
-              ms(st.latency_full_ns.percentileNs(0.5)), ms(st.latency_full_ns.percentileNs(0.99)),
-              ms(st.latency_full_ns.maxNs()),
-              static_cast<unsigned long long>(st.latency_full_ns.count()),
-              ms(st.latency_roi_ns.percentileNs(0.5)), ms(st.latency_roi_ns.percentileNs(0.99)),
-              ms(st.latency_roi_ns.maxNs()),
-              static_cast<unsigned long long>(st.latency_roi_ns.count()));
-  std::printf("auv-homing: vision per frame: full p50 %.2f p99 %.2f ms, ROI p50 %.2f p99 %.2f "
-              "ms; tracker p50 %.2f p99 %.2f ms; control deadline misses %llu of %llu\n",
-              ms(st.vision_full_ns.percentileNs(0.5)), ms(st.vision_full_ns.percentileNs(0.99)),
-              ms(st.vision_roi_ns.percentileNs(0.5)), ms(st.vision_roi_ns.percentileNs(0.99)),
-              ms(st.tracker_ns.percentileNs(0.5)), ms(st.tracker_ns.percentileNs(0.99)),
-              static_cast<unsigned long long>(run.control_deadline_misses),
-              static_cast<unsigned long long>(run.control_cycles));
+  std::printf(
+      "auv-homing: ran %.1f s: %llu frames (%llu full, %llu ROI, %llu with 3 landmarks), "
+      "%llu detect errors, %llu observations dropped\n",
+      1e-9 * static_cast<double>(run.ran_ns), static_cast<unsigned long long>(st.frames),
+      static_cast<unsigned long long>(st.full_frames),
+      static_cast<unsigned long long>(st.roi_frames),
+      static_cast<unsigned long long>(st.frames_with_three),
+      static_cast<unsigned long long>(st.detect_errors),
+      static_cast<unsigned long long>(st.observations_dropped));
+  std::printf(
+      "auv-homing: frame -> thruster command latency: full frames p50 %.2f p99 %.2f "
+      "max %.2f ms (%llu); ROI frames p50 %.2f p99 %.2f max %.2f ms (%llu)\n",
+      ms(st.latency_full_ns.percentileNs(0.5)), ms(st.latency_full_ns.percentileNs(0.99)),
+      ms(st.latency_full_ns.maxNs()), static_cast<unsigned long long>(st.latency_full_ns.count()),
+      ms(st.latency_roi_ns.percentileNs(0.5)), ms(st.latency_roi_ns.percentileNs(0.99)),
+      ms(st.latency_roi_ns.maxNs()), static_cast<unsigned long long>(st.latency_roi_ns.count()));
+  std::printf(
+      "auv-homing: vision per frame: full p50 %.2f p99 %.2f ms, ROI p50 %.2f p99 %.2f "
+      "ms; tracker p50 %.2f p99 %.2f ms; control deadline misses %llu of %llu\n",
+      ms(st.vision_full_ns.percentileNs(0.5)), ms(st.vision_full_ns.percentileNs(0.99)),
+      ms(st.vision_roi_ns.percentileNs(0.5)), ms(st.vision_roi_ns.percentileNs(0.99)),
+      ms(st.tracker_ns.percentileNs(0.5)), ms(st.tracker_ns.percentileNs(0.99)),
+      static_cast<unsigned long long>(run.control_deadline_misses),
+      static_cast<unsigned long long>(run.control_cycles));
   std::printf("auv-homing: thrusters: %llu commands sent, last command zero: %s\n",
-              static_cast<unsigned long long>(s.thrusters().counters().commands_sent),
-              [&] {
+              static_cast<unsigned long long>(s.thrusters().counters().commands_sent), [&] {
                 for (std::int16_t c : s.thrusters().lastCommand()) {
                   if (c != 0) return "no";
                 }

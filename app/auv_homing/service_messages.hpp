@@ -68,8 +68,8 @@ struct ThrusterDemand {
   ThrusterDemand() noexcept = default;
   std::array<float, 8> command{};  // [-1, 1]
   int count = 0;
-  bool kill = false;               // thrusters off at once (disarm)
-  std::int64_t frame_t_ns = 0;     // capture time of the frame behind it (0: none)
+  bool kill = false;            // thrusters off at once (disarm)
+  std::int64_t frame_t_ns = 0;  // capture time of the frame behind it (0: none)
   bool full_frame = true;
 };
 

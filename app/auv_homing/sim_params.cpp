@@ -19,12 +19,11 @@ Status applySimVehicle(const sim::SimConfig& sim, const sim::SimNodesConfig& nod
   params.camera.emplace(std::move(model).value());
   // The same mounting convention as the configuration's extrinsics (extrinsics_yaml.hpp).
   params.T_vehicle_cam.setIdentity();
-  params.T_vehicle_cam.linear() =
-      (Eigen::AngleAxisd(cam.heading_rad, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(cam.pitch_rad, Eigen::Vector3d::UnitY()) *
-       Eigen::AngleAxisd(cam.roll_rad, Eigen::Vector3d::UnitX()))
-          .toRotationMatrix() *
-      config::nominalForwardCamera();
+  params.T_vehicle_cam.linear() = (Eigen::AngleAxisd(cam.heading_rad, Eigen::Vector3d::UnitZ()) *
+                                   Eigen::AngleAxisd(cam.pitch_rad, Eigen::Vector3d::UnitY()) *
+                                   Eigen::AngleAxisd(cam.roll_rad, Eigen::Vector3d::UnitX()))
+                                      .toRotationMatrix() *
+                                  config::nominalForwardCamera();
   params.T_vehicle_cam.translation() = cam.position_m;
   params.target = sim.world.target;
 

@@ -1,5 +1,7 @@
 // The homing service closed-loop on the simulator, lock-step: it finds the target, holds the
 // stand-off, and stops the thrusters on a kill.
+#include "homing_service.hpp"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -11,7 +13,6 @@
 #include <optional>
 
 #include "hal/mock/mock_gpio.hpp"
-#include "homing_service.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
 #include "sim/io/sim_yaml.hpp"
@@ -50,9 +51,7 @@ class HomingServiceSim : public ::testing::Test {
     ro.on_record = [&](const ControlRecord& r) { each(r); };
     std::atomic<bool> stop{false};
     runLockstep(
-        *service_, *clock_,
-        [&](std::int64_t dt) { hal_->advance(dt); },
-        ro, stop);
+        *service_, *clock_, [&](std::int64_t dt) { hal_->advance(dt); }, ro, stop);
   }
 
   sim::SimConfig sim_config_;
@@ -86,17 +85,19 @@ TEST_F(HomingServiceSim, FindsTheTargetAndHoldsTheStandOff) {
     }
   });
   const ServiceStats& st = service_->stats();
-  std::printf("first HOME at %.1f s; last 25 s: within 2 +- 0.2 m in %d/%d steps (worst %.2f "
-              "m off); frames %llu (full %llu, ROI %llu), with 3 landmarks %llu\n",
-              first_home_s, held, samples, worst, static_cast<unsigned long long>(st.frames),
-              static_cast<unsigned long long>(st.full_frames),
-              static_cast<unsigned long long>(st.roi_frames),
-              static_cast<unsigned long long>(st.frames_with_three));
+  std::printf(
+      "first HOME at %.1f s; last 25 s: within 2 +- 0.2 m in %d/%d steps (worst %.2f "
+      "m off); frames %llu (full %llu, ROI %llu), with 3 landmarks %llu\n",
+      first_home_s, held, samples, worst, static_cast<unsigned long long>(st.frames),
+      static_cast<unsigned long long>(st.full_frames),
+      static_cast<unsigned long long>(st.roi_frames),
+      static_cast<unsigned long long>(st.frames_with_three));
   EXPECT_GT(first_home_s, 0.0) << "never reached HOME";
   EXPECT_GT(samples, 0);
   EXPECT_GE(held, 0.95 * samples);
   // While tracking, 9 frames in 10 are ROI frames; searching, all are full frames.
-  EXPECT_GT(st.roi_frames, 0.3 * static_cast<double>(st.frames)) << "ROI scheduling never took over";
+  EXPECT_GT(st.roi_frames, 0.3 * static_cast<double>(st.frames))
+      << "ROI scheduling never took over";
   EXPECT_EQ(st.detect_errors, 0U);
 }
 
