@@ -29,70 +29,36 @@ LandmarkLikelihood::LandmarkLikelihood(const TrackerConfig& config, int image_wi
   role_mismatch_ = 2.0 * config.role_error_probability;
 }
 
-double LandmarkLikelihood::ratio(const ProjectedPattern& p, const Observation& o) const noexcept {
-  double e = (o.centre_px - p.centre_px).squaredNorm() * inv_two_sigma_px2_;
-  if (e > kMaxExponent) return 0.0;
-  double scale = position_scale_;
-  if (o.has_radius) {
-    const double dr = o.log_radius - p.log_radius;
-    e += dr * dr * inv_two_sigma_r2_;
-    if (e > kMaxExponent) return 0.0;
-    scale *= radius_scale_;
-  }
-  if (o.role != LandmarkRole::kUnknown) {
-    const bool same = (o.role == LandmarkRole::kLarge) == isLarge(p.role);
-    scale *= same ? role_match_ : role_mismatch_;
-  }
-  return scale * std::exp(-e);
-}
-
 double LandmarkLikelihood::logLikelihood(const ProjectedTarget& patterns, const ObservationSet& obs,
                                          std::array<double, 3>* detected_posterior) const noexcept {
-  std::array<double, 3> d{};
-  std::array<bool, 3> expected{};
+  double log_l = 0.0;
   for (std::size_t i = 0; i < 3; ++i) {
-    d[i] = patterns[i].detect_probability;
-    expected[i] = d[i] > 0.0;
+    const ProjectedPattern& p = patterns[i];
+    const double d = p.detect_probability;
+    if (detected_posterior != nullptr) (*detected_posterior)[i] = 0.0;
+    if (!(d > 0.0)) continue;  // L_i = 1: this particle expects nothing of the pattern
+    const LandmarkRole same = isLarge(p.role) ? LandmarkRole::kLarge : LandmarkRole::kSmall;
+    double sum = 0.0;
+    for (int j = 0; j < obs.count; ++j) {
+      const Observation& o = obs.items[static_cast<std::size_t>(j)];
+      double e = (o.centre_px - p.centre_px).squaredNorm() * inv_two_sigma_px2_;
+      if (e > kMaxExponent) continue;
+      double scale = position_scale_;
+      if (o.has_radius) {
+        const double dr = o.log_radius - p.log_radius;
+        e += dr * dr * inv_two_sigma_r2_;
+        if (e > kMaxExponent) continue;
+        scale *= radius_scale_;
+      }
+      if (o.role != LandmarkRole::kUnknown) scale *= o.role == same ? role_match_ : role_mismatch_;
+      sum += scale * std::exp(-e);
+    }
+    const double detected = d * sum;
+    const double l_i = (1.0 - d) + detected;
+    log_l += std::log(l_i);
+    if (detected_posterior != nullptr) (*detected_posterior)[i] = detected / l_i;
   }
-  // Per-pattern sums S_i = sum_j r_ij, pairwise C_ab = sum_j r_aj r_bj (one landmark taken
-  // by two patterns) and the triple T = sum_j r_0j r_1j r_2j: what the exclusion needs.
-  std::array<double, 3> sum{};
-  double c01 = 0.0;
-  double c02 = 0.0;
-  double c12 = 0.0;
-  double triple = 0.0;
-  for (int j = 0; j < obs.count; ++j) {
-    const Observation& o = obs.items[static_cast<std::size_t>(j)];
-    const double r0 = expected[0] ? ratio(patterns[0], o) : 0.0;
-    const double r1 = expected[1] ? ratio(patterns[1], o) : 0.0;
-    const double r2 = expected[2] ? ratio(patterns[2], o) : 0.0;
-    sum[0] += r0;
-    sum[1] += r1;
-    sum[2] += r2;
-    c01 += r0 * r1;
-    c02 += r0 * r2;
-    c12 += r1 * r2;
-    triple += r0 * r1 * r2;
-  }
-  const std::array<double, 3> m{1.0 - d[0], 1.0 - d[1], 1.0 - d[2]};
-  // The sum over matchings, by how many patterns are matched (each term is a sum of
-  // non-negative products; the max() only guards the rounding of the subtractions).
-  const double none = m[0] * m[1] * m[2];
-  const std::array<double, 3> one{d[0] * sum[0] * m[1] * m[2], d[1] * sum[1] * m[0] * m[2],
-                                  d[2] * sum[2] * m[0] * m[1]};
-  const double two01 = d[0] * d[1] * std::max(0.0, sum[0] * sum[1] - c01) * m[2];
-  const double two02 = d[0] * d[2] * std::max(0.0, sum[0] * sum[2] - c02) * m[1];
-  const double two12 = d[1] * d[2] * std::max(0.0, sum[1] * sum[2] - c12) * m[0];
-  const double three = d[0] * d[1] * d[2] *
-                       std::max(0.0, sum[0] * sum[1] * sum[2] - c01 * sum[2] - c02 * sum[1] -
-                                         c12 * sum[0] + 2.0 * triple);
-  const double l = none + one[0] + one[1] + one[2] + two01 + two02 + two12 + three;
-  if (detected_posterior != nullptr) {
-    (*detected_posterior)[0] = (one[0] + two01 + two02 + three) / l;
-    (*detected_posterior)[1] = (one[1] + two01 + two12 + three) / l;
-    (*detected_posterior)[2] = (one[2] + two02 + two12 + three) / l;
-  }
-  return std::log(l);
+  return log_l;
 }
 
 }  // namespace ssl::tracking

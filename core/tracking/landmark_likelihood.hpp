@@ -24,26 +24,20 @@ struct ObservationSet {
 };
 
 // The model. Each pattern i that the particle predicts detectable (probability d_i, see
-// ProjectedPattern) produces at most one landmark, near its predicted centre and radius; a
-// landmark comes from at most one pattern, or from clutter: false landmarks arrive at
-// false_landmarks_per_frame (lambda) per frame, uniform over the image (area A) and over log
-// radius (kClutterLogRadiusRange). Against "every landmark is clutter", landmark j explaining
-// pattern i weighs
-//   r_ij = A N2(x_j - u_i; sigma_px) * kClutterLogRadiusRange N(log r_j - log rhat_i; sigma_r)
-//          * role_ij / lambda,
-// and the likelihood ratio of the frame is the sum over every matching of patterns to
-// distinct landmarks (unmatched patterns missed, unmatched landmarks clutter) of
-//   prod_{matched i} d_i r_ij  prod_{unmatched i} (1 - d_i).
-// With three patterns that sum is exact in O(landmarks): it is the product of per-pattern
-// sums (1 - d_i) + d_i sum_j r_ij minus the terms in which one landmark serves two or three
-// patterns (inclusion-exclusion with sum_j r_aj r_bj and sum_j r_0j r_1j r_2j). The
-// exclusion matters: without it, a pose that lines two patterns up behind one landmark (the
-// target seen edge-on, or a scale error) is rewarded twice for it (measured: 1 seed of 16
-// locked on half the range with a lone landmark supporting "two" patterns).
-// Why this form:
-//  - no assumed order: every landmark is tried against every pattern;
-//  - false landmarks: a landmark far from every pattern contributes ~0 to every term, so it
-//    neither helps nor hurts any particle (the outlier term of the mixture);
+// ProjectedPattern) produces at most one landmark, near its predicted centre and radius;
+// false landmarks arrive at false_landmarks_per_frame (lambda) per frame, uniform over the
+// image (area A) and over log radius (kClutterLogRadiusRange). Treating the three patterns
+// as independent (what makes the cost linear in patterns x landmarks), the likelihood ratio
+// of the frame against "every landmark is clutter" is, per pattern, the probabilistic data
+// association form
+//   L_i = (1 - d_i) + d_i sum_j g_ij / (lambda c),
+//   g_ij / (lambda c) = A N2(x_j - u_i; sigma_px) * kClutterLogRadiusRange N(log r_j -
+//                       log rhat_i; sigma_r) * role_ij / lambda,
+// and the particle's log-weight is sum_i log L_i. Why this form:
+//  - no assumed order: every landmark is tried against every pattern (a sum, so a landmark
+//    between two patterns supports both a little rather than one by a hard choice);
+//  - false landmarks: a landmark far from every pattern adds ~0 to every sum, so it neither
+//    helps nor hurts any particle (the outlier term of the mixture is the constant);
 //  - missed detections: a pattern with no landmark costs (1 - d_i), not zero;
 //  - roles are evidence, not truth: role_ij = 2 (1 - e) when the landmark's role is the
 //    pattern's, 2 e when it is the other one, 1 when unknown (against clutter that says large
@@ -52,8 +46,8 @@ struct ObservationSet {
 //    tells the large pattern from a small one and the P3P mirror solutions apart;
 //  - negative information: a particle that puts a detectable pattern where nothing was seen
 //    loses (1 - d_i) against one that puts it out of view, so an empty frame is evidence too.
-// The posterior probability that pattern i was detected (the matchings in which it is
-// matched, over the total) is what counts a pattern as supported.
+// The posterior probability that pattern i was detected, d_i S_i / L_i, is what counts a
+// pattern as supported.
 class LandmarkLikelihood {
  public:
   // Clutter radii: uniform in log radius over [2 px, 200 px].
@@ -68,9 +62,6 @@ class LandmarkLikelihood {
                                      std::array<double, 3>* detected_posterior) const noexcept;
 
  private:
-  // r_ij of the model above (0 when beyond the gate).
-  [[nodiscard]] double ratio(const ProjectedPattern& p, const Observation& o) const noexcept;
-
   double inv_two_sigma_px2_ = 0.0;
   double inv_two_sigma_r2_ = 0.0;
   double position_scale_ = 0.0;  // A / (2 pi sigma_px^2 lambda)

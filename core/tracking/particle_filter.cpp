@@ -13,10 +13,6 @@ namespace ssl::tracking {
 namespace {
 
 constexpr double kUnitQuaternionTolerance = 1e-3;
-// Landmarks a bearing-and-range draw spreads the particles over.
-constexpr int kMaxAnchors = 4;
-// Injected P3P candidates must lie within this fraction of the range of the mean position.
-constexpr double kInjectionGateFraction = 0.1;
 
 bool finiteNonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
 
@@ -214,15 +210,12 @@ Status ParticleFilter::update(std::int64_t t_ns, const LandmarkList& landmarks,
   const bool usable = have_pose && poseUsable(pose);
   if (have_pose && !usable) ++counters_.rejected_pose_estimates;
 
-  bool started_this_update = false;
   const auto start_track = [&] {
-    started_this_update = true;
-    drawFromPose(pose, 1.0);
+    drawFromPose(pose, landmarks, 1.0);
     ++counters_.initialisations;
     status_ = TrackStatus::kTentative;
     roll_observed_ = false;  // set again below if the landmarks show two patterns
     tentative_hits_ = 0;
-    tentative_misses_ = 0;
     reinit_streak_ = 0;
     last_support_ns_ = t_ns;
     weigh();
@@ -245,21 +238,13 @@ Status ParticleFilter::update(std::int64_t t_ns, const LandmarkList& landmarks,
       weigh();
       if (num_supported_ > 0) {
         last_support_ns_ = t_ns;
-        tentative_misses_ = 0;
         if (++tentative_hits_ >= config_.confirm_updates) {
           status_ = TrackStatus::kTracking;
           ever_tracked_ = true;
           ++counters_.confirmations;
         }
-      } else if (usable && ++tentative_misses_ >= config_.tentative_restart_after_updates) {
-        // What started it was not confirmed by the frames since, and this one offers
-        // landmarks: start again from it. Not at the first miss: a missed detection would
-        // then throw a real track onto whatever false landmark the frame has. Not by
-        // redrawing part of the particles either: newcomers from a false landmark that
-        // predict the target too small to be seen pay nothing for the next miss, while the
-        // true half pays (1 - d) for it, so one miss wiped out the true half (measured:
-        // tracks took up to 4.5 s to confirm at 30% misses and one false landmark per frame).
-        start_track();
+      } else if (usable) {
+        start_track();  // what started it was not confirmed: start again from this frame
       } else if (timed_out()) {
         status_ = ever_tracked_ ? TrackStatus::kLost : TrackStatus::kNoTarget;
       }
@@ -267,10 +252,10 @@ Status ParticleFilter::update(std::int64_t t_ns, const LandmarkList& landmarks,
     case TrackStatus::kTracking: {
       weigh();
       const bool reinit_wanted = usable && pose.landmark_case >= config_.reinit_min_case &&
-                                 pose.landmark_case >= num_supported_ + 2 && prior_in_view_ > 0.5;
+                                 pose.landmark_case > num_supported_ && prior_in_view_ > 0.5;
       reinit_streak_ = reinit_wanted ? reinit_streak_ + 1 : 0;
       if (reinit_streak_ >= config_.reinit_after_updates) {
-        drawFromPose(pose, config_.reinit_fraction);
+        drawFromPose(pose, landmarks, config_.reinit_fraction);
         ++counters_.reinitialisations;
         reinit_streak_ = 0;
         weigh();
@@ -287,14 +272,6 @@ Status ParticleFilter::update(std::int64_t t_ns, const LandmarkList& landmarks,
 
   if (status_ != TrackStatus::kNoTarget && ess_fraction_ < config_.resample_ess_fraction) {
     resampleSystematic();
-  }
-  // After the weighing, so that newcomers first meet a frame they were not drawn from (drawn
-  // from this frame and weighed by it, they would win on the spot: measured, mirror-tilt
-  // spikes of 10-30 degrees in the mean).
-  if (usable && pose.landmark_case == 3 &&
-      (status_ == TrackStatus::kTracking || status_ == TrackStatus::kTentative) &&
-      !started_this_update) {
-    injectCandidates(pose);
   }
   // While a single pattern has ever supported the track, nothing has measured the target's
   // roll about the line of sight to it, so its posterior is the prior: uniform. Resampling
@@ -393,166 +370,131 @@ bool ParticleFilter::selected(int k, double fraction) const noexcept {
   return std::floor((k + 1) * fraction) > std::floor(k * fraction);
 }
 
-void ParticleFilter::drawFromPose(const geometry::PoseEstimate& pose, double fraction) noexcept {
+void ParticleFilter::drawFromPose(const geometry::PoseEstimate& pose, const LandmarkList& landmarks,
+                                  double fraction) noexcept {
   if (pose.landmark_case == 3) {
-    drawAroundCandidates(pose, fraction,
-                         fraction < 1.0 ? CandidateDraw::kMixed : CandidateDraw::kPose);
+    drawAroundCandidates(pose, fraction);
   } else {
-    drawAlongBearing(pose, fraction);
+    drawAlongBearing(pose, landmarks, fraction);
   }
   std::fill(log_weights_.begin(), log_weights_.end(), 0.0);
   std::fill(weights_.begin(), weights_.end(), 1.0 / static_cast<double>(weights_.size()));
 }
 
-void ParticleFilter::injectCandidates(const geometry::PoseEstimate& pose) noexcept {
-  if (!(config_.candidate_injection_fraction > 0.0)) return;
-  if (!drawAroundCandidates(pose, config_.candidate_injection_fraction,
-                            CandidateDraw::kOrientation)) {
-    return;
-  }
-  // A newcomer enters with candidate_injection_weight of the weight of the particle it
-  // replaces: it stands for a small prior probability of "the track is in the wrong mode",
-  // so it takes over only when later frames favour it by more than the inverse of that.
-  const double log_w = std::log(config_.candidate_injection_weight);
-  for (std::size_t k = 0; k < particles_.size(); ++k) {
-    if (selected(static_cast<int>(k), config_.candidate_injection_fraction))
-      log_weights_[k] += log_w;
-  }
-  normalise();
-  ++counters_.injections;
-}
-
-bool ParticleFilter::drawAroundCandidates(const geometry::PoseEstimate& pose, double fraction,
-                                          CandidateDraw mode) noexcept {
+void ParticleFilter::drawAroundCandidates(const geometry::PoseEstimate& pose,
+                                          double fraction) noexcept {
   const Eigen::Isometry3d& T_vc = projector_.T_vehicle_cam();
   const Eigen::Quaterniond q_vc(T_vc.linear());
+  const int num = pose.num_candidates;
+  const bool reorient = fraction < 1.0 && status_ != TrackStatus::kNoTarget;
   const TargetModel& target = projector_.target();
   Eigen::Vector3d c_large = target.centre_target_m[0];
   for (std::size_t i = 0; i < 3; ++i) {
     if (target.role[i] == PatternRole::kLarge) c_large = target.centre_target_m[i];
   }
-  // Which candidates: all, except for orientation-only draws, which take those near the
-  // current mean position (the mirror tilt of the P3P ambiguity is; a solve that used a false
-  // landmark usually is not).
-  std::array<int, 8> use{};
-  int num = 0;
-  if (mode == CandidateDraw::kOrientation) {
-    Eigen::Vector3d mean_v = Eigen::Vector3d::Zero();
-    for (std::size_t k = 0; k < particles_.size(); ++k) {
-      mean_v += weights_[k] * particles_[k].t_vehicle_target_m;
-    }
-    const double gate_m = kInjectionGateFraction * mean_v.norm();
-    for (int c = 0; c < pose.num_candidates; ++c) {
-      const Eigen::Vector3d t_v = T_vc * pose.candidates[static_cast<std::size_t>(c)].t_cam_target;
-      if ((t_v - mean_v).norm() <= gate_m) use[static_cast<std::size_t>(num++)] = c;
-    }
-  } else {
-    for (int c = 0; c < pose.num_candidates; ++c) use[static_cast<std::size_t>(num++)] = c;
-  }
-  if (num == 0) return false;
-
   int m = 0;
   for (int k = 0; k < static_cast<int>(particles_.size()); ++k) {
     if (!selected(k, fraction)) continue;
     // Every candidate gets an equal share: the likelihood, not the single-frame ranking,
     // decides between them (the ranking is often wrong for the P3P mirror solutions).
     const int idx = m++;
-    const geometry::PoseCandidate& c =
-        pose.candidates[static_cast<std::size_t>(use[static_cast<std::size_t>(idx % num)])];
+    const geometry::PoseCandidate& c = pose.candidates[static_cast<std::size_t>(idx % num)];
+    const double range = c.t_cam_target.norm();
+    const Eigen::Vector3d b = c.t_cam_target / range;
+    Eigen::Vector3d e1;
+    Eigen::Vector3d e2;
+    perpendicularBasis(b, e1, e2);
+    const double sigma_along =
+        std::max(pose.range_sigma_m, config_.init_range_sigma_fraction * range);
+    const double sigma_lat = config_.init_lateral_sigma_rad * range;
+    const Eigen::Vector3d t_cam = c.t_cam_target + b * (sigma_along * rng_.normal()) +
+                                  e1 * (sigma_lat * rng_.normal()) +
+                                  e2 * (sigma_lat * rng_.normal());
     const double sr = config_.init_rotation_sigma_rad;
     const Eigen::Quaterniond q_cam =
         perturb(c.q_cam_target, sr * Eigen::Vector3d(rng_.normal(), rng_.normal(), rng_.normal()));
-    const Eigen::Quaterniond q_new = (q_vc * q_cam).normalized();
     Particle& p = particles_[static_cast<std::size_t>(k)];
-    const bool orientation_only = mode == CandidateDraw::kOrientation ||
-                                  (mode == CandidateDraw::kMixed && ((idx / num) & 1) != 0);
-    if (orientation_only) {
-      // Keep where this particle had the large pattern, take the candidate's orientation.
-      // Why: the track's range often rests on many frames of the large pattern's radius and
-      // is better than one P3P solve on small patterns first seen a few pixels wide.
+    const Eigen::Quaterniond q_new = (q_vc * q_cam).normalized();
+    if (reorient && ((idx / num) & 1) != 0) {
+      // Half of a partial redraw keeps where this particle had the large pattern and takes
+      // only the candidate's orientation. Why: the track's range often rests on many frames
+      // of the large pattern's radius, and is better than one P3P solve on small patterns
+      // first seen a few pixels wide (measured: the plain redraw moved a 1% range error
+      // to 5% at 6.6 m on the search-and-home sequence).
       const Eigen::Vector3d large_v = p.t_vehicle_target_m + p.q_vehicle_target * c_large;
       p.t_vehicle_target_m = large_v - q_new * c_large;
     } else {
-      const double range = c.t_cam_target.norm();
-      const Eigen::Vector3d b = c.t_cam_target / range;
-      Eigen::Vector3d e1;
-      Eigen::Vector3d e2;
-      perpendicularBasis(b, e1, e2);
-      const double sigma_along =
-          std::max(pose.range_sigma_m, config_.init_range_sigma_fraction * range);
-      const double sigma_lat = config_.init_lateral_sigma_rad * range;
-      const Eigen::Vector3d t_cam = c.t_cam_target + b * (sigma_along * rng_.normal()) +
-                                    e1 * (sigma_lat * rng_.normal()) +
-                                    e2 * (sigma_lat * rng_.normal());
       p.t_vehicle_target_m = T_vc * t_cam;
     }
     p.q_vehicle_target = q_new;
   }
-  return true;
 }
 
 void ParticleFilter::drawAlongBearing(const geometry::PoseEstimate& pose,
-                                      double fraction) noexcept {
-  // Anchors: the frame's landmarks, known roles first, then by score (obs_ is sorted by
-  // score), at most kMaxAnchors. Each particle puts one pattern on one anchor's bearing, at
-  // the depth the anchor's apparent radius gives for that pattern (fx R / depth, the
-  // likelihood's own radius model), so every particle explains its anchor; the other
-  // landmarks and later frames sort out the rest. All anchors get an equal share: with a
-  // false landmark in the frame, the single "best" one is the false one a third of the time.
-  struct Anchor {
-    Eigen::Vector3d b = Eigen::Vector3d::UnitZ();  // unit bearing, camera frame
-    Eigen::Vector3d e1 = Eigen::Vector3d::UnitX();
-    Eigen::Vector3d e2 = Eigen::Vector3d::UnitY();
-    Eigen::Matrix3d R_face = Eigen::Matrix3d::Identity();  // target facing the camera
-    std::array<double, 3> range{};                         // per pattern
-    std::array<int, 3> fit{};                              // patterns of its role
-    std::array<int, 3> other{};                            // of the other role
-    int num_fit = 0;
-    int num_other = 0;
-  };
-  std::array<Anchor, kMaxAnchors> anchors{};
-  int num_anchors = 0;
-  const TargetModel& target = projector_.target();
-  const double fx = projector_.camera().intrinsics().fx;
-  const Eigen::Vector3d down_cam = projector_.R_cam_vehicle().col(2);
-  for (int pass = 0; pass < 2; ++pass) {
-    for (int j = 0; j < obs_.count && num_anchors < kMaxAnchors; ++j) {
-      const Observation& o = obs_.items[static_cast<std::size_t>(j)];
-      const bool known = o.role != LandmarkRole::kUnknown;
-      if (known != (pass == 0)) continue;
-      const auto u = projector_.camera().unproject(o.centre_px);
-      if (!u || u->z() < 1e-3) continue;
-      Anchor& a = anchors[static_cast<std::size_t>(num_anchors++)];
-      a.b = *u;
-      perpendicularBasis(a.b, a.e1, a.e2);
-      // Facing the camera: target z (into the sheet) along the bearing, target y (down on the
-      // sheet) as close as possible to the vehicle's down.
-      Eigen::Vector3d y_axis = down_cam - down_cam.dot(a.b) * a.b;
-      if (y_axis.norm() < 1e-6) y_axis = a.e1;
-      y_axis.normalize();
-      a.R_face.col(2) = a.b;
-      a.R_face.col(1) = y_axis;
-      a.R_face.col(0) = y_axis.cross(a.b);
-      // The anchor's role is evidence, not truth: a quarter of its draws give it a pattern of
-      // the other role (a large pattern taken for a small one halves the range, and with a
-      // lone landmark only later roles can show it: the filter must hold that hypothesis).
-      for (int i = 0; i < 3; ++i) {
-        const auto ui = static_cast<std::size_t>(i);
-        const bool is_large = target.role[ui] == PatternRole::kLarge;
-        a.range[ui] = o.has_radius ? fx * target.radius_m[ui] / std::exp(o.log_radius) / a.b.z()
-                                   : pose.range_m;
-        if (!known || (o.role == LandmarkRole::kLarge) == is_large) {
-          a.fit[static_cast<std::size_t>(a.num_fit++)] = i;
-        } else {
-          a.other[static_cast<std::size_t>(a.num_other++)] = i;
-        }
-      }
+                                      const LandmarkList& landmarks, double fraction) noexcept {
+  // The anchor: the strongest landmark with a known role, else the strongest (as
+  // estimatePose chooses). Each particle puts one pattern of that role (any pattern when the
+  // role is unknown) on the landmark's bearing, at the depth its apparent radius gives for
+  // that pattern (fx R / depth, the likelihood's own radius model), so every particle
+  // explains the anchor; the other landmarks and later frames sort out the rest.
+  const Landmark* anchor = nullptr;
+  for (const Landmark& l : landmarks) {
+    if (!std::isfinite(l.x) || !std::isfinite(l.y)) continue;
+    const bool known = l.role != LandmarkRole::kUnknown;
+    const bool anchor_known = anchor != nullptr && anchor->role != LandmarkRole::kUnknown;
+    if (anchor == nullptr || (known && !anchor_known) ||
+        (known == anchor_known && l.score > anchor->score)) {
+      anchor = &l;
     }
   }
-  if (num_anchors == 0) return;  // unreachable: the pose estimate came from these landmarks
-
+  Eigen::Vector3d b = pose.bearing_cam;
+  if (anchor != nullptr) {
+    if (const auto u = projector_.camera().unproject({anchor->x, anchor->y})) b = *u;
+  }
+  const TargetModel& target = projector_.target();
+  const double fx = projector_.camera().intrinsics().fx;
+  const bool radius_known = anchor != nullptr && std::isfinite(anchor->radius_px) &&
+                            anchor->radius_px > 0.0F && b.z() > 1e-3;
+  std::array<int, 3> pattern_idx{};
+  std::array<double, 3> pattern_range{};
+  int num_idx = 0;
+  const LandmarkRole role = anchor != nullptr ? anchor->role : LandmarkRole::kUnknown;
+  for (int i = 0; i < 3; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const bool is_large = target.role[ui] == PatternRole::kLarge;
+    const bool fits = role == LandmarkRole::kUnknown || (role == LandmarkRole::kLarge) == is_large;
+    if (!fits) continue;
+    const auto slot = static_cast<std::size_t>(num_idx++);
+    pattern_idx[slot] = i;
+    pattern_range[slot] =
+        radius_known ? fx * target.radius_m[ui] / double{anchor->radius_px} / b.z() : pose.range_m;
+  }
+  if (num_idx == 0) {  // unreachable with a valid target (one large, two small)
+    pattern_idx[0] = 0;
+    pattern_range[0] = pose.range_m;
+    num_idx = 1;
+  }
   const double sigma_range_rel =
       std::max(config_.init_range_sigma_fraction, pose.range_sigma_m / pose.range_m);
+
+  // Facing the camera: target z (into the sheet) along the bearing, target y (down on the
+  // sheet) as close as possible to the vehicle's down.
+  const Eigen::Matrix3d& R_cv = projector_.R_cam_vehicle();
+  const Eigen::Vector3d down_cam = R_cv.col(2);
+  Eigen::Vector3d y_axis = down_cam - down_cam.dot(b) * b;
+  if (y_axis.norm() < 1e-6) {
+    Eigen::Vector3d e2;
+    perpendicularBasis(b, y_axis, e2);
+  }
+  y_axis.normalize();
+  Eigen::Matrix3d R_face;
+  R_face.col(2) = b;
+  R_face.col(1) = y_axis;
+  R_face.col(0) = y_axis.cross(b);
+  Eigen::Vector3d e1;
+  Eigen::Vector3d e2;
+  perpendicularBasis(b, e1, e2);
+
   const double sigma_lat = config_.init_lateral_sigma_rad;
   const double sigma_tilt = config_.init_tilt_sigma_rad;
   const Eigen::Isometry3d& T_vc = projector_.T_vehicle_cam();
@@ -560,22 +502,18 @@ void ParticleFilter::drawAlongBearing(const geometry::PoseEstimate& pose,
   int m = 0;
   for (int k = 0; k < static_cast<int>(particles_.size()); ++k) {
     if (!selected(k, fraction)) continue;
-    const int draw = m++;
-    const Anchor& a = anchors[static_cast<std::size_t>(draw % num_anchors)];
-    const int n = draw / num_anchors;  // this anchor's n-th draw
-    const bool use_other = a.num_other > 0 && n % 4 == 3;
-    const auto pattern = static_cast<std::size_t>(
-        use_other ? a.other[static_cast<std::size_t>((n / 4) % a.num_other)]
-                  : a.fit[static_cast<std::size_t>(n % a.num_fit)]);
+    const auto slot = static_cast<std::size_t>(m++ % num_idx);
+    const auto pattern = static_cast<std::size_t>(pattern_idx[slot]);
+    const double range = pattern_range[slot];
     const double roll = (2.0 * rng_.uniform() - 1.0) * std::numbers::pi;
-    const Eigen::Vector3d tilt = sigma_tilt * (a.e1 * rng_.normal() + a.e2 * rng_.normal());
+    const Eigen::Vector3d tilt = sigma_tilt * (e1 * rng_.normal() + e2 * rng_.normal());
     const Eigen::Matrix3d R_cam_target =
-        (Eigen::AngleAxisd(roll, a.b) * expRotation(tilt)).toRotationMatrix() * a.R_face;
-    const double r = a.range[pattern] * std::max(0.1, 1.0 + sigma_range_rel * rng_.normal());
+        (Eigen::AngleAxisd(roll, b) * expRotation(tilt)).toRotationMatrix() * R_face;
+    const double r = range * std::max(0.1, 1.0 + sigma_range_rel * rng_.normal());
     const Eigen::Vector3d dir =
-        (a.b + a.e1 * (sigma_lat * rng_.normal()) + a.e2 * (sigma_lat * rng_.normal()))
-            .normalized();
-    const Eigen::Vector3d t_cam = dir * r - R_cam_target * target.centre_target_m[pattern];
+        (b + e1 * (sigma_lat * rng_.normal()) + e2 * (sigma_lat * rng_.normal())).normalized();
+    const Eigen::Vector3d anchor_cam = dir * r;
+    const Eigen::Vector3d t_cam = anchor_cam - R_cam_target * target.centre_target_m[pattern];
     Particle& p = particles_[static_cast<std::size_t>(k)];
     p.q_vehicle_target = (q_vc * Eigen::Quaterniond(R_cam_target)).normalized();
     p.t_vehicle_target_m = T_vc * t_cam;

@@ -45,7 +45,6 @@ struct TrackerCounters {
   std::uint64_t resamples = 0;
   std::uint64_t initialisations = 0;          // all particles drawn from a pose estimate
   std::uint64_t reinitialisations = 0;        // a fraction redrawn while tracking
-  std::uint64_t injections = 0;               // frames whose candidates were injected
   std::uint64_t confirmations = 0;            // kTentative -> kTracking
   std::uint64_t losses = 0;                   // kTracking -> kLost
   std::uint64_t rejected_motions = 0;         // predict() refused its input
@@ -70,16 +69,11 @@ struct TrackerCounters {
 //     around the pose estimate: every P3P candidate in case 3; along the bearing and range,
 //     facing the camera at any roll, in cases 1 and 2)
 //   kTentative --confirm_updates supported updates--> kTracking
-//   kTentative --tentative_restart_after_updates unsupported updates with landmarks in a
-//     row--> started again from the last of them
+//   kTentative --unsupported update with landmarks--> redrawn from that frame (kTentative)
 //   kTracking / kTentative --no support for loss_timeout_s--> kLost (kNoTarget if it never
 //     tracked)
-//   kTracking / kTentative, every frame with P3P candidates (case 3):
-//     candidate_injection_fraction of the particles get their orientation, entering with a
-//     small weight (candidate_injection_weight).
-//   kTracking --pose estimate (case >= reinit_min_case) with two landmarks more than the
-//     support, target predicted in view, reinit_after_updates times in a row-->
-//     reinit_fraction of the particles redrawn.
+//   kTracking --pose estimate with more landmarks than the support, target predicted in view,
+//     reinit_after_updates times in a row--> reinit_fraction of the particles redrawn.
 // Resampling is systematic (one uniform draw, N evenly spaced pointers) when the effective
 // sample size falls below resample_ess_fraction.
 class ParticleFilter {
@@ -143,20 +137,11 @@ class ParticleFilter {
   [[nodiscard]] bool poseUsable(const geometry::PoseEstimate& pose) const noexcept;
   // Redraws the particles selected by `fraction` (1: all) around the pose estimate; all
   // weights become uniform.
-  void drawFromPose(const geometry::PoseEstimate& pose, double fraction) noexcept;
-  enum class CandidateDraw {
-    kPose,         // the candidate's pose, spread
-    kMixed,        // every other draw orientation-only
-    kOrientation,  // the particle keeps its large-pattern position, takes the candidate's
-                   // orientation; only candidates near the mean position are used
-  };
-  // False when no candidate qualified (nothing drawn).
-  bool drawAroundCandidates(const geometry::PoseEstimate& pose, double fraction,
-                            CandidateDraw mode) noexcept;
-  // Replaces candidate_injection_fraction of the particles by orientation-only draws around
-  // the P3P candidates, with candidate_injection_weight of their weights.
-  void injectCandidates(const geometry::PoseEstimate& pose) noexcept;
-  void drawAlongBearing(const geometry::PoseEstimate& pose, double fraction) noexcept;
+  void drawFromPose(const geometry::PoseEstimate& pose, const LandmarkList& landmarks,
+                    double fraction) noexcept;
+  void drawAroundCandidates(const geometry::PoseEstimate& pose, double fraction) noexcept;
+  void drawAlongBearing(const geometry::PoseEstimate& pose, const LandmarkList& landmarks,
+                        double fraction) noexcept;
   [[nodiscard]] bool selected(int k, double fraction) const noexcept;
   // Multiplies the weights by the likelihood of obs_ and normalises them; fills the
   // per-pattern support posterior and the prior probability that the target is in view.
@@ -189,7 +174,6 @@ class ParticleFilter {
   std::int64_t last_support_ns_ = 0;
   int num_supported_ = 0;
   int tentative_hits_ = 0;
-  int tentative_misses_ = 0;  // consecutive unsupported updates with landmarks
   int reinit_streak_ = 0;
   double ess_fraction_ = 0.0;
   double prior_in_view_ = 0.0;       // weighted fraction of particles expecting a pattern

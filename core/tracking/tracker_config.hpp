@@ -19,11 +19,9 @@ struct TrackerConfig {
   // ~0.5 px on purpose: it also absorbs what the motion model gets wrong in one step, and a
   // likelihood much sharper than the particle spacing starves the filter.
   double pixel_sigma_px = 1.5;
-  // 1-sigma of log(measured radius / predicted radius): 7% relative, the detector's typical
-  // 5% (geometry/landmark_pose.hpp) with a margin. A lone large pattern's range rests on it:
-  // measured on the search-and-home sequence, 0.10 doubled the worst range error at 8 m
-  // (2.9% -> 5.2%, slower convergence), with no gain elsewhere.
-  double radius_log_sigma = 0.07;
+  // 1-sigma of log(measured radius / predicted radius): ~10% relative (the detector's radius
+  // is good to ~5%, plus what tilt does to the outer radius).
+  double radius_log_sigma = 0.1;
   // Probability that a pattern predicted detectable is detected (the rest are misses).
   double detection_probability = 0.8;
   // Expected number of false landmarks per frame, spread uniformly over the image.
@@ -67,40 +65,20 @@ struct TrackerConfig {
   double resample_ess_fraction = 0.5;
   // Loss is declared when no pattern has been supported by a landmark for this long (s).
   double loss_timeout_s = 3.0;
-  // While tracking, when the frame's pose estimate rests on at least two landmarks more than
-  // the filter's estimate is supported by (a target that jumped: support 0 against a pair or a
-  // triple; or a track locked on a wrong pose), with the target predicted in view, for this
-  // many consecutive updates, a fraction of the particles is redrawn from that pose estimate.
+  // While tracking, when the frame's pose estimate rests on more landmarks than the filter's
+  // estimate is supported by, with the target predicted in view, for this many consecutive
+  // updates, a fraction of the particles is redrawn from that pose estimate (a target that
+  // jumped, or a first full pose after bearing-only tracking).
   // Only pose estimates resting on at least reinit_min_case landmarks (geometry's
-  // landmark_case) do this: one lone landmark is too often a false one, and would pull the
-  // track onto clutter after the target has gone. Why "two more": with misses and a false
-  // landmark per frame, a triple of two true and one false landmarks against a support of two
-  // is common and means nothing (measured: with "one more", the search-and-home sequence at
-  // 30% misses and one false landmark per frame redrew a good track 10 times, twice onto
-  // clutter).
+  // landmark_case) do this while tracking: one lone landmark is too often a false one, and
+  // would pull the track onto clutter after the target has gone.
   int reinit_after_updates = 2;
   double reinit_fraction = 0.5;
   int reinit_min_case = 2;
-  // Every frame with P3P candidates (case 3), while tracking, this fraction of the particles
-  // takes the orientation of a candidate near the mean position (keeping its own position).
-  // A particle filter keeps only the hypotheses it has: one that settled on the mirror tilt
-  // of the P3P ambiguity (e.g. started from a frame with two landmarks), which explains the
-  // centres almost as well, would otherwise never meet the true one again (measured: 1 seed
-  // of 8 stuck at 39 degrees for 3 s of motion without it). Newcomers enter with
-  // candidate_injection_weight of a particle's weight: a small prior probability that the
-  // track is in the wrong mode, so that they take over only when later frames favour them
-  // by more than its inverse. With full weight, the near-equally likely mirror of the moment
-  // kept coming in and drifted into the majority (measured: flips to 90 degrees while the
-  // vehicle moved).
-  double candidate_injection_fraction = 0.02;
-  double candidate_injection_weight = 0.05;
   // A new track (from kNoTarget or kLost, any landmark_case >= 1) is kTentative until this
-  // many later updates have supported it; after tentative_restart_after_updates updates in a
-  // row with landmarks but without support it starts again from the last of them, so a
-  // false landmark does not become a target and one missed detection does not throw a real
-  // one away.
+  // many later updates have supported it; an unsupported tentative track is redrawn from the
+  // frame's pose estimate at once, so a false landmark does not become a target.
   int confirm_updates = 3;
-  int tentative_restart_after_updates = 2;
   // Initial spread around a pose estimate: range sigma is the estimate's range_sigma_m, but
   // at least this fraction of the range; lateral sigma as an angle about the camera (rad).
   double init_range_sigma_fraction = 0.03;

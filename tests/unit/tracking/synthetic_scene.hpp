@@ -101,8 +101,7 @@ struct FrameRecord {
   double range_m = 0.0;        // true range (vehicle origin to target origin)
   double range_error_m = 0.0;  // estimated minus true range
   double rotation_error_rad = 0.0;
-  Eigen::Vector3d rotation_error_target = Eigen::Vector3d::Zero();  // rotation vector, target frame
-  double lateral_error_m = 0.0;                                     // world y error
+  double lateral_error_m = 0.0;  // world y error
   Eigen::Vector3d estimate_world = Eigen::Vector3d::Zero();
   Eigen::Vector3d truth_world = Eigen::Vector3d::Zero();
   // ROI check, on the estimate after predict() and before update(): every visible pattern
@@ -113,8 +112,6 @@ struct FrameRecord {
   double confidence = 0.0;
   int num_supported = 0;
   std::array<double, 3> roi_sigma_px{};  // after the update
-  int initialisations = 0;               // the filter's counters after this frame
-  int reinitialisations = 0;
 };
 
 // Drives a ParticleFilter through a scripted sequence at a fixed frame rate.
@@ -190,20 +187,6 @@ class Scene {
       }
 
       LandmarkList lm = detect(truth);
-      if (std::getenv("DEBUG_NEAR") && truth[0].visible) {
-        // Fraction of particles whose large pattern is predicted within 5 px of the truth,
-        // before and after the update.
-        const auto near = [&] {
-          int n = 0;
-          ProjectedTarget pt;
-          for (const Particle& p : filter_.particles()) {
-            filter_.projector().project(p.q_vehicle_target, p.t_vehicle_target_m, pt);
-            if (pt[0].projects && (pt[0].centre_px - truth[0].px).norm() < 5.0) ++n;
-          }
-          return n;
-        };
-        std::printf("  t %.1f near before %d lm %d\n", t, near(), lm.count);
-      }
       r.num_landmarks = lm.count;
       geometry::PoseEstimate pose;
       if (!geometry::estimatePose(camera_, target_, lm, pose).ok()) ++pose_errors;
@@ -217,17 +200,10 @@ class Scene {
       r.range_error_m = e.t_vehicle_target_m.norm() - r.range_m;
       r.position_error_m = (e.t_vehicle_target_m - T_vt.translation()).norm();
       r.rotation_error_rad = e.q_vehicle_target.angularDistance(Eigen::Quaterniond(T_vt.linear()));
-      {
-        const Eigen::AngleAxisd d(Eigen::Quaterniond(T_vt.linear()).conjugate() *
-                                  e.q_vehicle_target);
-        r.rotation_error_target = d.angle() * d.axis();
-      }
       r.estimate_world = T_wv * e.t_vehicle_target_m;
       r.truth_world = T_wt.translation();
       r.lateral_error_m = r.estimate_world.y() - r.truth_world.y();
       r.confidence = e.confidence;
-      r.initialisations = static_cast<int>(filter_.counters().initialisations);
-      r.reinitialisations = static_cast<int>(filter_.counters().reinitialisations);
       for (std::size_t i = 0; i < 3; ++i) r.roi_sigma_px[i] = e.roi[i].sigma_px;
       r.num_supported = e.num_supported;
       out.push_back(r);
