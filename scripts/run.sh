@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
-# Builds the release preset and runs the main job: ssl-detect on a rendered sample frame.
+# Builds the release preset and runs the main job: the homing service (auv-homing) against
+# the built-in simulator in real time: the paper's experiment A (the 10 m tank: search,
+# acquire, hold a 2 m stand-off), printing the state changes as they happen.
+# Arguments go to auv-homing (e.g. --duration 300, --world FILE, --lockstep); see --help.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -7,12 +10,6 @@ scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release
 
-# Until the homing service exists, the main job is the detector demo.
-out=build/release
-build/release/app/ssl_detect/ssl-detect --sample "$out/sample.pgm" --debug-out "$out/debug"
-
-echo
-echo "run: sample frame       $out/sample.pgm"
-echo "run: response map       $out/debug/sample.response.pgm"
-echo "run: detection overlay  $out/debug/sample.overlay.png"
-echo "run: the JSON line above lists the landmarks (x, y in pixels, score, radius_px, role)"
+args=("$@")
+if [ ${#args[@]} -eq 0 ]; then args=(--duration 120); fi
+exec build/release/app/auv_homing/auv-homing "${args[@]}"
