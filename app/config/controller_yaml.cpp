@@ -36,6 +36,7 @@ class Reader {
 
   // "search.depths_m" as messages spell it (with the caller's prefix).
   [[nodiscard]] std::string full(const std::string& rel) const {
+    if (rel.empty()) return root_;
     return root_.empty() ? rel : root_ + "." + rel;
   }
 
@@ -262,8 +263,10 @@ class Reader {
     return std::nullopt;
   }
 
-  std::optional<Failure> controller(const YAML::Node& node, int line, ControllerConfig* c) {
+  std::optional<Failure> controller(const YAML::Node& node, int line, ControllerConfig* c,
+                                    bool require_allocation) {
     if (!node.IsDefined() || node.IsNull()) {
+      if (!require_allocation) return std::nullopt;
       return Failure{line, (root_.empty() ? std::string("document") : root_) +
                                ": empty (the allocation is required)"};
     }
@@ -342,7 +345,7 @@ class Reader {
                                  num("can_recovery_s", &c->failsafe.can_recovery_s)}),
         };
     if (auto f = map(node, "", line, top)) return f;
-    if (!has_allocation) {
+    if (!has_allocation && require_allocation) {
       return Failure{lineOf(node, line), full("allocation") + ": missing required field"};
     }
     return std::nullopt;
@@ -359,9 +362,12 @@ namespace detail {
 
 std::optional<ControllerFailure> readController(const YAML::Node& node, const std::string& path,
                                                 int line, control::ControllerConfig* out,
-                                                std::map<std::string, int>* lines) {
+                                                std::map<std::string, int>* lines,
+                                                bool require_allocation) {
   Reader r(path, lines);
-  if (auto f = r.controller(node, line, out)) return ControllerFailure{f->line, f->message};
+  if (auto f = r.controller(node, line, out, require_allocation)) {
+    return ControllerFailure{f->line, f->message};
+  }
   return std::nullopt;
 }
 

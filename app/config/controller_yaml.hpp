@@ -43,14 +43,17 @@ namespace detail {
 // into `*out` (fields under `path`, "" at a document root; `line` for a node without a
 // position) and records each field's line in `*lines` under its path relative to the
 // controller ("search.depths_m[1]"), so the caller can place validate()'s message. Returns
-// "line, message" on a parse error. Does not validate.
+// "line, message" on a parse error. Does not validate. `require_allocation` false lets the
+// caller supply the allocation (the service's simulator mode takes it from the simulated
+// vehicle): then an absent `allocation`, or an empty or absent node, is not an error.
 struct ControllerFailure {
   int line = 1;
   std::string message;
 };
 std::optional<ControllerFailure> readController(const YAML::Node& node, const std::string& path,
                                                 int line, control::ControllerConfig* out,
-                                                std::map<std::string, int>* lines);
+                                                std::map<std::string, int>* lines,
+                                                bool require_allocation = true);
 
 // The line of the field a validate() message starts with, falling back to its parents, then
 // to `fallback`.

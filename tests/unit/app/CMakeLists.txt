@@ -50,3 +50,8 @@ ssl_add_test(ssl_controller_yaml_test
   LIBS ssl::config ssl::control
   LABELS unit)
 target_include_directories(ssl_controller_yaml_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/control)
+
+ssl_add_test(ssl_service_config_test
+  SOURCES service_config_test.cpp
+  LIBS ssl::service_config
+  LABELS unit)
