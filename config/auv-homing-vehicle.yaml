@@ -1,6 +1,6 @@
 # auv-homing on the vehicle (hal: linux): V4L2 camera, SocketCAN (DroneCAN), libgpiod lines,
-# SCHED_FIFO threads. Installed as /etc/auv-homing/auv-homing.yaml (paths to ../data/ then
-# point at /usr/share/auv-homing/). Loaded by ssl::config::loadServiceConfig
+# SCHED_FIFO threads. Installed as /etc/auv-homing/auv-homing.yaml, its sample paths then
+# pointing into /usr/share/auv-homing/. Loaded by ssl::config::loadServiceConfig
 # (app/config/service_config.hpp); relative paths are relative to this file's folder.
 # Check it with `auv-homing --check-config FILE`.
 hal: linux

@@ -20,3 +20,10 @@ ssl_add_test(ssl_plot_telemetry_test
   SOURCES plot_telemetry_test.cpp
   LIBS ssl::telemetry ssl::appcommon
   LABELS unit)
+
+# systemd-analyze (verify, security), systemd-sysusers and cmake --install on the deployment files.
+ssl_add_test(ssl_systemd_unit_test
+  SOURCES systemd_unit_test.cpp
+  LIBS ssl::service_config
+  LABELS unit)
+target_compile_definitions(ssl_systemd_unit_test PRIVATE SSL_CMAKE_COMMAND="${CMAKE_COMMAND}")

@@ -1,0 +1,36 @@
+# systemd/: what `cmake --install` (and the .deb) put on the vehicle besides the binary: the unit,
+# its user (sysusers.d), the gpio group's udev rule, the configuration and the sample target and
+# calibrations it points at. Two components: `systemd` and `config`.
+
+install(FILES auv-homing.service DESTINATION lib/systemd/system COMPONENT systemd)
+install(FILES auv-homing.sysusers DESTINATION lib/sysusers.d RENAME auv-homing.conf
+  COMPONENT systemd)
+install(FILES 60-auv-homing.rules DESTINATION lib/udev/rules.d COMPONENT systemd)
+
+# Samples: share/auv-homing/{cameras,targets}.
+install(FILES
+  ${PROJECT_SOURCE_DIR}/data/cameras/default-640x480.yaml
+  ${PROJECT_SOURCE_DIR}/data/cameras/example-ros-plumb-bob.yaml
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/auv-homing/cameras COMPONENT config)
+install(FILES
+  ${PROJECT_SOURCE_DIR}/data/targets/a3-default.yaml
+  ${PROJECT_SOURCE_DIR}/data/targets/a1-long-range.yaml
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/auv-homing/targets COMPONENT config)
+
+# The configuration: config/auv-homing-vehicle.yaml with its ../data/ paths pointed at the
+# installed samples. Rewritten at install time, so the paths follow `cmake --install --prefix`.
+# /etc for the /usr prefix (GNUInstallDirs' special case), else PREFIX/etc.
+if(CMAKE_INSTALL_FULL_SYSCONFDIR STREQUAL "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_SYSCONFDIR}")
+  set(ssl_config_destination ${CMAKE_INSTALL_SYSCONFDIR}/auv-homing)
+else()
+  set(ssl_config_destination ${CMAKE_INSTALL_FULL_SYSCONFDIR}/auv-homing)
+endif()
+set(ssl_installed_config ${CMAKE_CURRENT_BINARY_DIR}/auv-homing.installed.yaml)
+install(CODE "
+  file(READ \"${PROJECT_SOURCE_DIR}/config/auv-homing-vehicle.yaml\" text)
+  set(share \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/auv-homing\")
+  string(REPLACE \"../data/\" \"\${share}/\" text \"\${text}\")
+  file(WRITE \"${ssl_installed_config}\" \"\${text}\")
+" COMPONENT config)
+install(FILES ${ssl_installed_config} DESTINATION ${ssl_config_destination}
+  RENAME auv-homing.yaml COMPONENT config)
