@@ -17,3 +17,9 @@ target_link_libraries(rt-bench PRIVATE ssl::rt benchmark::benchmark Threads::Thr
 # can-bench: DroneCAN RawCommand encode + send (mock bus) and reassembly.
 add_executable(can-bench can_bench.cpp)
 target_link_libraries(can-bench PRIVATE ssl::hal ssl::hal_mock benchmark::benchmark ssl::warnings)
+
+# service-support-bench: a telemetry row, loading the configuration files, an sd_notify ping.
+add_executable(service-support-bench service_support_bench.cpp)
+target_link_libraries(service-support-bench PRIVATE ssl::telemetry ssl::os_support
+  ssl::service_config benchmark::benchmark ssl::warnings)
+target_compile_definitions(service-support-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
