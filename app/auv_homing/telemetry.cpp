@@ -10,7 +10,7 @@
 namespace ssl::service {
 namespace {
 
-constexpr std::size_t kFileBuffer = 64 * 1024;
+constexpr std::size_t kFileBuffer = std::size_t{64} * 1024;
 
 }  // namespace
 

@@ -137,7 +137,7 @@ Fail integer(const Section& s, const std::string& k, long long lo, long long hi,
 
 template <typename T>
 Fail integer(const Section& s, const std::string& k, long long lo, long long hi, T* out) {
-  long long v = static_cast<long long>(*out);
+  auto v = static_cast<long long>(*out);
   if (auto f = integer(s, k, lo, hi, &v)) return f;
   *out = static_cast<T>(v);
   return std::nullopt;
@@ -216,7 +216,10 @@ class Loader {
 
   Fail root(const YAML::Node& node) {
     Section r;
-    if (auto f = open(node, "", 1, kRootKeys, &r)) return f;
+    const std::vector<std::string> keys = {"hal",        "camera",    "target",  "vision",
+                                           "can",        "gpio",      "threads", "tracker",
+                                           "controller", "telemetry", "sim"};
+    if (auto f = open(node, "", 1, keys, &r)) return f;
     if (auto f = require(r, {"hal"})) return f;
     if (auto f = choice<HalKind>(r, "hal", {{"sim", HalKind::kSim}, {"linux", HalKind::kLinux}},
                                  &c_->hal)) {
@@ -253,10 +256,6 @@ class Loader {
   }
 
  private:
-  static inline const std::vector<std::string> kRootKeys = {
-      "hal",     "camera",  "target",     "vision",    "can", "gpio",
-      "threads", "tracker", "controller", "telemetry", "sim"};
-
   [[nodiscard]] bool simHal() const { return c_->hal == HalKind::kSim; }
   [[nodiscard]] const sim::SimConfig& simConfig() const { return *c_->sim.config; }
 
