@@ -218,6 +218,12 @@ long lockedKb() {
 }
 
 TEST(RtSetup, LockMemoryLocksOrSaysWhy) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // The sanitizers map terabytes of shadow memory: a privileged mlockall(MCL_CURRENT) would
+  // try to fault all of it in. The unprivileged test above still runs (it fails on the limit
+  // before locking anything).
+  GTEST_SKIP() << "mlockall of a sanitizer's shadow memory";
+#endif
   const Status s = lockMemory();
   std::cout << "[rt_setup] mlockall: " << (s.ok() ? "locked" : s.error().message) << "\n";
   if (s.ok()) {
