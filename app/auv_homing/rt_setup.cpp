@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstdint>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "drivers/sys_error.hpp"
@@ -126,15 +127,19 @@ std::string schedulingProblem(const ThreadPolicy& policy) {
   return why;
 }
 
-// VmSize of the process in bytes (what mlockall(MCL_CURRENT) must lock), 0 if unknown.
-std::uint64_t mappedBytes() {
+// A "Vm...:  1234 kB" line of /proc/self/status in bytes, or nullopt if absent.
+std::optional<std::uint64_t> statusBytes(const char* key) {
   std::ifstream status("/proc/self/status");
   std::string line;
+  const std::string prefix = std::string(key) + ":";
   while (std::getline(status, line)) {
-    if (line.rfind("VmSize:", 0) == 0) return std::stoull(line.substr(7)) * 1024U;
+    if (line.rfind(prefix, 0) == 0) return std::stoull(line.substr(prefix.size())) * 1024U;
   }
-  return 0;
+  return std::nullopt;
 }
+
+// VmSize of the process in bytes (what mlockall(MCL_CURRENT) must lock), 0 if unknown.
+std::uint64_t mappedBytes() { return statusBytes("VmSize").value_or(0); }
 
 }  // namespace
 
@@ -153,7 +158,16 @@ Status applyThreadPolicy(const ThreadPolicy& policy) {
 }
 
 Status lockMemory() {
-  if (::mlockall(MCL_CURRENT | MCL_FUTURE) == 0) return Status::okStatus();
+  if (::mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
+    // Believe the kernel, not the return value: the sanitizers' runtimes replace mlockall
+    // with a no-op that returns 0.
+    if (statusBytes("VmLck").value_or(1) == 0) {
+      return Error{
+          "mlockall reported success but the kernel shows nothing locked (VmLck: 0 kB): a "
+          "sanitizer build (ASan, TSan) makes mlockall a no-op"};
+    }
+    return Status::okStatus();
+  }
   const int error = errno;
   rlimit lim{};
   ::getrlimit(RLIMIT_MEMLOCK, &lim);

@@ -21,7 +21,8 @@ Status applyThreadPolicy(const ThreadPolicy& policy);
 // RAM (no page fault on the real-time path after start-up). The error says why it failed and
 // what would let it succeed, e.g. "mlockall refused (ENOMEM): RLIMIT_MEMLOCK is 8 MiB, the
 // process maps 212 MiB; run with CAP_IPC_LOCK or LimitMEMLOCK=infinity (systemd) / ulimit -l
-// unlimited".
+// unlimited". Success is checked with the kernel (VmLck in /proc/self/status): a sanitizer
+// build's mlockall is a no-op that reports success, and says so here.
 Status lockMemory();
 
 // munlockall() (tests; a service keeps its memory locked until it exits).

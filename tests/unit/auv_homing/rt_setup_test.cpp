@@ -195,9 +195,23 @@ TEST(RtSetup, UnprivilegedFifoSaysWhatWouldAllowIt) {
             "[other]");
 }
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;  // the sanitizer runtime's mlockall does nothing
+#else
+constexpr bool kSanitized = false;
+#endif
+
+const char* const kNoOpLock =
+    "mlockall reported success but the kernel shows nothing locked (VmLck: 0 kB): a sanitizer "
+    "build (ASan, TSan) makes mlockall a no-op";
+
 TEST(RtSetup, UnprivilegedMlockallSaysWhatWouldAllowIt) {
   const std::string m = runUnprivileged(true);
   std::cout << "[rt_setup] unprivileged: " << m << "\n";
+  if (kSanitized) {
+    EXPECT_EQ(m, kNoOpLock);
+    return;
+  }
   // 64 KiB is far below what any process maps: ENOMEM (EPERM on kernels that say so).
   EXPECT_EQ(m.rfind("mlockall refused (E", 0), 0U) << m;
   EXPECT_NE(m.find("RLIMIT_MEMLOCK is 64 KiB, the process maps "), std::string::npos) << m;
@@ -218,12 +232,6 @@ long lockedKb() {
 }
 
 TEST(RtSetup, LockMemoryLocksOrSaysWhy) {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-  // The sanitizers map terabytes of shadow memory: a privileged mlockall(MCL_CURRENT) would
-  // try to fault all of it in. The unprivileged test above still runs (it fails on the limit
-  // before locking anything).
-  GTEST_SKIP() << "mlockall of a sanitizer's shadow memory";
-#endif
   const Status s = lockMemory();
   std::cout << "[rt_setup] mlockall: " << (s.ok() ? "locked" : s.error().message) << "\n";
   if (s.ok()) {
@@ -231,7 +239,11 @@ TEST(RtSetup, LockMemoryLocksOrSaysWhy) {
     ASSERT_TRUE(unlockMemory().ok());
     EXPECT_EQ(lockedKb(), 0);
   } else {
-    EXPECT_EQ(s.error().message.rfind("mlockall refused (", 0), 0U) << s.error().message;
+    if (kSanitized) {
+      EXPECT_EQ(s.error().message, kNoOpLock);
+    } else {
+      EXPECT_EQ(s.error().message.rfind("mlockall refused (", 0), 0U) << s.error().message;
+    }
     EXPECT_EQ(lockedKb(), 0);
   }
 }
