@@ -365,18 +365,6 @@ std::optional<ControllerFailure> readController(const YAML::Node& node, const st
   return std::nullopt;
 }
 
-int lineForMessage(const std::map<std::string, int>& lines, const std::string& message,
-                   int fallback) {
-  std::string field = message.substr(0, message.find(':'));
-  while (!field.empty()) {
-    if (auto it = lines.find(field); it != lines.end()) return it->second;
-    const std::size_t cut = field.find_last_of(".[");
-    if (cut == std::string::npos) break;
-    field.resize(cut);
-  }
-  return fallback;
-}
-
 }  // namespace detail
 
 Result<control::ControllerConfig> parseControllerYaml(const std::string& text,

@@ -42,7 +42,8 @@ namespace detail {
 // The part of a larger file (e.g. the service's `controller:` section): reads the map `node`
 // into `*out` (fields under `path`, "" at a document root; `line` for a node without a
 // position) and records each field's line in `*lines` under its path relative to the
-// controller ("search.depths_m[1]"), so the caller can place validate()'s message. Returns
+// controller ("search.depths_m[1]"), so the caller can place validate()'s message (with
+// lineForMessage in yaml_support.hpp). Returns
 // "line, message" on a parse error. Does not validate.
 struct ControllerFailure {
   int line = 1;
@@ -51,11 +52,6 @@ struct ControllerFailure {
 std::optional<ControllerFailure> readController(const YAML::Node& node, const std::string& path,
                                                 int line, control::ControllerConfig* out,
                                                 std::map<std::string, int>* lines);
-
-// The line of the field a validate() message starts with, falling back to its parents, then
-// to `fallback`.
-int lineForMessage(const std::map<std::string, int>& lines, const std::string& message,
-                   int fallback);
 
 }  // namespace detail
 }  // namespace ssl::config

@@ -131,19 +131,6 @@ class Parser {
     }
     return std::nullopt;
   }
-
-  // The line of the field a validateTarget message starts with ("patterns[1].radius_m: ..."),
-  // falling back to its parents ("patterns[1]", "patterns") and then to line 1.
-  [[nodiscard]] int lineForMessage(const std::string& message) const {
-    std::string field = message.substr(0, message.find(':'));
-    while (!field.empty()) {
-      if (auto it = lines.find(field); it != lines.end()) return it->second;
-      const std::size_t cut = field.find_last_of(".[");
-      if (cut == std::string::npos) break;
-      field.resize(cut);
-    }
-    return 1;
-  }
 };
 
 }  // namespace
@@ -156,7 +143,8 @@ Result<TargetGeometry> parseTargetYaml(const std::string& text, const std::strin
           text, name, [&](const YAML::Node& root) { return parser.target(root, &t); })) {
     return *err;
   }
-  if (auto err = validateTarget(t)) return located(name, parser.lineForMessage(*err), *err);
+  if (auto err = validateTarget(t))
+    return located(name, detail::lineForMessage(parser.lines, *err, 1), *err);
   return t;
 }
 

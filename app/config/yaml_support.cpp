@@ -60,6 +60,18 @@ std::optional<Failure> requireKeys(const Entries& e, const std::string& path,
   return std::nullopt;
 }
 
+int lineForMessage(const std::map<std::string, int>& lines, const std::string& message,
+                   int fallback) {
+  std::string field = message.substr(0, message.find(':'));
+  while (!field.empty()) {
+    if (auto it = lines.find(field); it != lines.end()) return it->second;
+    const std::size_t cut = field.find_last_of(".[");
+    if (cut == std::string::npos) break;
+    field.resize(cut);
+  }
+  return fallback;
+}
+
 Error located(const std::string& name, int line, const std::string& message) {
   return Error{name + ":" + std::to_string(line) + ": " + message};
 }

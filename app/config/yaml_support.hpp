@@ -46,6 +46,12 @@ std::optional<Failure> entries(const YAML::Node& node, const std::string& path, 
 std::optional<Failure> requireKeys(const Entries& e, const std::string& path,
                                    const std::vector<std::string>& required, int line);
 
+// The line of the field a validator's message starts with ("patterns[1].radius_m: ..."),
+// looked up in `lines` (field path -> line), falling back to its parents ("patterns[1]",
+// "patterns") and then to `fallback`.
+int lineForMessage(const std::map<std::string, int>& lines, const std::string& message,
+                   int fallback);
+
 // The error a loader returns: "name:line: message".
 Error located(const std::string& name, int line, const std::string& message);
 

@@ -3,35 +3,17 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <string>
+
+#include "control/field_checks.hpp"
 
 namespace ssl::control {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-Status positive(double v, const std::string& field) {
-  if (!std::isfinite(v) || v <= 0.0)
-    return Error{field + ": must be finite and > 0, got " + num(v)};
-  return {};
-}
-
-Status nonNegative(double v, const std::string& field) {
-  if (!std::isfinite(v) || v < 0.0) {
-    return Error{field + ": must be finite and >= 0, got " + num(v)};
-  }
-  return {};
-}
-
 Status inRange(double v, double lo, double hi, const std::string& field,
                const std::string& range_text) {
   if (!std::isfinite(v) || v < lo || v > hi) {
-    return Error{field + ": must be within " + range_text + ", got " + num(v)};
+    return Error{field + ": must be within " + range_text + ", got " + detail::formatNumber(v)};
   }
   return {};
 }
@@ -100,66 +82,72 @@ PidConfig defaultSwayPid() {
 
 Status ControllerConfig::validate() const {
   constexpr double kPi = std::numbers::pi;
-  SSL_CHECK(positive(period_s, "period_s"));
+  SSL_CHECK(detail::requirePositive(period_s, "period_s"));
   if (!std::isfinite(max_dt_s) || max_dt_s < period_s) {
-    return Error{"max_dt_s: must be >= period_s (" + num(period_s) + "), got " + num(max_dt_s)};
+    return Error{"max_dt_s: must be >= period_s (" + detail::formatNumber(period_s) + "), got " +
+                 detail::formatNumber(max_dt_s)};
   }
   SSL_CHECK(inRange(target.min_confidence, 0.0, 1.0, "target.min_confidence", "0..1"));
-  SSL_CHECK(positive(target.max_age_s, "target.max_age_s"));
+  SSL_CHECK(detail::requirePositive(target.max_age_s, "target.max_age_s"));
 
-  SSL_CHECK(positive(depth.max_depth_m, "depth.max_depth_m"));
+  SSL_CHECK(detail::requirePositive(depth.max_depth_m, "depth.max_depth_m"));
   if (!std::isfinite(depth.min_depth_m) || depth.min_depth_m < 0.0 ||
       depth.min_depth_m >= depth.max_depth_m) {
     return Error{"depth.min_depth_m: must be >= 0 and < depth.max_depth_m (" +
-                 num(depth.max_depth_m) + "), got " + num(depth.min_depth_m)};
+                 detail::formatNumber(depth.max_depth_m) + "), got " +
+                 detail::formatNumber(depth.min_depth_m)};
   }
   if (depth.max_depth_m > failsafe.max_depth_m) {
     return Error{"depth.max_depth_m: must be <= failsafe.max_depth_m (" +
-                 num(failsafe.max_depth_m) + "), got " + num(depth.max_depth_m)};
+                 detail::formatNumber(failsafe.max_depth_m) + "), got " +
+                 detail::formatNumber(depth.max_depth_m)};
   }
-  SSL_CHECK(positive(depth.ascend_heave_n, "depth.ascend_heave_n"));
+  SSL_CHECK(detail::requirePositive(depth.ascend_heave_n, "depth.ascend_heave_n"));
 
   if (!std::isfinite(search.yaw_rate_rad_s) || search.yaw_rate_rad_s == 0.0) {
     return Error{"search.yaw_rate_rad_s: must be finite and not 0, got " +
-                 num(search.yaw_rate_rad_s)};
+                 detail::formatNumber(search.yaw_rate_rad_s)};
   }
-  SSL_CHECK(positive(search.max_yaw_lead_rad, "search.max_yaw_lead_rad"));
+  SSL_CHECK(detail::requirePositive(search.max_yaw_lead_rad, "search.max_yaw_lead_rad"));
   if (search.depths_m.empty()) return Error{"search.depths_m: must list at least one depth"};
-  const std::string depth_range = num(depth.min_depth_m) + ".." + num(depth.max_depth_m) +
+  const std::string depth_range = detail::formatNumber(depth.min_depth_m) + ".." +
+                                  detail::formatNumber(depth.max_depth_m) +
                                   " (depth.min_depth_m..depth.max_depth_m)";
   for (std::size_t i = 0; i < search.depths_m.size(); ++i) {
     SSL_CHECK(inRange(search.depths_m[i], depth.min_depth_m, depth.max_depth_m,
                       "search.depths_m[" + std::to_string(i) + "]", depth_range));
   }
-  SSL_CHECK(positive(search.step_period_s, "search.step_period_s"));
+  SSL_CHECK(detail::requirePositive(search.step_period_s, "search.step_period_s"));
 
   if (!std::isfinite(align.tolerance_rad) || align.tolerance_rad <= 0.0 ||
       align.tolerance_rad >= kPi) {
-    return Error{"align.tolerance_rad: must be in (0, pi), got " + num(align.tolerance_rad)};
+    return Error{"align.tolerance_rad: must be in (0, pi), got " +
+                 detail::formatNumber(align.tolerance_rad)};
   }
-  SSL_CHECK(nonNegative(align.dwell_s, "align.dwell_s"));
+  SSL_CHECK(detail::requireNonNegative(align.dwell_s, "align.dwell_s"));
 
-  SSL_CHECK(nonNegative(home.standoff_m, "home.standoff_m"));
+  SSL_CHECK(detail::requireNonNegative(home.standoff_m, "home.standoff_m"));
   if (!std::isfinite(home.max_bearing_for_surge_rad) || home.max_bearing_for_surge_rad <= 0.0 ||
       home.max_bearing_for_surge_rad > kPi / 2) {
     return Error{"home.max_bearing_for_surge_rad: must be in (0, pi/2], got " +
-                 num(home.max_bearing_for_surge_rad)};
+                 detail::formatNumber(home.max_bearing_for_surge_rad)};
   }
   if (!std::isfinite(home.depth_offset_m)) {
-    return Error{"home.depth_offset_m: must be finite, got " + num(home.depth_offset_m)};
+    return Error{"home.depth_offset_m: must be finite, got " +
+                 detail::formatNumber(home.depth_offset_m)};
   }
-  SSL_CHECK(nonNegative(home.dock_min_surge_n, "home.dock_min_surge_n"));
-  SSL_CHECK(nonNegative(home.dock_blind_range_m, "home.dock_blind_range_m"));
-  SSL_CHECK(nonNegative(home.dock_blind_timeout_s, "home.dock_blind_timeout_s"));
+  SSL_CHECK(detail::requireNonNegative(home.dock_min_surge_n, "home.dock_min_surge_n"));
+  SSL_CHECK(detail::requireNonNegative(home.dock_blind_range_m, "home.dock_blind_range_m"));
+  SSL_CHECK(detail::requireNonNegative(home.dock_blind_timeout_s, "home.dock_blind_timeout_s"));
 
   if (docked.collision_threshold_adc < 0) {
     return Error{"docked.collision_threshold_adc: must be >= 0, got " +
                  std::to_string(docked.collision_threshold_adc)};
   }
-  SSL_CHECK(positive(docked.backoff_surge_n, "docked.backoff_surge_n"));
-  SSL_CHECK(nonNegative(docked.backoff_s, "docked.backoff_s"));
-  SSL_CHECK(positive(lost.timeout_s, "lost.timeout_s"));
-  SSL_CHECK(positive(safe.surface_heave_n, "safe.surface_heave_n"));
+  SSL_CHECK(detail::requirePositive(docked.backoff_surge_n, "docked.backoff_surge_n"));
+  SSL_CHECK(detail::requireNonNegative(docked.backoff_s, "docked.backoff_s"));
+  SSL_CHECK(detail::requirePositive(lost.timeout_s, "lost.timeout_s"));
+  SSL_CHECK(detail::requirePositive(safe.surface_heave_n, "safe.surface_heave_n"));
 
   SSL_CHECK(validatePid(yaw_pid, "yaw_pid"));
   SSL_CHECK(validatePid(depth_pid, "depth_pid"));

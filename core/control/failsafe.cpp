@@ -2,16 +2,11 @@
 #include "control/failsafe.hpp"
 
 #include <cmath>
-#include <sstream>
+
+#include "control/field_checks.hpp"
 
 namespace ssl::control {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 FailsafeAction safe(SafeAction a) {
   return a == SafeAction::kSurface ? FailsafeAction::kSafeSurface : FailsafeAction::kSafeStop;
@@ -57,9 +52,7 @@ Status validateFailsafe(const FailsafeConfig& c) {
       {c.max_depth_m, "max_depth_m"},
   };
   for (const auto& [v, name] : positive) {
-    if (!std::isfinite(v) || v <= 0.0) {
-      return Error{std::string("failsafe.") + name + ": must be finite and > 0, got " + num(v)};
-    }
+    if (Status s = detail::requirePositive(v, std::string("failsafe.") + name); !s) return s;
   }
   const std::pair<double, const char*> non_negative[] = {
       {c.depth_hysteresis_m, "depth_hysteresis_m"},
@@ -67,13 +60,12 @@ Status validateFailsafe(const FailsafeConfig& c) {
       {c.can_recovery_s, "can_recovery_s"},
   };
   for (const auto& [v, name] : non_negative) {
-    if (!std::isfinite(v) || v < 0.0) {
-      return Error{std::string("failsafe.") + name + ": must be finite and >= 0, got " + num(v)};
-    }
+    if (Status s = detail::requireNonNegative(v, std::string("failsafe.") + name); !s) return s;
   }
   if (c.depth_hysteresis_m >= c.max_depth_m) {
-    return Error{"failsafe.depth_hysteresis_m: must be < max_depth_m (" + num(c.max_depth_m) +
-                 "), got " + num(c.depth_hysteresis_m)};
+    return Error{"failsafe.depth_hysteresis_m: must be < max_depth_m (" +
+                 detail::formatNumber(c.max_depth_m) + "), got " +
+                 detail::formatNumber(c.depth_hysteresis_m)};
   }
   return {};
 }

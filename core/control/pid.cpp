@@ -3,26 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "control/angle.hpp"
+#include "control/field_checks.hpp"
 
 namespace ssl::control {
-namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-Status nonNegative(double v, const std::string& field) {
-  if (!std::isfinite(v) || v < 0.0)
-    return Error{field + ": must be finite and >= 0, got " + num(v)};
-  return {};
-}
-
-}  // namespace
 
 Status validatePid(const PidConfig& c, const std::string& prefix) {
   const std::string p = prefix.empty() ? "" : prefix + ".";
@@ -37,17 +22,17 @@ Status validatePid(const PidConfig& c, const std::string& prefix) {
       {c.integral_zone, "integral_zone"},
   };
   for (const auto& [v, name] : non_negative) {
-    if (Status s = nonNegative(v, p + name); !s) return s;
+    if (Status s = detail::requireNonNegative(v, p + name); !s) return s;
   }
   if (!std::isfinite(c.output_min)) {
-    return Error{p + "output_min: must be finite, got " + num(c.output_min)};
+    return Error{p + "output_min: must be finite, got " + detail::formatNumber(c.output_min)};
   }
   if (!std::isfinite(c.output_max)) {
-    return Error{p + "output_max: must be finite, got " + num(c.output_max)};
+    return Error{p + "output_max: must be finite, got " + detail::formatNumber(c.output_max)};
   }
   if (!(c.output_min < c.output_max)) {
-    return Error{p + "output_max: must be > output_min (" + num(c.output_min) + "), got " +
-                 num(c.output_max)};
+    return Error{p + "output_max: must be > output_min (" + detail::formatNumber(c.output_min) +
+                 "), got " + detail::formatNumber(c.output_max)};
   }
   return {};
 }

@@ -4,17 +4,12 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
+
+#include "control/field_checks.hpp"
 
 namespace ssl::control {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Largest s in [0, 1] with |base_i + s * add_i| <= 1 for every thruster i (base within bounds).
 double headroom(const ThrusterCommands& base, const ThrusterCommands& add, int n) {
@@ -42,7 +37,7 @@ Result<ThrusterAllocator> ThrusterAllocator::create(const AllocationConfig& conf
     for (int r = 0; r < kAxes; ++r) {
       if (!std::isfinite(config.matrix(r, c))) {
         return Error{"allocation.matrix[" + std::to_string(r) + "][" + std::to_string(c) +
-                     "]: must be finite, got " + num(config.matrix(r, c))};
+                     "]: must be finite, got " + detail::formatNumber(config.matrix(r, c))};
       }
     }
     if (config.matrix.col(c).isZero(0.0)) {
@@ -52,7 +47,7 @@ Result<ThrusterAllocator> ThrusterAllocator::create(const AllocationConfig& conf
     const double w = config.weights[c];
     if (!std::isfinite(w) || w <= 0.0) {
       return Error{"allocation.weights[" + std::to_string(c) + "]: must be finite and > 0, got " +
-                   num(w)};
+                   detail::formatNumber(w)};
     }
   }
   for (int a = 0; a < kAxes; ++a) {
