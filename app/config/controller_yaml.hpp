@@ -42,10 +42,11 @@ namespace detail {
 // The part of a larger file (e.g. the service's `controller:` section): reads the map `node`
 // into `*out` (fields under `path`, "" at a document root; `line` for a node without a
 // position) and records each field's line in `*lines` under its path relative to the
-// controller ("search.depths_m[1]"), so the caller can place validate()'s message. Returns
-// "line, message" on a parse error. Does not validate. `require_allocation` false lets the
-// caller supply the allocation (the service's simulator mode takes it from the simulated
-// vehicle): then an absent `allocation`, or an empty or absent node, is not an error.
+// controller ("search.depths_m[1]"), so the caller can place validate()'s message (with
+// lineForMessage in yaml_support.hpp). Returns "line, message" on a parse error. Does not
+// validate. `require_allocation` false lets the caller supply the allocation (the service's
+// simulator mode takes it from the simulated vehicle): then an absent `allocation`, or an
+// empty or absent node, is not an error.
 struct ControllerFailure {
   int line = 1;
   std::string message;
@@ -54,11 +55,6 @@ std::optional<ControllerFailure> readController(const YAML::Node& node, const st
                                                 int line, control::ControllerConfig* out,
                                                 std::map<std::string, int>* lines,
                                                 bool require_allocation = true);
-
-// The line of the field a validate() message starts with, falling back to its parents, then
-// to `fallback`.
-int lineForMessage(const std::map<std::string, int>& lines, const std::string& message,
-                   int fallback);
 
 }  // namespace detail
 }  // namespace ssl::config
