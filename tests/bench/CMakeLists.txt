@@ -29,3 +29,8 @@ add_executable(ssl-driver-bench driver_bench.cpp)
 pkg_check_modules(TURBOJPEG_BENCH REQUIRED IMPORTED_TARGET libturbojpeg)
 target_link_libraries(ssl-driver-bench PRIVATE ssl::v4l2 ssl::socketcan ssl::hal
   PkgConfig::TURBOJPEG_BENCH benchmark::benchmark ssl::warnings)
+# service-support-bench: a telemetry row, loading the configuration files, an sd_notify ping.
+add_executable(service-support-bench service_support_bench.cpp)
+target_link_libraries(service-support-bench PRIVATE ssl::telemetry ssl::os_support
+  ssl::service_config benchmark::benchmark ssl::warnings)
+target_compile_definitions(service-support-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
