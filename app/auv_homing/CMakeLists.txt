@@ -13,10 +13,13 @@ target_link_libraries(ssl_homing_service
   PRIVATE ssl::config Threads::Threads ssl::warnings)
 
 add_executable(auv-homing main.cpp)
-target_link_libraries(auv-homing PRIVATE ssl::homing_service ssl::hal_mock ssl::sim_io
-  Threads::Threads ssl::warnings)
+target_link_libraries(auv-homing PRIVATE ssl::homing_service ssl::service_config ssl::telemetry
+  ssl::os_support ssl::v4l2 ssl::socketcan ssl::gpiod ssl::hal_mock ssl::sim_io Threads::Threads
+  ssl::warnings)
+# The default configuration: the simulator's, in the source tree (the installed unit passes
+# --config /etc/auv-homing/auv-homing.yaml).
 target_compile_definitions(auv-homing PRIVATE SSL_VERSION="${PROJECT_VERSION}"
-  SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  SSL_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/auv-homing.yaml")
 
 # app/auv_homing: the homing service. Its support libraries:
 #   ssl::telemetry  - TelemetryRecord and its CSV writer (scripts/plot-telemetry.py plots it)

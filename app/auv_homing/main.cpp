@@ -1,23 +1,36 @@
 // auv-homing: the homing service. Runs against the simulator (default) or the vehicle's HAL.
+#include <Eigen/Core>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <thread>
 #include <vector>
 
+#include "config/service_config.hpp"
+#include "drivers/gpiod_line.hpp"
+#include "drivers/socketcan_bus.hpp"
+#include "drivers/v4l2_camera.hpp"
 #include "hal/clock.hpp"
 #include "hal/mock/mock_gpio.hpp"
 #include "homing_service.hpp"
+#include "rt_setup.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
 #include "sim/io/real_time_pacer.hpp"
 #include "sim/io/sim_yaml.hpp"
 #include "sim_params.hpp"
+#include "systemd_notify.hpp"
+#include "telemetry.hpp"
 
 namespace {
 
@@ -26,24 +39,35 @@ std::atomic<bool> g_stop{false};
 extern "C" void onSignal(int /*sig*/) { g_stop.store(true); }
 
 struct Options {
-  std::string vehicle = SSL_SOURCE_DIR "/sim/config/starbug.yaml";
-  std::string world = SSL_SOURCE_DIR "/sim/config/tank.yaml";
-  bool lockstep = false;
-  double duration_s = 0.0;
-  std::uint64_t seed = 1;
+  std::string config = SSL_DEFAULT_CONFIG;
+  bool check_config = false;
+  // Overrides of the configuration file's sim section and telemetry path (empty / < 0: none).
+  std::string vehicle;
+  std::string world;
+  std::string telemetry;
+  int lockstep = -1;  // 1: --lockstep, 0: --realtime
+  double duration_s = -1.0;
+  double seed = -1.0;
   bool quiet = false;
 };
 
 constexpr const char* kUsage =
-    "usage: auv-homing [--world FILE] [--vehicle FILE] [--lockstep] [--duration S] [--seed N]\n"
+    "usage: auv-homing [--config FILE] [--check-config] [--world FILE] [--vehicle FILE]\n"
+    "                  [--lockstep | --realtime] [--duration S] [--seed N] [--telemetry CSV]\n"
     "                  [--quiet] [--help] [--version]\n"
     "\n"
-    "Runs the homing service against the built-in simulator: search, align, home, dock.\n"
-    "  --world FILE     scenario (sim/config/tank.yaml: the paper's experiment A)\n"
-    "  --vehicle FILE   simulated vehicle (sim/config/starbug.yaml)\n"
-    "  --lockstep       deterministic, as fast as the CPU allows (default: real time)\n"
-    "  --duration S     stop after S seconds of (simulated) time; default: until SIGINT\n"
+    "The homing service: search, align, home, dock. On the vehicle (hal: linux) or against\n"
+    "the built-in simulator (hal: sim), as the configuration file says.\n"
+    "  --config FILE    the configuration (default: " SSL_DEFAULT_CONFIG
+    ")\n"
+    "  --check-config   load and check the configuration, print what it says, exit\n"
+    "  --world FILE     simulator: the scenario (sim/config/tank.yaml: experiment A)\n"
+    "  --vehicle FILE   simulator: the vehicle (sim/config/starbug.yaml)\n"
+    "  --lockstep       simulator: deterministic, as fast as the CPU allows\n"
+    "  --realtime       simulator: paced against the wall clock (the default)\n"
+    "  --duration S     stop after S seconds of (simulated) time; default: until SIGTERM\n"
     "  --seed N         simulator seed (noise, gusts)\n"
+    "  --telemetry CSV  telemetry log (overrides telemetry.path; 'none' for no log)\n"
     "  --quiet          no state-change lines\n";
 
 int parse(const std::vector<std::string_view>& args, Options& o) {
@@ -64,12 +88,20 @@ int parse(const std::vector<std::string_view>& args, Options& o) {
     } else if (a == "--version") {
       std::cout << "auv-homing " << SSL_VERSION << "\n";
       return 0;
+    } else if (a == "--config") {
+      if (!value(o.config)) return 2;
+    } else if (a == "--check-config") {
+      o.check_config = true;
+    } else if (a == "--telemetry") {
+      if (!value(o.telemetry)) return 2;
+    } else if (a == "--realtime") {
+      o.lockstep = 0;
     } else if (a == "--world") {
       if (!value(o.world)) return 2;
     } else if (a == "--vehicle") {
       if (!value(o.vehicle)) return 2;
     } else if (a == "--lockstep") {
-      o.lockstep = true;
+      o.lockstep = 1;
     } else if (a == "--quiet") {
       o.quiet = true;
     } else if (a == "--duration" || a == "--seed") {
@@ -83,7 +115,7 @@ int parse(const std::vector<std::string_view>& args, Options& o) {
       if (a == "--duration") {
         o.duration_s = d;
       } else {
-        o.seed = static_cast<std::uint64_t>(d);
+        o.seed = d;
       }
     } else {
       std::cerr << "auv-homing: unknown argument '" << a << "'\n" << kUsage;
@@ -144,80 +176,290 @@ void printSummary(const ssl::service::HomingService& s, const ssl::service::RunS
               }());
 }
 
-int run(const Options& o) {
-  ssl::Result<ssl::sim::SimConfig> simcfg = ssl::sim::io::loadSimConfig(o.vehicle, o.world);
-  if (!simcfg) {
-    std::cerr << "auv-homing: " << simcfg.error().message << "\n";
-    return 1;
-  }
-  ssl::Result<ssl::sim::SimWorld> world = ssl::sim::SimWorld::create(*simcfg, o.seed);
-  if (!world) {
-    std::cerr << "auv-homing: " << world.error().message << "\n";
-    return 1;
-  }
-  ssl::service::ServiceParams params;
-  const ssl::sim::SimNodesConfig nodes;
-  if (ssl::Status s = ssl::service::applySimVehicle(*simcfg, nodes, params); !s) {
-    std::cerr << "auv-homing: " << s.error().message << "\n";
-    return 1;
-  }
-  params.node.node_id = 1;
-  params.controller.period_s = 0.05;
+// The service parameters of a loaded configuration.
+ssl::service::ServiceParams paramsOf(const ssl::config::ServiceConfig& c) {
+  ssl::service::ServiceParams p;
+  p.camera = c.camera.model;
+  p.T_vehicle_cam = c.camera.T_vehicle_cam;
+  p.target = c.target;
+  p.vision.full_frame_every = c.vision.full_frame_every;
+  p.vision.roi_size_px = c.vision.roi_size_px;
+  p.vision.roi_radius_scale = c.vision.roi_radius_scale;
+  p.vision.min_roi_confidence = c.vision.min_confidence_for_roi;
+  p.tracker = c.tracker;
+  p.controller = c.controller;
+  p.node = c.can.node;
+  p.thrusters = c.can.thrusters;
+  p.imu = c.can.imu;
+  p.depth = c.can.depth;
+  p.collision = c.can.collision;
+  p.collision_counts_per_volt = c.can.collision_counts_per_volt;
+  if (c.gpio.kill_switch) p.kill_switch = c.gpio.kill_switch->behaviour;
+  return p;
+}
 
-  ssl::sim::SimTimeClock sim_clock(*world);
+ssl::service::TelemetryRecord telemetryOf(const ssl::service::ControlRecord& r, std::int64_t t0_ns,
+                                          const ssl::sim::SimWorld* world) {
+  ssl::service::TelemetryRecord t;
+  t.t_s = 1e-9 * static_cast<double>(r.t_ns - t0_ns);
+  t.state = r.out.state;
+  t.landmarks = static_cast<std::uint8_t>(std::clamp(r.landmarks, 0, 255));
+  t.failsafe_reasons = r.out.failsafe.active;
+  t.yaw_rad = r.sensors.attitude.yaw_rad;
+  t.yaw_demand_rad = r.out.yaw_demand_rad;
+  t.depth_m = r.sensors.depth_m;
+  t.depth_demand_m = r.out.depth_demand_m;
+  const bool seen = r.track_status == ssl::tracking::TrackStatus::kTracking;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  t.range_m = seen ? r.range_m : nan;
+  t.target_x_m = seen ? r.target_vehicle_m.x() : nan;
+  t.target_y_m = seen ? r.target_vehicle_m.y() : nan;
+  t.target_z_m = seen ? r.target_vehicle_m.z() : nan;
+  t.confidence = r.confidence;
+  t.collision_adc = r.sensors.collision_adc;
+  for (std::size_t i = 0; i < t.thruster_cmd.size(); ++i) {
+    t.thruster_cmd[i] = i < static_cast<std::size_t>(r.out.thruster_count)
+                            ? static_cast<float>(r.out.thrusters[static_cast<Eigen::Index>(i)])
+                            : 0.0F;
+  }
+  t.latency_ms = r.latency_ms;
+  t.deadline_misses = r.deadline_misses;
+  if (world != nullptr) {
+    // Read in the telemetry thread while the world may be stepping: a sample, for plots.
+    const ssl::sim::Truth truth = world->truth();
+    t.true_target_x_m = truth.target_in_body_m.x();
+    t.true_target_y_m = truth.target_in_body_m.y();
+    t.true_target_z_m = truth.target_in_body_m.z();
+    t.true_range_m = truth.target_in_body_m.norm();
+  } else {
+    t.true_target_x_m = t.true_target_y_m = t.true_target_z_m = t.true_range_m = nan;
+  }
+  return t;
+}
+
+int run(const Options& o) {
+  ssl::Result<ssl::config::ServiceConfig> loaded = ssl::config::loadServiceConfig(o.config);
+  if (!loaded) {
+    std::cerr << "auv-homing: " << loaded.error().message << "\n";
+    return 1;
+  }
+  ssl::config::ServiceConfig& cfg = *loaded;
+  const bool sim = cfg.hal == ssl::config::HalKind::kSim;
+  if (sim && (!o.world.empty() || !o.vehicle.empty())) {
+    ssl::Result<ssl::sim::SimConfig> s =
+        ssl::sim::io::loadSimConfig(o.vehicle.empty() ? cfg.sim.vehicle_path : o.vehicle,
+                                    o.world.empty() ? cfg.sim.world_path : o.world);
+    if (!s) {
+      std::cerr << "auv-homing: " << s.error().message << "\n";
+      return 1;
+    }
+    cfg.sim.config = *s;
+    if (!o.world.empty()) cfg.sim.world_path = o.world;
+  }
+  if (o.lockstep >= 0) cfg.sim.realtime = o.lockstep == 0;
+  if (o.duration_s >= 0.0) cfg.sim.duration_s = o.duration_s;
+  if (o.seed >= 0.0) cfg.sim.seed = static_cast<std::uint64_t>(o.seed);
+  if (!o.telemetry.empty()) cfg.telemetry.path = o.telemetry == "none" ? "" : o.telemetry;
+
+  ssl::service::ServiceParams params = paramsOf(cfg);
+  const ssl::sim::SimNodesConfig nodes;
+  if (sim) {
+    if (ssl::Status s = ssl::service::applySimVehicle(*cfg.sim.config, nodes, params); !s) {
+      std::cerr << "auv-homing: " << o.config << ": " << s.error().message << "\n";
+      return 1;
+    }
+  }
+  if (o.check_config) {
+    std::printf(
+        "auv-homing: %s: OK (hal: %s, camera %dx%d, %zu thrusters, %d particles, "
+        "control %.0f Hz%s%s)\n",
+        cfg.path.c_str(), ssl::config::halName(cfg.hal), params.camera->intrinsics().width,
+        params.camera->intrinsics().height, params.thrusters.count, params.tracker.num_particles,
+        1.0 / params.controller.period_s, sim ? ", world " : "",
+        sim ? cfg.sim.world_path.c_str() : "");
+    return 0;
+  }
+  const bool lockstep = sim && !cfg.sim.realtime;
+
+  if (cfg.threads.lock_memory) {
+    if (ssl::Status s = ssl::service::lockMemory(); !s) {
+      std::cerr << "auv-homing: " << s.error().message << "\n";
+      if (cfg.threads.require_rt) return 1;
+    }
+  }
+
+  // The HAL: the simulated vehicle, or the Linux drivers.
+  std::optional<ssl::sim::SimWorld> world;
+  std::optional<ssl::sim::SimTimeClock> sim_clock;
+  std::optional<ssl::sim::SimHal> sim_hal;
   ssl::hal::SteadyClock steady;
-  const ssl::hal::Clock& clock =
-      o.lockstep ? static_cast<const ssl::hal::Clock&>(sim_clock) : steady;
-  ssl::sim::SimHal hal(*world, clock, nodes,
-                       o.lockstep ? ssl::sim::SimCameraDevice::SleepFn{}
-                                  : ssl::sim::SimCameraDevice::SleepFn([](std::int64_t ns) {
-                                      std::this_thread::sleep_for(std::chrono::nanoseconds(ns));
-                                    }));
-  // The simulated vehicle's kill switch and leak sensor: never asserted in these runs.
-  ssl::hal::mock::MockGpioInput kill(0, false);
-  ssl::hal::mock::MockGpioInput leak(0, false);
-  ssl::service::ServiceIo io{&hal.camera(), &hal.canBus(), &kill, &leak, nullptr};
-  auto service = ssl::service::HomingService::create(params, io, clock.nowNs());
+  const ssl::hal::Clock* clock = &steady;
+  ssl::hal::mock::MockGpioInput sim_kill(0, false);
+  ssl::hal::mock::MockGpioInput sim_leak(0, false);
+  std::unique_ptr<ssl::drivers::V4l2Camera> v4l2;
+  std::unique_ptr<ssl::drivers::SocketCanBus> can;
+  std::unique_ptr<ssl::drivers::GpiodInput> kill_line;
+  std::unique_ptr<ssl::drivers::GpiodInput> leak_line;
+  std::unique_ptr<ssl::drivers::GpiodOutput> lights_line;
+  ssl::service::ServiceIo io;
+  if (sim) {
+    ssl::Result<ssl::sim::SimWorld> w = ssl::sim::SimWorld::create(*cfg.sim.config, cfg.sim.seed);
+    if (!w) {
+      std::cerr << "auv-homing: " << w.error().message << "\n";
+      return 1;
+    }
+    world.emplace(std::move(w).value());
+    sim_clock.emplace(*world);
+    if (lockstep) clock = &*sim_clock;
+    sim_hal.emplace(*world, *clock, nodes,
+                    lockstep ? ssl::sim::SimCameraDevice::SleepFn{}
+                             : ssl::sim::SimCameraDevice::SleepFn([](std::int64_t ns) {
+                                 std::this_thread::sleep_for(std::chrono::nanoseconds(ns));
+                               }));
+    // The simulated vehicle's kill switch and leak sensor: never asserted in these runs.
+    io = ssl::service::ServiceIo{&sim_hal->camera(), &sim_hal->canBus(), &sim_kill, &sim_leak,
+                                 nullptr};
+  } else {
+    auto cam = ssl::drivers::V4l2Camera::create(cfg.camera.device);
+    if (!cam) {
+      std::cerr << "auv-homing: camera: " << cam.error().message << "\n";
+      return 1;
+    }
+    v4l2 = std::move(cam).value();
+    auto bus = ssl::drivers::SocketCanBus::open(cfg.can.bus);
+    if (!bus) {
+      std::cerr << "auv-homing: can: " << bus.error().message << "\n";
+      return 1;
+    }
+    can = std::move(bus).value();
+    if (cfg.gpio.kill_switch) {
+      auto l = ssl::drivers::GpiodInput::open(cfg.gpio.kill_switch->line);
+      if (!l) {
+        std::cerr << "auv-homing: gpio.kill_switch: " << l.error().message << "\n";
+        return 1;
+      }
+      kill_line = std::move(l).value();
+    }
+    if (cfg.gpio.leak) {
+      auto l = ssl::drivers::GpiodInput::open(*cfg.gpio.leak);
+      if (!l) {
+        std::cerr << "auv-homing: gpio.leak: " << l.error().message << "\n";
+        return 1;
+      }
+      leak_line = std::move(l).value();
+    }
+    if (cfg.gpio.lights) {
+      auto l = ssl::drivers::GpiodOutput::open(cfg.gpio.lights->line);
+      if (!l) {
+        std::cerr << "auv-homing: gpio.lights: " << l.error().message << "\n";
+        return 1;
+      }
+      lights_line = std::move(l).value();
+    }
+    io = ssl::service::ServiceIo{v4l2.get(), can.get(), kill_line.get(), leak_line.get(),
+                                 lights_line.get()};
+  }
+  auto service = ssl::service::HomingService::create(params, io, clock->nowNs());
   if (!service) {
     std::cerr << "auv-homing: " << service.error().message << "\n";
     return 1;
   }
+
+  std::optional<ssl::service::TelemetryWriter> telemetry;
+  if (!cfg.telemetry.path.empty()) {
+    const std::string path = ssl::service::expandLogPath(cfg.telemetry.path, std::time(nullptr));
+    ssl::service::TelemetryWriter::Options topt;
+    topt.thruster_count = static_cast<int>(params.thrusters.count);
+    topt.rate_hz = cfg.telemetry.rate_hz;
+    auto w = ssl::service::TelemetryWriter::open(path, topt);
+    if (!w) {
+      std::cerr << "auv-homing: telemetry: " << w.error().message << "\n";
+      return 1;
+    }
+    telemetry.emplace(std::move(w).value());
+  }
+
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
 
   ssl::control::HomingState last = ssl::control::HomingState::kSearch;
-  const std::int64_t t0 = clock.nowNs();
+  const std::int64_t t0 = clock->nowNs();
+  std::atomic<bool> rt_failed{false};
+  std::int64_t last_watchdog_ns = 0;
   ssl::service::RunOptions ro;
   ro.control_rate_hz = 1.0 / params.controller.period_s;
-  ro.duration_ns = static_cast<std::int64_t>(o.duration_s * 1e9);
+  ro.duration_ns = static_cast<std::int64_t>(cfg.sim.duration_s * 1e9);
   ro.on_record = [&](const ssl::service::ControlRecord& r) {
     if (!o.quiet) printRecord(r, last, t0);
+    if (telemetry) {
+      if (ssl::Status s = telemetry->write(telemetryOf(r, t0, sim ? &*world : nullptr)); !s) {
+        std::cerr << "auv-homing: telemetry: " << s.error().message << "\n";
+        telemetry.reset();
+      }
+    }
+    // The watchdog is fed while the controller produces records: a stalled loop stops it.
+    const std::int64_t now = steady.nowNs();
+    if (now - last_watchdog_ns > 500'000'000) {
+      (void)ssl::service::systemd::watchdog();
+      last_watchdog_ns = now;
+    }
+  };
+  ro.on_thread_start = [&](const char* name) {
+    const ssl::config::ThreadsSection& t = cfg.threads;
+    const std::string n(name);
+    const ssl::service::ThreadPolicy& p = n == "vision"    ? t.vision
+                                          : n == "tracker" ? t.tracker
+                                          : n == "control" ? t.control
+                                                           : t.can;
+    if (ssl::Status s = ssl::service::applyThreadPolicy(p); !s) {
+      std::cerr << "auv-homing: " << s.error().message << "\n";
+      if (t.require_rt) {
+        rt_failed.store(true);
+        g_stop.store(true);
+      }
+    }
   };
   if (!o.quiet) {
-    std::printf("auv-homing: %s simulation, world %s; state SEARCH\n",
-                o.lockstep ? "lock-step" : "real-time", o.world.c_str());
+    std::printf("auv-homing: %s (hal: %s%s); state SEARCH\n", cfg.path.c_str(),
+                ssl::config::halName(cfg.hal),
+                sim ? (lockstep ? ", lock-step" : ", real time") : "");
+    if (sim) std::printf("auv-homing: world %s\n", cfg.sim.world_path.c_str());
   }
+  (void)ssl::service::systemd::ready();
   ssl::service::RunSummary summary;
-  if (o.lockstep) {
+  if (lockstep) {
     summary = ssl::service::runLockstep(
-        **service, clock, [&](std::int64_t dt) { hal.advance(dt); }, ro, g_stop);
-  } else {
+        **service, *clock, [&](std::int64_t dt) { sim_hal->advance(dt); }, ro, g_stop);
+  } else if (sim) {
     // The world runs in its own thread, paced to the wall clock, in 2 ms slices.
     std::atomic<bool> sim_stop{false};
     std::thread sim_thread([&] {
       ssl::sim::io::RealTimePacer pacer;
       pacer.start(world->timeNs());
       while (!sim_stop.load(std::memory_order_relaxed)) {
-        hal.advance(2'000'000);
+        sim_hal->advance(2'000'000);
         (void)pacer.waitUntil(world->timeNs());
       }
     });
-    summary = ssl::service::runThreads(**service, clock, ro, g_stop);
+    summary = ssl::service::runThreads(**service, *clock, ro, g_stop);
     sim_stop.store(true);
     sim_thread.join();
+  } else {
+    summary = ssl::service::runThreads(**service, *clock, ro, g_stop);
+  }
+  (void)ssl::service::systemd::stopping();
+  if (telemetry) {
+    (void)telemetry->close();
+    if (!o.quiet) {
+      std::printf(
+          "auv-homing: telemetry: %llu rows in %s (plot: scripts/plot-telemetry.py %s "
+          "OUTDIR)\n",
+          static_cast<unsigned long long>(telemetry->rowsWritten()), telemetry->path().c_str(),
+          telemetry->path().c_str());
+    }
   }
   printSummary(**service, summary);
-  return 0;
+  return rt_failed.load() ? 1 : 0;
 }
 
 }  // namespace
