@@ -10,7 +10,7 @@ SimHal::SimHal(SimWorld& world, const hal::Clock& clock, const SimNodesConfig& n
     : world_(world),
       clock_(clock),
       network_(clock),
-      nodes_(network_, world.model().thrusterCount(), nodes, world.config().vehicle.collision),
+      nodes_(network_, world.config().vehicle, nodes),
       camera_(world.config().vehicle.camera, clock, std::move(sleep_for)) {}
 
 void SimHal::advance(std::int64_t dt_ns) {

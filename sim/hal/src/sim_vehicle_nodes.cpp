@@ -54,12 +54,16 @@ class SimVehicleNodes::EscHandler final : public hal::dronecan::TransferHandler 
   SimVehicleNodes& owner_;
 };
 
-SimVehicleNodes::SimVehicleNodes(SimCanNetwork& network, int thruster_count,
-                                 const SimNodesConfig& config, const CollisionParams& collision)
+SimVehicleNodes::SimVehicleNodes(SimCanNetwork& network, const VehicleConfig& vehicle,
+                                 const SimNodesConfig& config)
     : network_(network),
       config_(config),
-      collision_(collision),
-      thruster_count_(std::clamp(thruster_count, 0, kMaxThrusters)) {
+      thruster_count_(
+          std::clamp(static_cast<int>(vehicle.vehicle.thrusters.size()), 0, kMaxThrusters)),
+      adc_full_scale_(vehicle.collision.full_scale_adc),
+      pressure_variance_pa2_(
+          static_cast<float>(vehicle.depth.noise_pa * vehicle.depth.noise_pa +
+                             vehicle.depth.resolution_pa * vehicle.depth.resolution_pa / 12.0)) {
   const auto make = [&](std::uint8_t id) -> std::unique_ptr<Node> {
     hal::CanBus* bus = network.addNodeBus();
     return bus ? std::make_unique<Node>(*bus, id) : nullptr;
@@ -120,7 +124,7 @@ void SimVehicleNodes::onDepth(const DepthSample& s) {
   if (!pressure_) return;
   msg::StaticPressure p;
   p.static_pressure_pa = static_cast<float>(s.pressure_pa);
-  p.static_pressure_variance_pa2 = 900.0F;  // the default sensor's 30 Pa, 1 sigma
+  p.static_pressure_variance_pa2 = pressure_variance_pa2_;  // noise and quantisation
   count(pressure_->node.publish(p, config_.sensor_priority, s.t_sample_ns));
   if (s.t_sample_ns >= next_temperature_ns_) {
     next_temperature_ns_ = s.t_sample_ns + config_.temperature_period_ns;
@@ -135,8 +139,8 @@ void SimVehicleNodes::onCollision(const CollisionSample& s) {
   if (!collision_node_) return;
   msg::KeyValue kv;
   kv.setKey("col");
-  kv.value = static_cast<float>(static_cast<double>(s.adc) / collision_.full_scale_adc *
-                                config_.adc_reference_v);
+  kv.value =
+      static_cast<float>(static_cast<double>(s.adc) / adc_full_scale_ * config_.adc_reference_v);
   count(collision_node_->node.publish(kv, config_.sensor_priority, s.t_sample_ns));
 }
 

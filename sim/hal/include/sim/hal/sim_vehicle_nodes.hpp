@@ -50,9 +50,10 @@ struct SimNodesCounters {
 // Simulator thread only; allocates only in the constructor.
 class SimVehicleNodes final : public SampleSink {
  public:
-  // `thruster_count` ESCs (1..8), in the world's thruster order.
-  SimVehicleNodes(SimCanNetwork& network, int thruster_count, const SimNodesConfig& config,
-                  const CollisionParams& collision);
+  // One ESC per thruster of `vehicle`, in its order; the sensors' parameters give the
+  // reported variances and the ADC's full scale.
+  SimVehicleNodes(SimCanNetwork& network, const VehicleConfig& vehicle,
+                  const SimNodesConfig& config);
   ~SimVehicleNodes() override;
   SimVehicleNodes(const SimVehicleNodes&) = delete;
   SimVehicleNodes& operator=(const SimVehicleNodes&) = delete;
@@ -78,8 +79,9 @@ class SimVehicleNodes final : public SampleSink {
 
   SimCanNetwork& network_;
   SimNodesConfig config_;
-  CollisionParams collision_;
   int thruster_count_ = 0;
+  double adc_full_scale_ = 1023.0;
+  float pressure_variance_pa2_ = 0.0F;
   std::unique_ptr<Node> ahrs_, pressure_, collision_node_;
   std::vector<std::unique_ptr<Node>> escs_;
   std::unique_ptr<EscHandler> esc_handler_;
