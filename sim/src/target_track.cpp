@@ -84,7 +84,7 @@ std::optional<std::string> validatePlacement(const TargetPlacement& p) {
         e.t_s < p.schedule[i - 1].t_s + p.schedule[i - 1].duration_s) {
       return f + ".t_s: starts before the previous move ends";
     }
-    if (e.to && !finitePose(*e.to)) return f + ".to: must be finite";
+    if (e.move_to && !finitePose(e.to)) return f + ".to: must be finite";
   }
   return std::nullopt;
 }
@@ -106,7 +106,7 @@ TargetTrack::TargetTrack(const TargetPlacement& placement, std::uint64_t seed)
         present = true;
         break;
       case TargetEventKind::kMove:
-        pose = e.to ? e.to->toIsometry() : pose * Eigen::Translation3d(e.by_m);
+        pose = e.move_to ? e.to.toIsometry() : pose * Eigen::Translation3d(e.by_m);
         s.duration_s = e.duration_s;
         break;
     }

@@ -46,10 +46,13 @@ struct TargetEvent {
   TargetEventKind kind = TargetEventKind::kRemove;
   // kMove: either `by_m`, an offset in the target's frame at the time of the move (x to the
   // right as seen from in front of the printed face, y down, z away from that viewer: "0.5 m
-  // to the left" is (-0.5, 0, 0)), or `to`, a new pose. The motion is a smoothstep over
-  // duration_s (0: instantaneous), as a diver moving the target would do it.
+  // to the left" is (-0.5, 0, 0)), or, when `move_to` is set, the pose `to`. The motion is a
+  // smoothstep over duration_s (0: instantaneous), as a diver moving the target would do it.
+  // (A flag rather than std::optional: GCC 12 warns, falsely, on copies of an optional
+  // holding Eigen members under ASan.)
   Eigen::Vector3d by_m = Eigen::Vector3d::Zero();
-  std::optional<PlanarPose> to;
+  bool move_to = false;
+  PlanarPose to;
   double duration_s = 0.0;
 };
 

@@ -451,6 +451,7 @@ void readSchedule(Reader& r, const Entries& top, std::vector<TargetEvent>* out) 
                               {"position_m"}, &to)) {
         PlanarPose pose;
         readPose(r, to, path + ".to", &pose);
+        ev.move_to = true;
         ev.to = pose;
       }
       r.number(e, "duration_s", path, &ev.duration_s, Check::kNonNegative);

@@ -148,8 +148,8 @@ TEST(SimYaml, WorldScheduleAndDistractorsLoad) {
   EXPECT_EQ(w->placement.schedule[2].kind, TargetEventKind::kMove);
   EXPECT_TRUE(w->placement.schedule[2].by_m.isApprox(Eigen::Vector3d(-0.5, 0, 0)));
   EXPECT_DOUBLE_EQ(w->placement.schedule[2].duration_s, 2.0);
-  ASSERT_TRUE(w->placement.schedule[3].to.has_value());
-  EXPECT_NEAR(w->placement.schedule[3].to->heading_rad, std::numbers::pi / 4.0, 1e-12);
+  ASSERT_TRUE(w->placement.schedule[3].move_to);
+  EXPECT_NEAR(w->placement.schedule[3].to.heading_rad, std::numbers::pi / 4.0, 1e-12);
   ASSERT_EQ(w->distractors.size(), 1U);
   EXPECT_EQ(w->distractors[0].kind, DistractorKind::kSingleCircle);
   EXPECT_DOUBLE_EQ(w->distractors[0].radius_m, 0.08);

@@ -88,6 +88,7 @@ TEST(TargetTrack, MoveToAPose) {
   PlanarPose to;
   to.position_world_m = Eigen::Vector3d(8.0, 2.0, 2.0);
   to.heading_rad = 0.5;
+  e.move_to = true;
   e.to = to;
   p.schedule = {e};
   const TargetTrack track(p, 1);
