@@ -28,6 +28,8 @@ while read -r ko; do
     # One vivid instance with only the video capture node: /dev/video0. Error injection
     # controls (Disconnect, Inject V4L2_BUF_FLAG_ERROR) are on by default (no_error_inj=0).
     */vivid.ko) args="n_devs=1 node_types=0x1" ;;
+    # Two loopback devices the tests feed themselves: /dev/video10 (MJPEG), /dev/video11.
+    */v4l2loopback.ko) args="devices=2 video_nr=10,11 max_buffers=4" ;;
   esac
   # shellcheck disable=SC2086
   insmod "$ko" $args || fail "insmod $ko failed"
@@ -70,10 +72,12 @@ dev_name="$(cat "$sim/dev_name")"
 export SSL_IN_VM=1
 export SSL_VM_KERNEL="$kv"
 export SSL_VM_VIDEO=/dev/video0
+export SSL_VM_LOOPBACK=/dev/video10,/dev/video11
 export SSL_VM_CAN=vcan0
 export SSL_VM_GPIOCHIP="$chip"
 export SSL_VM_GPIO_SIM_SYSFS="/sys/devices/platform/$dev_name/$chip"
-echo "ssl-vm: ready: kernel $kv, /dev/video0, vcan0, $chip ($dev_name)"
+for v in /dev/video0 /dev/video10 /dev/video11; do [ -c "$v" ] || fail "$v missing"; done
+echo "ssl-vm: ready: kernel $kv, /dev/video0 (vivid), /dev/video10-11 (loopback), vcan0, $chip ($dev_name)"
 
 chroot /host /bin/bash /run/ssl-vm/cmd.sh
 rc=$?

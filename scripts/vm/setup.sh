@@ -9,7 +9,8 @@
 # Everything is cached under $SSL_VM_CACHE (default ~/.cache/ssl-homing/vm), never in git:
 #   debs/                       the downloaded .deb files (image, headers, kbuild, source)
 #   <KV>/root/, <KV>/gpio-sim/  during set-up only: the extracted image and headers packages,
-#                               and gpio-sim, gpio-mockup and irq_sim built out of tree
+#                               and gpio-sim, gpio-mockup, irq_sim and v4l2loopback built
+#                               out of tree
 #   <KV>/vmlinuz, initrd.img    what qemu boots (all that is kept of a set-up)
 #   <KV>/ready                  stamp: written last, holds a hash of this script and init.sh
 #   current                     symlink to the <KV> that run-in-vm.sh boots
@@ -100,25 +101,34 @@ log "setting up $image_pkg $version in $kdir"
 # --- Download (apt-get download: no install, no root needed for the packages themselves) -----
 pkgs=("$image_pkg" "linux-headers-$kv" "linux-headers-$abi-common" "linux-kbuild-$series"
   "linux-source-$series")
+# v4l2loopback (Debian's DKMS source package, built here without DKMS): a V4L2 device fed by
+# the test itself, for what vivid cannot send (MJPEG, short frames).
+loopback_version="$(apt-cache show --no-all-versions v4l2loopback-dkms 2>/dev/null |
+  sed -n 's/^Version: //p' | head -n1 || true)"
+[ -n "$loopback_version" ] || use_previous "no version for v4l2loopback-dkms"
 cd "$cache/debs"
 need=()
 for p in "${pkgs[@]}"; do
   ls "${p}_${version}_"*.deb >/dev/null 2>&1 || need+=("$p=$version")
 done
+ls "v4l2loopback-dkms_${loopback_version#*:}_"*.deb >/dev/null 2>&1 ||
+  need+=("v4l2loopback-dkms=$loopback_version")
 if [ ${#need[@]} -gt 0 ]; then
   log "apt-get download ${need[*]}"
   # As root apt drops to _apt for downloads; a private directory makes it warn, harmlessly.
   apt-get download "${need[@]}" 2>&1 | grep -v -e 'unsandboxed' >&2 ||
     true
-  for p in "${pkgs[@]}"; do
-    if ! ls "${p}_${version}_"*.deb >/dev/null 2>&1; then
+  for p in "${pkgs[@]}" v4l2loopback-dkms; do
+    v="$version"
+    [ "$p" = v4l2loopback-dkms ] && v="${loopback_version#*:}"
+    if ! ls "${p}_${v}_"*.deb >/dev/null 2>&1; then
       # Stale apt lists name packages the mirror no longer has: refresh once and start over.
       if [ "$(id -u)" -eq 0 ] && [ "${SSL_VM_APT_UPDATED:-0}" = 0 ]; then
         log "apt-get download $p=$version failed: apt-get update, then again"
         apt-get update -qq >&2 || true
         SSL_VM_APT_UPDATED=1 exec "$here/setup.sh" "$@"
       fi
-      use_previous "apt-get download $p=$version failed"
+      use_previous "apt-get download $p=$v failed"
     fi
   done
 fi
@@ -154,7 +164,9 @@ grep -q 'generic_handle_irq(irqnum);' "$src/irq_sim.c" || {
 }
 sed -i '0,/^#include/s//#include <linux\/module.h>\n#include/' "$src/irq_sim.c"
 echo 'MODULE_LICENSE("GPL");' >>"$src/irq_sim.c"
-echo 'obj-m := irq_sim.o gpio-sim.o gpio-mockup.o' >"$src/Kbuild"
+dpkg-deb --fsys-tarfile "v4l2loopback-dkms_${loopback_version#*:}_all.deb" |
+  tar -x -C "$src" --wildcards --strip-components=4 './usr/src/v4l2loopback-*/v4l2loopback*'
+echo 'obj-m := irq_sim.o gpio-sim.o gpio-mockup.o v4l2loopback.o' >"$src/Kbuild"
 make -s -C "$headers" M="$src" modules >"$src/build.log" 2>&1 || {
   cat "$src/build.log" >&2
   log "building gpio-sim failed"
@@ -162,14 +174,15 @@ make -s -C "$headers" M="$src" modules >"$src/build.log" 2>&1 || {
 }
 mods="$kdir/root/lib/modules/$kv"
 mkdir -p "$mods/extra"
-cp "$src/irq_sim.ko" "$src/gpio-sim.ko" "$src/gpio-mockup.ko" "$mods/extra/"
+cp "$src/irq_sim.ko" "$src/gpio-sim.ko" "$src/gpio-mockup.ko" "$src/v4l2loopback.ko" "$mods/extra/"
 depmod -b "$kdir/root" "$kv"
 t_modules=$(date +%s.%N)
 
 # --- Initramfs: busybox, the modules in dependency order, /init ------------------------------
 # virtio_pci + 9p reach the host's /, then CAN (sch_tbf: a queue that fills, for ENOBUFS),
-# V4L2 (vivid) and GPIO (gpio-sim).
-wanted=(virtio_pci 9pnet_virtio 9p vcan can-raw can-bcm sch_tbf vivid configfs gpio-sim)
+# V4L2 (vivid, v4l2loopback) and GPIO (gpio-sim).
+wanted=(virtio_pci 9pnet_virtio 9p vcan can-raw can-bcm sch_tbf vivid v4l2loopback configfs
+  gpio-sim)
 ird="$kdir/initramfs"
 mkdir -p "$ird"/{bin,dev,proc,sys,host,lib/modules}
 cp /bin/busybox "$ird/bin/busybox"

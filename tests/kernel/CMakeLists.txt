@@ -48,3 +48,8 @@ ssl_add_kernel_test(ssl_dronecan_vcan_kernel_test
 ssl_add_kernel_test(ssl_driver_alloc_kernel_test
   SOURCES driver_alloc_kernel_test.cpp
   LIBS ssl::v4l2 ssl::socketcan ssl::gpiod)
+
+pkg_check_modules(TURBOJPEG_KTEST REQUIRED IMPORTED_TARGET libturbojpeg)
+ssl_add_kernel_test(ssl_v4l2_loopback_kernel_test
+  SOURCES v4l2_loopback_kernel_test.cpp
+  LIBS ssl::v4l2 PkgConfig::TURBOJPEG_KTEST)
