@@ -204,7 +204,13 @@ hal::IoResult SocketCanBus::receive(hal::CanFrame& frame) {
         std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
         const std::int64_t rx_real_ns =
             static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-        t_ns = rx_real_ns + (now_ns - clockNs(CLOCK_REALTIME));
+        // The realtime -> monotonic offset from a bracketed read (realtime, monotonic,
+        // realtime): a preemption between two reads would otherwise move the offset by as
+        // much as it lasted (0.24 ms seen under qemu TCG), and stamps could run backwards.
+        const std::int64_t real0 = clockNs(CLOCK_REALTIME);
+        const std::int64_t mono = clockNs(CLOCK_MONOTONIC);
+        const std::int64_t real1 = clockNs(CLOCK_REALTIME);
+        t_ns = rx_real_ns + (mono - (real0 + (real1 - real0) / 2));
       } else if (c->cmsg_type == SO_RXQ_OVFL) {
         std::uint32_t drops = 0;
         std::memcpy(&drops, CMSG_DATA(c), sizeof drops);
@@ -215,6 +221,10 @@ hal::IoResult SocketCanBus::receive(hal::CanFrame& frame) {
         counters_.rx_overflow += delta;
       }
     }
+    // Stamps never run backwards (a realtime clock step, or what is left of the offset's
+    // jitter) and never lie in the future.
+    t_ns = std::min(std::max(t_ns, last_rx_ns_), std::max(now_ns, last_rx_ns_));
+    last_rx_ns_ = t_ns;
     frame = fromSocketCan(cf, t_ns);
     if (frame.isError()) {
       onErrorFrame(frame, now_ns);

@@ -84,6 +84,7 @@ class SocketCanBus final : public hal::CanBus {
   hal::CanBusState state_ = hal::CanBusState::kErrorActive;
   hal::CanBusCounters counters_;
   SocketCanStats stats_;
+  std::int64_t last_rx_ns_ = 0;  // the last receive stamp handed out (monotonic ns)
   std::uint32_t last_drop_count_ = 0;
   std::int64_t next_restart_ns_ = 0;
   std::uint32_t netlink_seq_ = 0;
