@@ -320,6 +320,14 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
     if (fs.action == FailsafeAction::kAscend) {
       w[kHeave] = -c.depth.ascend_heave_n;
       depth_pid_.reset(w[kHeave]);  // resume from the ascent, bumplessly
+    } else if (in.depth_t_ns == kNeverNs) {
+      // No depth yet: 0 m is not a measurement. Running the PID on it and then on the first
+      // sample would kick its derivative (0 -> 1 m in one step: -800 N before the limits)
+      // and back-calculation would wind ~10 N into the integral, which the integral zone then
+      // unwinds at ki x error (measured in scenario D: the vehicle held 0.15 m too deep for
+      // the whole approach). The PID starts fresh on the first sample.
+      w[kHeave] = 0.0;
+      depth_pid_.reset();
     } else {
       w[kHeave] = depth_pid_.update(depth_demand_m_, in.depth_m, dt_s);
     }

@@ -276,6 +276,27 @@ TEST(HomingController, KillSwitchZeroesThrustersAtOnceAndLatches) {
   EXPECT_EQ(sim.step().state, HomingState::kAlign);   // the target is in view
 }
 
+// Before the first depth sample there is no depth (the inputs say 0 m): no heave, and the
+// first sample does not kick the PID's derivative into its integral. The vehicle is at its
+// demanded depth, so the heave stays near 0 (found in scenario D: ~10 N wound in, the vehicle
+// held 0.15 m too deep).
+TEST(HomingController, NoDepthNoHeaveAndNoKickOnTheFirstSample) {
+  Sim sim(testConfig());
+  sim.world.target_present = false;
+  sim.plant.depth_m = 1.0;  // the first search depth
+  for (int i = 0; i < 3; ++i) {
+    const auto& rec = sim.step([](ControllerInputs& in) {
+      in.depth_m = 0.0;
+      in.depth_t_ns = kNeverNs;
+    });
+    EXPECT_EQ(rec.out.wrench[kHeave], 0.0);
+  }
+  double worst = 0.0;
+  for (int i = 0; i < 100; ++i) worst = std::max(worst, std::abs(sim.step().out.wrench[kHeave]));
+  EXPECT_LT(worst, 1.0);
+  EXPECT_NEAR(sim.plant.depth_m, 1.0, 0.01);
+}
+
 TEST(HomingController, LeakSurfacesWithUpThrustOnly) {
   Sim sim(testConfig());
   sim.plant.depth_m = 3.0;

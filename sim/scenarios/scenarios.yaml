@@ -1,0 +1,10 @@
+# The closed-loop scenarios (issue 7): for each, its world file (sim/io's format, in this
+# folder), the service's stand-off (controller.home.standoff_m; 0 = dock) and how long it
+# runs. The vehicle is sim/config/starbug.yaml unless `vehicle:` says otherwise. The pass
+# criteria are in tests/scenarios/scenario_test.cpp (and docs/architecture.md, Scenarios).
+# Loaded by ssl::scenarios::loadScenarioList (tests/scenarios/scenario_runner.hpp).
+scenarios:
+  a_standoff:            {world: a_standoff.yaml, standoff_m: 2.0, duration_s: 300}
+  b_target_moves:        {world: b_target_moves.yaml, standoff_m: 2.0, duration_s: 85}
+  c_dock:                {world: c_dock.yaml, standoff_m: 0.0, duration_s: 30}
+  d_dock_current_turbid: {world: d_dock_current_turbid.yaml, standoff_m: 0.0, duration_s: 40}

@@ -1,0 +1,22 @@
+# tests/scenarios: the closed-loop scenarios of issue 7 (sim/scenarios/*.yaml), the homing
+# service lock-step on the simulator with the paper's pass criteria (label scenario).
+
+# The runner: builds the world, the SimHal and the service, runs them, records the truth.
+add_library(ssl_scenario_runner STATIC scenario_runner.cpp)
+add_library(ssl::scenario_runner ALIAS ssl_scenario_runner)
+target_include_directories(ssl_scenario_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ssl_scenario_runner
+  PUBLIC ssl::homing_service ssl::base
+  PRIVATE ssl::telemetry ssl::hal_mock ssl::sim_io ssl::config yaml-cpp ssl::warnings)
+
+# scenario-run NAME [SEED]: one scenario's timeline, for looking into it (not a test).
+add_executable(scenario-run scenario_run.cpp)
+target_link_libraries(scenario-run PRIVATE ssl::scenario_runner ssl::warnings)
+target_compile_definitions(scenario-run PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The scenarios with their pass criteria: several seeds each, telemetry and plots under
+# <build>/scenarios/.
+ssl_add_test(ssl_scenario_test
+  SOURCES scenario_test.cpp
+  LIBS ssl::scenario_runner ssl::sim_io
+  LABELS scenario)

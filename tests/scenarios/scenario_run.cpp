@@ -1,0 +1,149 @@
+// scenario-run: runs one scenario of sim/scenarios/scenarios.yaml lock-step and prints its
+// timeline.
+//
+// usage: scenario-run NAME [SEED] [--every S] [--out DIR] [--plots] [--list FILE] [--set K=V]...
+//   Prints every state change and, every S seconds (default 1), the state, the truth
+//   (range, bearing, nose distance) and the tracker's estimate; writes the telemetry CSV
+//   (and the plots) to DIR when given; --set overrides a service parameter (tuning
+//   experiments; `--set help` lists them). A tool for looking into a scenario, not a test.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scenario_runner.hpp"
+
+namespace {
+
+using Setter = std::function<void(ssl::service::ServiceParams&, double)>;
+
+const std::map<std::string, Setter>& setters() {
+  using P = ssl::service::ServiceParams;
+  static const std::map<std::string, Setter> m{
+      {"surge.kp", [](P& p, double v) { p.controller.surge_pid.kp = v; }},
+      {"surge.ki", [](P& p, double v) { p.controller.surge_pid.ki = v; }},
+      {"surge.kd", [](P& p, double v) { p.controller.surge_pid.kd = v; }},
+      {"surge.max", [](P& p, double v) { p.controller.surge_pid.output_max = v; }},
+      {"surge.min", [](P& p, double v) { p.controller.surge_pid.output_min = v; }},
+      {"surge.rate", [](P& p, double v) { p.controller.surge_pid.rate_limit_per_s = v; }},
+      {"sway.kp", [](P& p, double v) { p.controller.sway_pid.kp = v; }},
+      {"sway.ki", [](P& p, double v) { p.controller.sway_pid.ki = v; }},
+      {"sway.kd", [](P& p, double v) { p.controller.sway_pid.kd = v; }},
+      {"sway.max",
+       [](P& p, double v) {
+         p.controller.sway_pid.output_max = v;
+         p.controller.sway_pid.output_min = -v;
+       }},
+      {"yaw.kp", [](P& p, double v) { p.controller.yaw_pid.kp = v; }},
+      {"yaw.ki", [](P& p, double v) { p.controller.yaw_pid.ki = v; }},
+      {"yaw.kd", [](P& p, double v) { p.controller.yaw_pid.kd = v; }},
+      {"depth.kp", [](P& p, double v) { p.controller.depth_pid.kp = v; }},
+      {"dock_min_surge", [](P& p, double v) { p.controller.home.dock_min_surge_n = v; }},
+      {"blind_range", [](P& p, double v) { p.controller.home.dock_blind_range_m = v; }},
+      {"blind_timeout", [](P& p, double v) { p.controller.home.dock_blind_timeout_s = v; }},
+      {"max_bearing_surge",
+       [](P& p, double v) { p.controller.home.max_bearing_for_surge_rad = v; }},
+      {"track_depth", [](P& p, double v) { p.controller.home.track_target_depth = v != 0.0; }},
+      {"search.rate", [](P& p, double v) { p.controller.search.yaw_rate_rad_s = v; }},
+      {"lost.timeout", [](P& p, double v) { p.controller.lost.timeout_s = v; }},
+      {"align.dwell", [](P& p, double v) { p.controller.align.dwell_s = v; }},
+      {"min_confidence", [](P& p, double v) { p.controller.target.min_confidence = v; }},
+      {"motion_sigma", [](P& p, double v) { p.motion_speed_sigma_m_s = v; }},
+      {"particles", [](P& p, double v) { p.tracker.num_particles = static_cast<int>(v); }},
+      {"loss_timeout", [](P& p, double v) { p.tracker.loss_timeout_s = v; }},
+      {"full_every", [](P& p, double v) { p.vision.full_frame_every = static_cast<int>(v); }},
+  };
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace ssl;
+  std::vector<std::pair<Setter, double>> sets;
+  if (argc < 2) {
+    std::fprintf(stderr,
+                 "usage: scenario-run NAME [SEED] [--every S] [--out DIR] [--plots] [--list F]\n");
+    return 2;
+  }
+  std::string name = argv[1];
+  std::uint64_t seed = 1;
+  double every_s = 1.0;
+  scenarios::RunOutput out;
+  std::string list = std::string(SSL_SOURCE_DIR) + "/sim/scenarios/scenarios.yaml";
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--every" && i + 1 < argc) {
+      every_s = std::atof(argv[++i]);
+    } else if (a == "--out" && i + 1 < argc) {
+      out.dir = argv[++i];
+    } else if (a == "--plots") {
+      out.plots = true;
+    } else if (a == "--set" && i + 1 < argc) {
+      const std::string kv = argv[++i];
+      const auto eq = kv.find('=');
+      const auto it = setters().find(kv.substr(0, eq));
+      if (eq == std::string::npos || it == setters().end()) {
+        std::fprintf(stderr, "scenario-run: --set KEY=VALUE, KEY one of:");
+        for (const auto& [k, f] : setters()) std::fprintf(stderr, " %s", k.c_str());
+        std::fprintf(stderr, "\n");
+        return 2;
+      }
+      sets.emplace_back(it->second, std::atof(kv.c_str() + eq + 1));
+    } else if (a == "--list" && i + 1 < argc) {
+      list = argv[++i];
+    } else {
+      seed = std::strtoull(a.c_str(), nullptr, 10);
+    }
+  }
+  out.plot_script = std::string(SSL_SOURCE_DIR) + "/scripts/plot-telemetry.py";
+  Result<scenarios::ScenarioSpec> spec = scenarios::loadScenario(list, name);
+  if (!spec) {
+    std::fprintf(stderr, "scenario-run: %s\n", spec.error().message.c_str());
+    return 2;
+  }
+  Result<scenarios::RunResult> run =
+      scenarios::runScenario(*spec, seed, out, [&](service::ServiceParams& p) {
+        for (const auto& [f, v] : sets) f(p, v);
+      });
+  if (!run) {
+    std::fprintf(stderr, "scenario-run: %s\n", run.error().message.c_str());
+    return 1;
+  }
+  double next_s = 0.0;
+  std::size_t change = 0;
+  for (const scenarios::Sample& s : run->samples) {
+    while (change < run->changes.size() && run->changes[change].t_s <= s.t_s) {
+      std::printf("%7.2f  -> %s\n", run->changes[change].t_s,
+                  control::stateName(run->changes[change].to));
+      ++change;
+    }
+    if (s.t_s + 1e-9 < next_s) continue;
+    next_s += every_s;
+    std::printf(
+        "%7.2f %-6s %s range %5.2f brg %6.1f nose %5.2f | %-9s lm %d conf %.2f est (%5.2f %5.2f "
+        "%5.2f) true (%5.2f %5.2f %5.2f) err %5.2f%s adc %d | depth %.2f/%.2f true %.2f pitch %.1f "
+        "X %.1f Y %.1f Z %.1f N %.1f\n",
+        s.t_s, control::stateName(s.state), s.target_present ? "T" : "-", s.true_range_m,
+        s.true_bearing_rad * 180.0 / M_PI, s.nose_to_target_m, tracking::toString(s.track),
+        s.landmarks, s.confidence, s.est_target_body_m.x(), s.est_target_body_m.y(),
+        s.est_target_body_m.z(), s.true_target_body_m.x(), s.true_target_body_m.y(),
+        s.true_target_body_m.z(), s.est_error_m, s.on_distractor ? " ON-DISTRACTOR" : "",
+        s.collision_adc, s.depth_m, s.depth_demand_m, s.true_depth_m,
+        s.true_pitch_rad * 180.0 / M_PI, s.wrench[0], s.wrench[1], s.wrench[2], s.wrench[5]);
+  }
+  const service::ServiceStats& st = run->stats;
+  std::printf("frames %llu (full %llu, ROI %llu, three %llu), detect errors %llu\n",
+              static_cast<unsigned long long>(st.frames),
+              static_cast<unsigned long long>(st.full_frames),
+              static_cast<unsigned long long>(st.roi_frames),
+              static_cast<unsigned long long>(st.frames_with_three),
+              static_cast<unsigned long long>(st.detect_errors));
+  if (!run->csv_path.empty()) std::printf("telemetry: %s\n", run->csv_path.c_str());
+  if (run->plot_status >= 0)
+    std::printf("plots: %s (status %d)\n", run->plot_dir.c_str(), run->plot_status);
+  return 0;
+}

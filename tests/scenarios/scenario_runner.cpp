@@ -1,0 +1,346 @@
+// Closed-loop scenarios: the scenario list, the lock-step run with the truth, the summaries.
+#include "scenario_runner.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <utility>
+
+#include "auv_homing/telemetry.hpp"
+#include "config/yaml_support.hpp"
+#include "hal/mock/mock_gpio.hpp"
+#include "service_runner.hpp"
+#include "sim/hal/sim_hal.hpp"
+#include "sim/io/sim_yaml.hpp"
+#include "sim_params.hpp"
+
+namespace ssl::scenarios {
+namespace {
+
+using config::detail::describe;
+using config::detail::Entries;
+using config::detail::Failure;
+using config::detail::lineOf;
+
+std::optional<Failure> readNumber(const Entries& e, const std::string& key, const std::string& path,
+                                  double lo, double* out) {
+  if (e.nodes.count(key) == 0) return std::nullopt;
+  const YAML::Node& n = e.nodes.at(key);
+  double v = 0.0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v) || v < lo) {
+    return Failure{e.lines.at(key), path + "." + key + ": expected a finite number >= " +
+                                        std::to_string(lo) + ", got " + describe(n)};
+  }
+  *out = v;
+  return std::nullopt;
+}
+
+std::optional<Failure> readText(const Entries& e, const std::string& key, const std::string& path,
+                                std::string* out) {
+  if (e.nodes.count(key) == 0) return std::nullopt;
+  const YAML::Node& n = e.nodes.at(key);
+  if (!n.IsScalar() || n.Scalar().empty()) {
+    return Failure{e.lines.at(key),
+                   path + "." + key + ": expected a file name, got " + describe(n)};
+  }
+  *out = n.Scalar();
+  return std::nullopt;
+}
+
+std::string resolve(const std::filesystem::path& base, const std::string& file) {
+  const std::filesystem::path p(file);
+  return (p.is_absolute() ? p : base / p).lexically_normal().string();
+}
+
+double wrapPi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+double heading(const Eigen::Quaterniond& q_world_body) {
+  const Eigen::Vector3d x = q_world_body * Eigen::Vector3d::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+service::TelemetryRecord telemetryOf(const service::ControlRecord& r, const Sample& s,
+                                     double t0_s) {
+  service::TelemetryRecord t;
+  t.t_s = 1e-9 * static_cast<double>(r.t_ns) - t0_s;
+  t.state = r.out.state;
+  t.landmarks = static_cast<std::uint8_t>(std::clamp(r.landmarks, 0, 255));
+  t.failsafe_reasons = r.out.failsafe.active;
+  t.yaw_rad = r.sensors.attitude.yaw_rad;
+  t.yaw_demand_rad = r.out.yaw_demand_rad;
+  t.depth_m = r.sensors.depth_m;
+  t.depth_demand_m = r.out.depth_demand_m;
+  if (r.track_status != tracking::TrackStatus::kNoTarget) {
+    t.range_m = r.range_m;
+    t.target_x_m = r.target_vehicle_m.x();
+    t.target_y_m = r.target_vehicle_m.y();
+    t.target_z_m = r.target_vehicle_m.z();
+  }
+  t.confidence = r.confidence;
+  t.collision_adc = r.sensors.collision_adc;
+  for (int i = 0; i < r.out.thruster_count && i < 8; ++i) {
+    t.thruster_cmd[static_cast<std::size_t>(i)] = static_cast<float>(r.out.thrusters[i]);
+  }
+  t.latency_ms = r.latency_ms > 0.0 ? r.latency_ms : service::kNoValue;
+  t.deadline_misses = r.deadline_misses;
+  if (s.target_present) {
+    t.true_target_x_m = s.true_target_body_m.x();
+    t.true_target_y_m = s.true_target_body_m.y();
+    t.true_target_z_m = s.true_target_body_m.z();
+    t.true_range_m = s.true_target_body_m.norm();
+  }
+  return t;
+}
+
+}  // namespace
+
+Result<std::vector<ScenarioSpec>> loadScenarioList(const std::string& path) {
+  Result<std::string> text = config::detail::readFile(path);
+  if (!text) return text.error();
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  const std::string default_vehicle = resolve(base, "../config/starbug.yaml");
+  std::vector<ScenarioSpec> list;
+  const std::optional<Error> err = config::detail::parseDocument(
+      *text, path, [&](const YAML::Node& root) -> std::optional<Failure> {
+        Entries top;
+        if (auto f = config::detail::entries(root, "", 1, {"scenarios"}, &top)) return f;
+        if (auto f = config::detail::requireKeys(top, "", {"scenarios"}, 1)) return f;
+        const YAML::Node& map = top.nodes.at("scenarios");
+        if (!map.IsMap()) {
+          return Failure{top.lines.at("scenarios"),
+                         "scenarios: expected a map of name -> scenario, got " + describe(map)};
+        }
+        for (const auto& kv : map) {
+          ScenarioSpec s;
+          s.name = kv.first.as<std::string>();
+          const std::string p = "scenarios." + s.name;
+          Entries e;
+          if (auto f =
+                  config::detail::entries(kv.second, p, lineOf(kv.first, 1),
+                                          {"world", "vehicle", "standoff_m", "duration_s"}, &e)) {
+            return f;
+          }
+          if (auto f = config::detail::requireKeys(e, p, {"world", "standoff_m", "duration_s"},
+                                                   lineOf(kv.second, 1))) {
+            return f;
+          }
+          std::string world;
+          std::string vehicle;
+          if (auto f = readText(e, "world", p, &world)) return f;
+          if (auto f = readText(e, "vehicle", p, &vehicle)) return f;
+          if (auto f = readNumber(e, "standoff_m", p, 0.0, &s.standoff_m)) return f;
+          if (auto f = readNumber(e, "duration_s", p, 0.0, &s.duration_s)) return f;
+          if (!(s.duration_s > 0.0)) {
+            return Failure{e.lines.at("duration_s"), p + ".duration_s: must be > 0"};
+          }
+          s.world_path = resolve(base, world);
+          s.vehicle_path = vehicle.empty() ? default_vehicle : resolve(base, vehicle);
+          list.push_back(std::move(s));
+        }
+        return std::nullopt;
+      });
+  if (err) return *err;
+  return list;
+}
+
+Result<ScenarioSpec> loadScenario(const std::string& path, const std::string& name) {
+  Result<std::vector<ScenarioSpec>> list = loadScenarioList(path);
+  if (!list) return list.error();
+  std::string have;
+  for (const ScenarioSpec& s : *list) {
+    if (s.name == name) return s;
+    have += (have.empty() ? "" : ", ") + s.name;
+  }
+  return Error{path + ": no scenario '" + name + "' (have: " + have + ")"};
+}
+
+void applyStarbugTuning(service::ServiceParams& params) {
+  control::ControllerConfig& c = params.controller;
+  c.surge_pid.output_min = -8.0;
+  c.surge_pid.output_max = 8.0;
+  c.home.dock_min_surge_n = 5.0;
+  c.home.dock_blind_range_m = 1.1;
+  c.yaw_pid.kp = 20.0;
+  c.yaw_pid.ki = 2.0;
+  c.yaw_pid.kd = 12.0;
+  c.sway_pid.kp = 20.0;
+  c.sway_pid.ki = 2.0;
+  c.sway_pid.kd = 25.0;
+  c.sway_pid.integral_zone = 0.3;  // m: no wind-up while a moved target is re-centred
+}
+
+Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, const RunOutput& output,
+                              const ParamsHook& hook) {
+  Result<sim::SimConfig> cfg = sim::io::loadSimConfig(spec.vehicle_path, spec.world_path);
+  if (!cfg) return cfg.error();
+  const sim::SimConfig& sim_config = *cfg;
+  Result<sim::SimWorld> w = sim::SimWorld::create(sim_config, seed);
+  if (!w) return w.error().withContext(spec.name);
+  auto world = std::make_unique<sim::SimWorld>(std::move(w).value());
+  sim::SimTimeClock clock(*world);
+  sim::SimNodesConfig nodes;
+  sim::SimHal hal(*world, clock, nodes);
+  hal::mock::MockGpioInput kill(0, false);
+  hal::mock::MockGpioInput leak(0, false);
+
+  service::ServiceParams params;
+  if (Status s = service::applySimVehicle(sim_config, nodes, params); !s) return s.error();
+  params.node.node_id = 1;
+  applyStarbugTuning(params);
+  params.controller.home.standoff_m = spec.standoff_m;
+  // The tracker's own random stream follows the scenario's seed, so seeds differ there too.
+  params.tracker.seed = seed;
+  if (hook) hook(params);
+  const service::ServiceIo io{&hal.camera(), &hal.canBus(), &kill, &leak, nullptr};
+  Result<std::unique_ptr<service::HomingService>> created =
+      service::HomingService::create(params, io, clock.nowNs());
+  if (!created) return created.error().withContext(spec.name);
+  service::HomingService& svc = **created;
+
+  RunResult run;
+  run.name = spec.name;
+  run.seed = seed;
+  run.samples.reserve(static_cast<std::size_t>(spec.duration_s * 25.0) + 16);
+
+  std::optional<service::TelemetryWriter> writer;
+  if (!output.dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(output.dir, ec);
+    run.csv_path = output.dir + "/" + spec.name + "-seed" + std::to_string(seed) + ".csv";
+    service::TelemetryWriter::Options wo;
+    wo.thruster_count = static_cast<int>(params.thrusters.count);
+    Result<service::TelemetryWriter> tw = service::TelemetryWriter::open(run.csv_path, wo);
+    if (!tw) return tw.error();
+    writer.emplace(std::move(tw).value());
+  }
+
+  const std::vector<sim::Distractor>& distractors = sim_config.world.distractors;
+  const Eigen::Vector3d nose_body = sim_config.vehicle.vehicle.nose_m;
+  const double t0_s = 1e-9 * static_cast<double>(clock.nowNs());
+  std::optional<Error> write_error;
+  control::HomingState last_state = control::HomingState::kSearch;
+  bool first = true;
+
+  service::RunOptions ro;
+  ro.control_rate_hz = 20.0;
+  ro.duration_ns = std::llround(spec.duration_s * 1e9);
+  ro.on_record = [&](const service::ControlRecord& r) {
+    const sim::Truth truth = world->truth();
+    Sample s;
+    s.t_s = 1e-9 * static_cast<double>(r.t_ns) - t0_s;
+    s.state = r.out.state;
+    s.seen = r.out.target_seen;
+    s.track = r.track_status;
+    s.landmarks = r.landmarks;
+    s.confidence = r.confidence;
+    s.bearing_est_rad = r.out.bearing_rad;
+    s.est_target_body_m = r.target_vehicle_m;
+    s.collision_adc = r.sensors.collision_adc;
+    s.wrench = r.out.wrench;
+    s.depth_m = r.sensors.depth_m;
+    s.depth_demand_m = r.out.depth_demand_m;
+    s.target_present = truth.target.present;
+    const Eigen::Quaterniond& q = truth.vehicle.q_world_body;
+    const Eigen::Vector3d& p = truth.vehicle.p_world_m;
+    const Eigen::Vector3d target_world = truth.target.T_world_target.translation();
+    s.true_target_body_m = truth.target_in_body_m;
+    s.true_depth_m = p.z();
+    const Eigen::Vector3d x_axis = q * Eigen::Vector3d::UnitX();
+    s.true_pitch_rad = std::asin(std::clamp(-x_axis.z(), -1.0, 1.0));
+    if (s.target_present) {
+      const Eigen::Vector3d d = target_world - p;
+      s.true_range_m = std::hypot(d.x(), d.y());
+      s.true_bearing_rad = wrapPi(std::atan2(d.y(), d.x()) - heading(q));
+      s.nose_to_target_m = truth.nose_to_target_m;
+      s.nose_in_target_m = truth.target.T_world_target.inverse() * (p + q * nose_body);
+    }
+    if (r.track_status != tracking::TrackStatus::kNoTarget) {
+      const double to_target = s.target_present
+                                   ? (r.target_vehicle_m - truth.target_in_body_m).norm()
+                                   : std::numeric_limits<double>::infinity();
+      s.est_error_m = s.target_present ? to_target : kNone;
+      for (const sim::Distractor& d : distractors) {
+        const Eigen::Vector3d d_body = q.conjugate() * (d.pose.position_world_m - p);
+        s.est_to_distractor_m =
+            std::min(s.est_to_distractor_m, (r.target_vehicle_m - d_body).norm());
+      }
+      s.on_distractor =
+          !s.target_present || (!distractors.empty() && s.est_to_distractor_m < to_target);
+    }
+    if (first || s.state != last_state) {
+      if (!first) run.changes.push_back(StateChange{s.t_s, last_state, s.state});
+      last_state = s.state;
+      first = false;
+    }
+    run.samples.push_back(s);
+    if (writer && !write_error) {
+      if (Status ws = writer->write(telemetryOf(r, s, t0_s)); !ws) write_error = ws.error();
+    }
+  };
+  std::atomic<bool> stop{false};
+  service::runLockstep(
+      svc, clock, [&](std::int64_t dt) { hal.advance(dt); }, ro, stop);
+  run.stats = svc.stats();
+  if (writer) {
+    if (Status cs = writer->close(); !cs && !write_error) write_error = cs.error();
+  }
+  if (write_error) return *write_error;
+
+  if (output.plots && !run.csv_path.empty()) {
+    run.plot_dir = output.dir + "/" + spec.name + "-seed" + std::to_string(seed) + "-plots";
+    std::string cmd = "'" + output.plot_script + "' '" + run.csv_path + "' '" + run.plot_dir +
+                      "' --title '" + spec.name + " seed " + std::to_string(seed) + "'";
+    if (spec.standoff_m > 0.0) cmd += " --standoff " + std::to_string(spec.standoff_m);
+    cmd += " > '" + run.plot_dir + ".log' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    run.plot_status = rc;
+  }
+  return run;
+}
+
+std::optional<double> firstTimeIn(const RunResult& run, control::HomingState state, double t0_s) {
+  for (const Sample& s : run.samples) {
+    if (s.t_s >= t0_s && s.state == state) return s.t_s;
+  }
+  return std::nullopt;
+}
+
+HoldStats holdStats(const RunResult& run, double t0_s, double t1_s, double standoff_m,
+                    double tol_m) {
+  HoldStats h;
+  double sum2 = 0.0;
+  for (const Sample& s : run.samples) {
+    if (s.t_s < t0_s || s.t_s > t1_s) continue;
+    ++h.window_samples;
+    if (s.state == control::HomingState::kHome) ++h.home_samples;
+    if (!s.target_present) continue;
+    const double e = s.true_range_m - standoff_m;
+    ++h.samples;
+    h.within += std::abs(e) <= tol_m ? 1 : 0;
+    h.worst_m = std::max(h.worst_m, std::abs(e));
+    h.worst_bearing_rad = std::max(h.worst_bearing_rad, std::abs(s.true_bearing_rad));
+    sum2 += e * e;
+  }
+  h.rms_m = h.samples > 0 ? std::sqrt(sum2 / h.samples) : 0.0;
+  return h;
+}
+
+std::string describeChanges(const RunResult& run) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(1);
+  for (const StateChange& c : run.changes) {
+    o << c.t_s << " s " << control::stateName(c.to) << "; ";
+  }
+  return o.str();
+}
+
+}  // namespace ssl::scenarios

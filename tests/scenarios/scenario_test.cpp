@@ -1,0 +1,251 @@
+// The closed-loop scenarios of issue 7 (sim/scenarios/): the homing service, lock-step on the
+// simulator, against the paper's pass criteria, for several seeds. Each run writes its
+// telemetry CSV (and, for its first seed, the plots) under <build>/scenarios/, and a line of
+// figures ("[scenario] ...") that docs/architecture.md's Scenarios table reports.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scenario_runner.hpp"
+#include "sim/io/sim_yaml.hpp"
+
+namespace ssl::scenarios {
+namespace {
+
+using control::HomingState;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+// The issue's criteria.
+constexpr double kStandoffTolM = 0.2;         // A: hold 2 m within +-0.2 m
+constexpr double kBearingTolRad = 10 * kDeg;  // B: target within 10 degrees of the x axis
+constexpr int kContactAdc = 300;              // C, D: contact is the collision ADC above 300
+constexpr double kDockOffsetM = 0.1;          // C, D: target centre within 0.1 m of the nose
+
+const char* const kList = SSL_SOURCE_DIR "/sim/scenarios/scenarios.yaml";
+
+struct Case {
+  const char* scenario;
+  std::uint64_t seed;
+};
+
+std::string caseName(const ::testing::TestParamInfo<Case>& info) {
+  return std::string(info.param.scenario) + "_seed" + std::to_string(info.param.seed);
+}
+
+// The schedule of the scenario's world (when the target is removed, replaced, moved).
+struct Schedule {
+  std::vector<double> remove_s, replace_s, move_s;
+};
+
+Schedule scheduleOf(const ScenarioSpec& spec) {
+  Schedule s;
+  Result<sim::WorldConfig> w = sim::io::loadWorldYaml(spec.world_path);
+  if (!w) return s;
+  for (const sim::TargetEvent& e : w->placement.schedule) {
+    (e.kind == sim::TargetEventKind::kRemove    ? s.remove_s
+     : e.kind == sim::TargetEventKind::kReplace ? s.replace_s
+                                                : s.move_s)
+        .push_back(e.t_s);
+  }
+  return s;
+}
+
+// The first time at or after t0 that the vehicle is in HOME with the true range within tol of
+// the stand-off: where the "held" window starts.
+std::optional<double> settledAt(const RunResult& run, double t0_s, double standoff_m,
+                                double tol_m) {
+  for (const Sample& s : run.samples) {
+    if (s.t_s >= t0_s && s.state == HomingState::kHome && s.target_present &&
+        std::abs(s.true_range_m - standoff_m) <= tol_m) {
+      return s.t_s;
+    }
+  }
+  return std::nullopt;
+}
+
+bool everIn(const RunResult& run, HomingState state, double t0_s, double t1_s) {
+  for (const Sample& s : run.samples) {
+    if (s.t_s >= t0_s && s.t_s <= t1_s && s.state == state) return true;
+  }
+  return false;
+}
+
+[[gnu::format(printf, 1, 2)]] std::string fmt(const char* format, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buf, sizeof buf, format, args);
+  va_end(args);
+  return buf;
+}
+
+class ScenarioTest : public ::testing::TestWithParam<Case> {
+ protected:
+  void SetUp() override {
+    Result<ScenarioSpec> spec = loadScenario(kList, GetParam().scenario);
+    ASSERT_TRUE(spec) << spec.error().message;
+    spec_ = *spec;
+    RunOutput out;
+    out.dir = SSL_BINARY_DIR "/scenarios";
+    out.plots = GetParam().seed == 1;  // one set of plots per scenario
+    out.plot_script = SSL_SOURCE_DIR "/scripts/plot-telemetry.py";
+    Result<RunResult> run = runScenario(spec_, GetParam().seed, out);
+    ASSERT_TRUE(run) << run.error().message;
+    run_ = std::move(run).value();
+    schedule_ = scheduleOf(spec_);
+    std::printf("[scenario] %s seed %llu: %s\n", spec_.name.c_str(),
+                static_cast<unsigned long long>(GetParam().seed), describeChanges(run_).c_str());
+  }
+
+  void TearDown() override {
+    if (run_.samples.empty()) return;
+    const std::string line = spec_.name + " seed " + std::to_string(GetParam().seed) + ": " +
+                             (HasFailure() ? "FAIL" : "pass") + "; " + figures_;
+    std::printf("[scenario] %s\n", line.c_str());
+    std::ofstream(SSL_BINARY_DIR "/scenarios/" + spec_.name + "-seed" +
+                  std::to_string(GetParam().seed) + ".result")
+        << line << "\n";
+    if (run_.plot_status >= 0) {
+      EXPECT_EQ(run_.plot_status, 0) << "plot-telemetry.py failed: see " << run_.plot_dir << ".log";
+    }
+  }
+
+  void figure(const std::string& text) { figures_ += (figures_.empty() ? "" : "; ") + text; }
+
+  [[nodiscard]] double endS() const { return run_.samples.back().t_s; }
+
+  // The stand-off is held from the first time it is reached after t0 until t1: every sample
+  // in HOME and within the tolerance, for at least min_s.
+  void expectHeld(double t0_s, double t1_s, double min_s, const char* what) {
+    const std::optional<double> settle = settledAt(run_, t0_s, spec_.standoff_m, kStandoffTolM);
+    ASSERT_TRUE(settle) << what << ": the stand-off was never reached after " << t0_s << " s";
+    EXPECT_GE(t1_s - *settle, min_s) << what << ": reached at " << *settle << " s, too late";
+    const HoldStats h = holdStats(run_, *settle, t1_s, spec_.standoff_m, kStandoffTolM);
+    figure(std::string(what) +
+           fmt(": held from %.1f s, |range - %.1f| <= %.3f m (RMS %.3f), |bearing| <= %.1f deg",
+               *settle, spec_.standoff_m, h.worst_m, h.rms_m, h.worst_bearing_rad / kDeg));
+    EXPECT_EQ(h.home_samples, h.window_samples) << what << ": left HOME while holding";
+    EXPECT_EQ(h.within, h.samples) << what << ": " << h.samples - h.within
+                                   << " samples outside the tolerance, worst " << h.worst_m;
+  }
+
+  // C, D: the first DOCKED step, its ADC value and the nose's distance to the target centre.
+  void expectDocked() {
+    const Sample* docked = nullptr;
+    for (const Sample& s : run_.samples) {
+      if (s.state == HomingState::kDocked) {
+        docked = &s;
+        break;
+      }
+    }
+    ASSERT_NE(docked, nullptr) << "never DOCKED";
+    const double lateral = std::hypot(docked->nose_in_target_m.x(), docked->nose_in_target_m.y());
+    figure(
+        fmt("DOCKED at %.1f s, ADC %.0f, nose to target centre %.3f m (on the board %.3f m, "
+            "x %.3f y %.3f)",
+            docked->t_s, static_cast<double>(docked->collision_adc), docked->nose_to_target_m,
+            lateral, docked->nose_in_target_m.x(), docked->nose_in_target_m.y()));
+    EXPECT_GT(docked->collision_adc, kContactAdc);
+    EXPECT_LE(docked->nose_to_target_m, kDockOffsetM);
+    EXPECT_TRUE(docked->target_present);
+  }
+
+  ScenarioSpec spec_;
+  RunResult run_;
+  Schedule schedule_;
+  std::string figures_;
+};
+
+// ---- A: search, acquire, hold; removed -> search; replaced -> reacquired, held. ----------
+class ScenarioA : public ScenarioTest {};
+
+TEST_P(ScenarioA, SearchAcquireHoldLoseReacquire) {
+  ASSERT_EQ(schedule_.remove_s.size(), 1U);
+  ASSERT_EQ(schedule_.replace_s.size(), 1U);
+  const double t_remove = schedule_.remove_s[0];
+  const double t_replace = schedule_.replace_s[0];
+  const std::optional<double> home = firstTimeIn(run_, HomingState::kHome);
+  ASSERT_TRUE(home) << "never reached HOME";
+  figure(fmt("first ALIGN %.1f s, HOME %.1f s", firstTimeIn(run_, HomingState::kAlign).value_or(-1),
+             *home));
+  ASSERT_LT(*home, t_remove);
+  // Held for at least 20 s before the target goes.
+  expectHeld(*home, t_remove, 20.0, "before removal");
+  // Removed: the track is lost, then the search resumes before the target comes back; nothing
+  // to home on meanwhile.
+  const std::optional<double> lost = firstTimeIn(run_, HomingState::kLost, t_remove);
+  ASSERT_TRUE(lost);
+  EXPECT_LE(*lost - t_remove, 5.0) << "slow to notice the target has gone";
+  const std::optional<double> search = firstTimeIn(run_, HomingState::kSearch, *lost);
+  ASSERT_TRUE(search);
+  EXPECT_LT(*search, t_replace) << "the search did not resume before the target came back";
+  EXPECT_FALSE(everIn(run_, HomingState::kHome, *lost, t_replace));
+  // Replaced: found again and held to the end, for at least 15 s.
+  const std::optional<double> home2 = firstTimeIn(run_, HomingState::kHome, t_replace);
+  ASSERT_TRUE(home2) << "not reacquired after the replacement";
+  figure(fmt("removed %.0f s: LOST %.1f s, SEARCH %.1f s; replaced %.0f s: HOME %.1f s", t_remove,
+             *lost, *search, t_replace, *home2));
+  expectHeld(*home2, endS(), 15.0, "after replacement");
+  EXPECT_FALSE(everIn(run_, HomingState::kDocked, 0, endS()));
+  EXPECT_FALSE(everIn(run_, HomingState::kSafe, 0.5, endS()));
+}
+
+// ---- B: the target moves sideways during the stand-off; the yaw keeps it ahead. -----------
+class ScenarioB : public ScenarioTest {};
+
+TEST_P(ScenarioB, YawKeepsAMovingTargetAhead) {
+  ASSERT_FALSE(schedule_.move_s.empty());
+  const double t_move = schedule_.move_s.front();
+  const std::optional<double> home = firstTimeIn(run_, HomingState::kHome);
+  ASSERT_TRUE(home) << "never reached HOME";
+  ASSERT_LT(*home, t_move);
+  expectHeld(*home, t_move, 5.0, "before the moves");
+  double worst_bearing = 0.0;
+  double worst_range = 0.0;
+  int not_home = 0;
+  for (const Sample& s : run_.samples) {
+    if (s.t_s < t_move) continue;
+    worst_bearing = std::max(worst_bearing, std::abs(s.true_bearing_rad));
+    worst_range = std::max(worst_range, std::abs(s.true_range_m - spec_.standoff_m));
+    not_home += s.state == HomingState::kHome ? 0 : 1;
+  }
+  figure(fmt("from the first move (%.0f s): |bearing| <= %.2f deg, |range - 2| <= %.3f m", t_move,
+             worst_bearing / kDeg, worst_range));
+  EXPECT_LE(worst_bearing, kBearingTolRad);
+  EXPECT_EQ(not_home, 0) << "left HOME while the target moved";
+}
+
+// ---- C, D: stand-off 0 docks: contact with the target centre within 0.1 m of the nose. ---
+class ScenarioDock : public ScenarioTest {};
+
+TEST_P(ScenarioDock, DocksOnTheTargetCentre) {
+  ASSERT_EQ(spec_.standoff_m, 0.0);
+  const std::optional<double> home = firstTimeIn(run_, HomingState::kHome);
+  ASSERT_TRUE(home) << "never reached HOME";
+  figure(fmt("HOME %.1f s", *home));
+  expectDocked();
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioA, ::testing::Values(Case{"a_standoff", 1}), caseName);
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioB,
+                         ::testing::Values(Case{"b_target_moves", 1}, Case{"b_target_moves", 2},
+                                           Case{"b_target_moves", 3}),
+                         caseName);
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioDock,
+                         ::testing::Values(Case{"c_dock", 1}, Case{"c_dock", 2}, Case{"c_dock", 3},
+                                           Case{"d_dock_current_turbid", 1},
+                                           Case{"d_dock_current_turbid", 2},
+                                           Case{"d_dock_current_turbid", 3}),
+                         caseName);
+
+}  // namespace
+}  // namespace ssl::scenarios
