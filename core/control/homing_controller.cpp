@@ -12,6 +12,10 @@ namespace ssl::control {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// The line-of-sight rate fed forward to the yaw PID: low-pass time constant (a few tracker
+// updates: the bearing carries the detector's and the IMU's noise) and bound.
+constexpr double kLosRateFilterS = 0.3;
+constexpr double kMaxLosRateRadS = 0.5;
 
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
@@ -86,6 +90,7 @@ void HomingController::enter(HomingState s, std::int64_t now_ns, double yaw_rad)
       break;
     case HomingState::kHome:
       blind_ = false;
+      last_surge_n_ = 0.0;
       surge_pid_.reset();
       sway_pid_.reset();
       break;
@@ -268,10 +273,16 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
         surge = gate * (dock ? std::max(pid, c.home.dock_min_surge_n) : pid);
         sway = sway_pid_.update(0.0, -lateral, dt_s);
         last_range_m_ = range;
+        last_surge_n_ = surge;
       } else if (blind_) {
-        // Heading and depth demands held; the last sway force too: it is what was holding
-        // the vehicle against a cross current when the target was last seen.
-        surge = c.home.dock_min_surge_n;
+        // Dead reckoning of the last half metre: the depth demand held; the line of sight
+        // keeps turning at its last rate (in a cross current the vehicle was turning to keep
+        // pointing at the target, and stopping that turn at the blind range let the current
+        // set the nose 0.1 m off the centre: scenario D); the last surge and sway forces,
+        // which were what held the vehicle against the current (crabbing and swaying) when
+        // the target was last seen.
+        yaw_demand_rad_ = wrapPi(yaw_demand_rad_ + los_rate_rad_s_ * dt_s);
+        surge = std::max(c.home.dock_min_surge_n, last_surge_n_);
         sway = sway_pid_.output();
       }
       break;
@@ -294,6 +305,33 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
       break;
   }
   if (state_ != HomingState::kHome) last_range_m_ = seen ? range : last_range_m_;
+  // Pointing at a target that moves across the view (it is moved, or a current sets the
+  // vehicle sideways) is following a ramp: the yaw PID's derivative acts on the gyro rate and
+  // so resists the very turn it must make, leaving a lag of kd x rate / kp (measured in
+  // scenario D: 4.5-5 degrees all the way in, the nose 0.12 m off the centre at contact). Fed
+  // forward as kd x (line-of-sight rate), the derivative acts on the bearing's rate instead.
+  // The rate is the gyro's plus the bearing's change between tracker estimates (not between
+  // control steps, which may be a few ms apart), filtered.
+  const bool pointing = seen && (state_ == HomingState::kAlign || state_ == HomingState::kHome);
+  if (state_ == HomingState::kHome && blind_) {
+    // Docking blind: the last rate is kept (see HOME above).
+  } else if (!pointing) {
+    los_valid_ = false;
+    los_rate_rad_s_ = 0.0;
+  } else if (!los_valid_) {
+    los_valid_ = true;
+    last_bearing_rad_ = bearing;
+    last_estimate_ns_ = t.t_ns;
+  } else if (t.t_ns > last_estimate_ns_) {
+    const double dt_e = seconds(t.t_ns - last_estimate_ns_);
+    const double raw = in.attitude.yaw_rate_rad_s + wrapPi(bearing - last_bearing_rad_) / dt_e;
+    if (std::isfinite(raw)) {
+      los_rate_rad_s_ += dt_e / (kLosRateFilterS + dt_e) * (raw - los_rate_rad_s_);
+      los_rate_rad_s_ = std::clamp(los_rate_rad_s_, -kMaxLosRateRadS, kMaxLosRateRadS);
+    }
+    last_bearing_rad_ = bearing;
+    last_estimate_ns_ = t.t_ns;
+  }
   // A non-finite yaw sample (a bad IMU frame) must not stick in the held demand.
   if (!std::isfinite(yaw_demand_rad_)) yaw_demand_rad_ = std::isfinite(yaw) ? yaw : 0.0;
 
@@ -316,7 +354,8 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
     resetPids();
     w[kHeave] = fixed_heave;
   } else {
-    w[kYaw] = yaw_pid_.updateWithRate(yaw_demand_rad_, yaw, in.attitude.yaw_rate_rad_s, dt_s);
+    w[kYaw] = yaw_pid_.updateWithRate(yaw_demand_rad_, yaw, in.attitude.yaw_rate_rad_s, dt_s,
+                                      yaw_pid_.config().kd * los_rate_rad_s_);
     if (fs.action == FailsafeAction::kAscend) {
       w[kHeave] = -c.depth.ascend_heave_n;
       depth_pid_.reset(w[kHeave]);  // resume from the ascent, bumplessly

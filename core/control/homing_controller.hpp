@@ -145,10 +145,17 @@ class HomingController {
   bool aligned_ = false;
   // HOME
   double last_range_m_ = 0.0;
+  double last_surge_n_ = 0.0;  // the surge force of the last step with the target seen
   std::int64_t blind_since_ns_ = 0;
   bool blind_ = false;
   // LOST
   std::int64_t lost_since_ns_ = 0;
+  // ALIGN, HOME: the line of sight's turn rate (world frame, rad/s), low-pass filtered, fed
+  // forward to the yaw PID (see step()).
+  double los_rate_rad_s_ = 0.0;
+  double last_bearing_rad_ = 0.0;
+  std::int64_t last_estimate_ns_ = 0;
+  bool los_valid_ = false;
 };
 
 }  // namespace ssl::control
