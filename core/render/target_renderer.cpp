@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -21,8 +22,11 @@ constexpr double kMaxSheetPixels = static_cast<double>(std::int64_t{1} << 26);
 // 1 / log p), so the per-sample cost is a few multiplies and, inside a pattern, one log.
 class SheetModel {
  public:
-  explicit SheetModel(const TargetGeometry& target)
-      : x0_m_(target.sheet.centre_m.x() - target.sheet.width_m / 2.0),
+  explicit SheetModel(const TargetGeometry& target,
+                      SheetTexture texture = SheetTexture::kSelfSimilar, double ring_period_m = 0.0)
+      : texture_(texture),
+        inv_half_period_(ring_period_m > 0.0 ? 2.0 / ring_period_m : 0.0),
+        x0_m_(target.sheet.centre_m.x() - target.sheet.width_m / 2.0),
         x1_m_(target.sheet.centre_m.x() + target.sheet.width_m / 2.0),
         y0_m_(target.sheet.centre_m.y() - target.sheet.height_m / 2.0),
         y1_m_(target.sheet.centre_m.y() + target.sheet.height_m / 2.0),
@@ -42,7 +46,10 @@ class SheetModel {
       const double dx = x_m - d.cx_m;
       const double dy = y_m - d.cy_m;
       const double rho2 = dx * dx + dy * dy;
-      if (rho2 <= d.r2_m2) return wave(std::sqrt(rho2) / d.r_m);
+      if (rho2 <= d.r2_m2) {
+        if (texture_ == SheetTexture::kRings) return rings(std::sqrt(rho2));
+        return wave(std::sqrt(rho2) / d.r_m);
+      }
     }
     return 1.0F;
   }
@@ -60,6 +67,14 @@ class SheetModel {
     return static_cast<float>(std::floor(2.0 * (l - std::floor(l))));
   }
 
+  // Concentric rings of constant width: ink from the centre out to half a period, paper to
+  // the next, and so on.
+  [[nodiscard]] float rings(double rho_m) const {
+    return static_cast<float>(static_cast<std::int64_t>(std::floor(rho_m * inv_half_period_)) % 2);
+  }
+
+  SheetTexture texture_;
+  double inv_half_period_;
   double x0_m_, x1_m_, y0_m_, y1_m_;
   double p_;
   double inv_log_p_;
@@ -182,6 +197,30 @@ Image<std::uint8_t> renderTarget(const TargetGeometry& target, const PinholeIntr
   const bool attenuate = options.attenuation_per_m > 0.0F;
   const float r_max_px = 0.5F * std::hypot(static_cast<float>(width), static_cast<float>(height));
 
+  // The other sheets, each with its ray parameterisation in its own frame. The ray's
+  // parameter s is the same in every frame (d has unit z in the camera frame), so the nearest
+  // face is the smallest s.
+  struct Other {
+    SheetModel model;
+    Eigen::Vector3d o, a, b, c;
+    bool sees_front;
+  };
+  std::vector<Other> others;
+  others.reserve(options.other_sheets.size());
+  for (const SceneSheet& sh : options.other_sheets) {
+    if (sh.geometry == nullptr) continue;
+    const Eigen::Matrix3d R = sh.T_cam_sheet.linear().transpose();
+    Other ot{SheetModel(*sh.geometry, sh.texture, sh.ring_period_m),
+             -R * sh.T_cam_sheet.translation(),
+             Eigen::Vector3d::Zero(),
+             R.col(0) / camera.fx,
+             R.col(1) / camera.fy,
+             false};
+    ot.a = R.col(2) - camera.cx * ot.b - camera.cy * ot.c;
+    ot.sees_front = ot.o.z() < 0.0;
+    others.push_back(ot);
+  }
+
   std::vector<float> buf(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
   for (int y = 0; y < height; ++y) {
     float* out = buf.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
@@ -193,9 +232,35 @@ Image<std::uint8_t> renderTarget(const TargetGeometry& target, const PinholeIntr
       for (int sy = 0; sy < n; ++sy) {
         const Eigen::Vector3d row_dir = a + (y + sub[static_cast<std::size_t>(sy)]) * c;
         for (int sx = 0; sx < n; ++sx) {
-          const Eigen::Vector3d d = row_dir + (x + sub[static_cast<std::size_t>(sx)]) * b;
+          const double px = x + sub[static_cast<std::size_t>(sx)];
+          const Eigen::Vector3d d = row_dir + px * b;
           // Ray o + s d meets z = 0 at s = -o.z / d.z; s > 0 means in front of the camera.
           const double s = d.z() != 0.0 ? -o.z() / d.z() : -1.0;
+          if (!others.empty()) {
+            // The nearest printed face among the target and the other sheets.
+            double best_s = std::numeric_limits<double>::infinity();
+            float best_refl = -1.0F;
+            if (s > 0.0 && sees_front) {
+              best_refl = sheet.reflectance(o.x() + s * d.x(), o.y() + s * d.y());
+              if (best_refl >= 0.0F) best_s = s;
+            }
+            const double py = y + sub[static_cast<std::size_t>(sy)];
+            for (const Other& ot : others) {
+              const Eigen::Vector3d dk = ot.a + px * ot.b + py * ot.c;
+              const double sk = dk.z() != 0.0 ? -ot.o.z() / dk.z() : -1.0;
+              if (!(sk > 0.0) || !(sk < best_s) || !ot.sees_front) continue;
+              const float r = ot.model.reflectance(ot.o.x() + sk * dk.x(), ot.o.y() + sk * dk.y());
+              if (r >= 0.0F) {
+                best_s = sk;
+                best_refl = r;
+              }
+            }
+            if (best_s < std::numeric_limits<double>::infinity()) {
+              sum_range_m += best_s * d.norm();
+              sum_dn += ink_dn + best_refl * (paper_dn - ink_dn);
+              continue;
+            }
+          }
           if (!(s > 0.0)) {
             sum_dn += bg_dn;
             sum_range_m += kMissRange_m;

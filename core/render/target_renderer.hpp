@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <span>
 
 #include "base/image.hpp"
 #include "base/image_view.hpp"
@@ -20,6 +21,22 @@ struct PinholeIntrinsics {
   double fy = 500.0;
   double cx = 319.5;
   double cy = 239.5;
+};
+
+// How a sheet's discs are printed: the self-similar wave s_p (the target's patterns), or
+// plain concentric rings of constant width (a ring-like texture: periodic in the radius, not
+// in its logarithm, so not self-similar; a false target for the detector).
+enum class SheetTexture : std::uint8_t { kSelfSimilar, kRings };
+
+// A sheet in the scene besides the target (scenario E's false targets): its own geometry
+// (sheet and discs; any number of patterns up to 8, roles ignored), its texture and its pose
+// (target frame -> camera frame, as renderTarget's T_cam_target). Where several sheets are
+// on a ray, the nearest printed face is drawn.
+struct SceneSheet {
+  const TargetGeometry* geometry = nullptr;  // not owned; must outlive the render call
+  SheetTexture texture = SheetTexture::kSelfSimilar;
+  double ring_period_m = 0.02;  // kRings: one ink and one paper ring per period, ink at centre
+  Eigen::Isometry3d T_cam_sheet = Eigen::Isometry3d::Identity();
 };
 
 // Everything the water and the optics do to the image. Defaults give a clean render.
@@ -50,6 +67,8 @@ struct RenderOptions {
   // (resampled to the frame size) when background_image is not empty.
   float background_dn = 90.0F;
   ImageView<const std::uint8_t> background_image{};
+  // Other sheets in the scene (not owned). Empty: the target alone, as before.
+  std::span<const SceneSheet> other_sheets{};
 };
 
 // Renders `target` seen from a camera whose pose is T_cam_target (target frame -> camera

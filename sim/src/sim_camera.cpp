@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "sim/random.hpp"
 
@@ -85,6 +86,30 @@ FrameEvent SimCamera::frame(std::uint32_t sequence, std::int64_t t_ns, const Veh
   return f;
 }
 
+TargetGeometry SimCamera::distractorGeometry(const Distractor& d) {
+  TargetGeometry g;
+  g.name = d.kind == DistractorKind::kSingleCircle ? "single-circle" : "ring-texture";
+  g.p = 0.5;  // the target's self-similarity: a single circle is a true landmark
+  g.patterns = {Pattern{PatternRole::kLarge, d.radius_m, Eigen::Vector2d::Zero()}};
+  g.sheet = Sheet{2.5 * d.radius_m, 2.5 * d.radius_m, Eigen::Vector2d::Zero()};
+  return g;
+}
+
+render::SheetTexture SimCamera::distractorTexture(const Distractor& d) {
+  return d.kind == DistractorKind::kRingTexture ? render::SheetTexture::kRings
+                                                : render::SheetTexture::kSelfSimilar;
+}
+
+double SimCamera::distractorRingPeriod(const Distractor& d) { return d.radius_m / 5.0; }
+
+void SimCamera::setDistractors(const std::vector<Distractor>& distractors) {
+  distractors_.clear();
+  for (const Distractor& d : distractors) {
+    distractors_.push_back(PlacedDistractor{distractorGeometry(d), distractorTexture(d),
+                                            distractorRingPeriod(d), d.pose.toIsometry()});
+  }
+}
+
 Image<std::uint8_t> SimCamera::render(const FrameEvent& frame) const {
   render::RenderOptions o;
   o.supersample = params_.supersample;
@@ -106,6 +131,13 @@ Image<std::uint8_t> SimCamera::render(const FrameEvent& frame) const {
     T = Eigen::Isometry3d::Identity();
     T.translation() = Eigen::Vector3d(0.0, 0.0, -1000.0);
   }
+  std::vector<render::SceneSheet> others;
+  others.reserve(distractors_.size());
+  for (const PlacedDistractor& d : distractors_) {
+    others.push_back(render::SceneSheet{&d.geometry, d.texture, d.ring_period_m,
+                                        frame.T_world_cam.inverse() * d.T_world_sheet});
+  }
+  o.other_sheets = others;
   Image<std::uint8_t> img = render::renderTarget(target_, params_.intrinsics, T, o);
 
   if (params_.noise_sigma_dn > 0.0) {

@@ -117,6 +117,7 @@ Result<SimWorld> SimWorld::create(const SimConfig& config, std::uint64_t seed) {
   if (config.world.background_image.width() > 0) {
     w.camera_.setBackground(config.world.background_image);
   }
+  w.camera_.setDistractors(config.world.distractors);
   w.board_ = boardOf(config.world.target, config.vehicle.collision.board_margin_m);
 
   w.state_.p_world_m = config.world.start.position_world_m;

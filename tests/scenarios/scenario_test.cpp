@@ -123,16 +123,23 @@ class ScenarioTest : public ::testing::TestWithParam<Case> {
 
   [[nodiscard]] double endS() const { return run_.samples.back().t_s; }
 
-  // The stand-off is held from the first time it is reached after t0 until t1: every sample
-  // in HOME and within the tolerance, for at least min_s.
+  // The stand-off is held from the first time it is reached after t0 (the true range enters
+  // the tolerance band, in HOME) until t1: every sample in HOME and in the band, for at least
+  // min_s. The figures are those of the settled hold, from kSettleS after reaching the band
+  // (the entry itself is at the band's edge by definition).
   void expectHeld(double t0_s, double t1_s, double min_s, const char* what) {
-    const std::optional<double> settle = settledAt(run_, t0_s, spec_.standoff_m, kStandoffTolM);
-    ASSERT_TRUE(settle) << what << ": the stand-off was never reached after " << t0_s << " s";
-    EXPECT_GE(t1_s - *settle, min_s) << what << ": reached at " << *settle << " s, too late";
-    const HoldStats h = holdStats(run_, *settle, t1_s, spec_.standoff_m, kStandoffTolM);
+    constexpr double kSettleS = 10.0;
+    const std::optional<double> reach = settledAt(run_, t0_s, spec_.standoff_m, kStandoffTolM);
+    ASSERT_TRUE(reach) << what << ": the stand-off was never reached after " << t0_s << " s";
+    EXPECT_GE(t1_s - *reach, min_s) << what << ": reached at " << *reach << " s, too late";
+    const HoldStats h = holdStats(run_, *reach, t1_s, spec_.standoff_m, kStandoffTolM);
+    const HoldStats settled =
+        holdStats(run_, std::min(*reach + kSettleS, t1_s), t1_s, spec_.standoff_m, kStandoffTolM);
     figure(std::string(what) +
-           fmt(": held from %.1f s, |range - %.1f| <= %.3f m (RMS %.3f), |bearing| <= %.1f deg",
-               *settle, spec_.standoff_m, h.worst_m, h.rms_m, h.worst_bearing_rad / kDeg));
+           fmt(": in the band from %.1f s; settled (from %.1f s): |range - %.1f| <= %.3f m "
+               "(RMS %.3f), |bearing| <= %.1f deg",
+               *reach, std::min(*reach + kSettleS, t1_s), spec_.standoff_m, settled.worst_m,
+               settled.rms_m, settled.worst_bearing_rad / kDeg));
     EXPECT_EQ(h.home_samples, h.window_samples) << what << ": left HOME while holding";
     EXPECT_EQ(h.within, h.samples) << what << ": " << h.samples - h.within
                                    << " samples outside the tolerance, worst " << h.worst_m;

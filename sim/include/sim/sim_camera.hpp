@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "base/image.hpp"
 #include "base/image_view.hpp"
@@ -88,6 +89,16 @@ class SimCamera {
   // uniform background_dn. The camera keeps its own copy.
   void setBackground(const Image<std::uint8_t>& background) { background_ = background; }
 
+  // Objects in the scene that are not the target (scenario E), rendered with it from their
+  // world poses: a single self-similar circle, or a ring-like texture (concentric rings of
+  // constant width, sheetTexture kRings, 5 ink rings within radius_m), each on a white square
+  // sheet of side 2.5 radius_m. The camera keeps its own copy.
+  void setDistractors(const std::vector<Distractor>& distractors);
+  // The sheet a distractor is printed on (what setDistractors renders), for tests.
+  [[nodiscard]] static TargetGeometry distractorGeometry(const Distractor& distractor);
+  [[nodiscard]] static render::SheetTexture distractorTexture(const Distractor& distractor);
+  [[nodiscard]] static double distractorRingPeriod(const Distractor& distractor);
+
  private:
   CameraParams params_;
   WaterOptics optics_;
@@ -95,6 +106,13 @@ class SimCamera {
   std::uint64_t seed_ = 0;
   Eigen::Isometry3d T_body_cam_ = Eigen::Isometry3d::Identity();
   Image<std::uint8_t> background_;
+  struct PlacedDistractor {
+    TargetGeometry geometry;
+    render::SheetTexture texture = render::SheetTexture::kSelfSimilar;
+    double ring_period_m = 0.0;
+    Eigen::Isometry3d T_world_sheet = Eigen::Isometry3d::Identity();
+  };
+  std::vector<PlacedDistractor> distractors_;
 };
 
 }  // namespace ssl::sim

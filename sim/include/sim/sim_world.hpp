@@ -45,7 +45,7 @@ struct WorldConfig {
   CurrentParams current;
   TargetGeometry target = TargetGeometry::defaultA3();
   TargetPlacement placement;
-  std::vector<Distractor> distractors;  // held for scenario E; not rendered yet
+  std::vector<Distractor> distractors;  // false targets (scenario E), rendered by the camera
   // What the camera sees where its rays miss the target (resampled to the frame); empty:
   // the camera's uniform background_dn.
   Image<std::uint8_t> background_image;

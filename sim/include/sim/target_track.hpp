@@ -102,8 +102,9 @@ class TargetTrack {
 };
 
 // Objects that are not the target, for scenario E (false targets): a single self-similar
-// circle, or a ring-like texture. Held by the world and placed like the target; NOT yet
-// rendered by the camera (core/render draws one sheet per frame: see SimCamera).
+// circle, or a ring-like texture. Held by the world, placed like the target (its frame:
+// printed face towards -z) and rendered by the camera (SimCamera::setDistractors says how
+// they look); no contact, no sway, never removed.
 enum class DistractorKind { kSingleCircle, kRingTexture };
 
 struct Distractor {

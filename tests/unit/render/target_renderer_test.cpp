@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <numbers>
 #include <set>
+#include <span>
+#include <vector>
 
 namespace ssl::render {
 namespace {
@@ -287,6 +289,82 @@ TEST(RenderTarget, BackgroundImageShowsOffTheSheet) {
   const InkPaper pts = inkPaperPoints(t);
   EXPECT_EQ(pixelAt(img, project(cam, T, pts.paper_m.x(), pts.paper_m.y())), 230);
   EXPECT_EQ(pixelAt(img, project(cam, T, pts.ink_m.x(), pts.ink_m.y())), 25);
+}
+
+// Other sheets (scenario E's false targets) are drawn at their own poses; the nearest printed
+// face wins; without them the render is the target's alone, bit for bit.
+TEST(RenderTarget, OtherSheetsAreDrawnNearestFirst) {
+  const TargetGeometry t = TargetGeometry::defaultA3();
+  const PinholeIntrinsics cam;
+  RenderOptions opt;
+  opt.supersample = 1;
+  const Eigen::Isometry3d T = poseFacingCamera(2.0);
+  const Image<std::uint8_t> alone = renderTarget(t, cam, T, opt);
+  // A blank sheet (no patterns) at 1 m, 0.05 m square, in front of the large pattern's centre.
+  TargetGeometry blank;
+  blank.patterns.clear();
+  blank.sheet = Sheet{0.05, 0.05, Eigen::Vector2d::Zero()};
+  const Eigen::Vector3d c_cam =
+      T * Eigen::Vector3d(t.largePattern()->centre_m.x(), t.largePattern()->centre_m.y(), 0.0);
+  const SceneSheet in_front{&blank, SheetTexture::kSelfSimilar, 0.0,
+                            poseFacingCamera(1.0, 0.0, 0.0, c_cam.x() / 2.0, c_cam.y() / 2.0)};
+  opt.other_sheets = std::span<const SceneSheet>(&in_front, 1);
+  const Image<std::uint8_t> occluded = renderTarget(t, cam, T, opt);
+  const Eigen::Vector2d uv =
+      project(cam, T, t.largePattern()->centre_m.x(), t.largePattern()->centre_m.y());
+  EXPECT_EQ(pixelAt(alone, uv), 25);      // the large pattern's ink centre...
+  EXPECT_EQ(pixelAt(occluded, uv), 230);  // ...hidden by the paper in front
+  // Behind the target (3 m, same line of sight), the same sheet is hidden: identical image.
+  const SceneSheet behind{&blank, SheetTexture::kSelfSimilar, 0.0,
+                          poseFacingCamera(3.0, 0.0, 0.0, 1.5 * c_cam.x(), 1.5 * c_cam.y())};
+  opt.other_sheets = std::span<const SceneSheet>(&behind, 1);
+  const Image<std::uint8_t> hidden = renderTarget(t, cam, T, opt);
+  int differ = 0;
+  for (int y = 0; y < alone.height(); ++y) {
+    for (int x = 0; x < alone.width(); ++x) differ += hidden.at(x, y) != alone.at(x, y) ? 1 : 0;
+  }
+  EXPECT_EQ(differ, 0);
+  // Seen from behind, a sheet is not drawn.
+  const SceneSheet back{
+      &blank, SheetTexture::kSelfSimilar, 0.0,
+      poseFacingCamera(1.0, 0.0, std::numbers::pi, c_cam.x() / 2.0, c_cam.y() / 2.0)};
+  opt.other_sheets = std::span<const SceneSheet>(&back, 1);
+  EXPECT_EQ(pixelAt(renderTarget(t, cam, T, opt), uv), 25);
+}
+
+// The ring texture: concentric rings of constant width (ink at the centre), unlike the
+// self-similar bands whose widths halve inwards.
+TEST(RenderTarget, RingTextureHasRingsOfConstantWidth) {
+  TargetGeometry disc;
+  disc.patterns = {Pattern{PatternRole::kLarge, 0.1, Eigen::Vector2d::Zero()}};
+  disc.sheet = Sheet{0.25, 0.25, Eigen::Vector2d::Zero()};
+  const PinholeIntrinsics cam;
+  RenderOptions opt;
+  opt.supersample = 1;
+  const SceneSheet rings{&disc, SheetTexture::kRings, 0.02, poseFacingCamera(0.5)};
+  opt.other_sheets = std::span<const SceneSheet>(&rings, 1);
+  // The target itself far behind, out of the way.
+  const Image<std::uint8_t> img =
+      renderTarget(TargetGeometry::defaultA3(), cam, poseFacingCamera(50.0, 0.0, 0.0, 30.0), opt);
+  // Along the centre row from the centre outwards: 1 px = 1 mm at 0.5 m (f = 500 px). Ink on
+  // [0, 10) mm, paper on [10, 20), ... : 5 ink rings up to the 100 mm radius, paper beyond.
+  const int cy = 240;
+  std::vector<int> run_lengths;
+  int run = 0;
+  bool ink = true;
+  for (int x = 320; x < 320 + 100; ++x) {
+    const bool is_ink = img.at(x, cy) < 128;
+    if (is_ink != ink) {
+      run_lengths.push_back(run);
+      run = 0;
+      ink = is_ink;
+    }
+    ++run;
+  }
+  run_lengths.push_back(run);
+  ASSERT_EQ(run_lengths.size(), 10U);
+  for (std::size_t i = 1; i + 1 < run_lengths.size(); ++i) EXPECT_NEAR(run_lengths[i], 10, 1) << i;
+  EXPECT_GT(img.at(320 + 110, cy), 200);  // paper between the rings' edge and the sheet's
 }
 
 TEST(RenderTarget, SpotlightDarkensTheCorners) {

@@ -116,6 +116,50 @@ TEST(SimCamera, RemovedTargetLeavesOnlyBackgroundAndNoise) {
   EXPECT_NEAR(img.at(320, 240), 90, 10);
 }
 
+// Scenario E's false targets are in the frame, at their world poses: a single self-similar
+// circle is a landmark to the detector (one, where it is); the ring texture is none.
+TEST(SimCamera, DistractorsAreRenderedWhereTheyStand) {
+  SimConfig c = testConfig(2.6);
+  TargetEvent remove;
+  remove.t_s = 0.0;
+  remove.kind = TargetEventKind::kRemove;
+  c.world.placement.schedule = {remove};
+  Distractor circle;
+  circle.kind = DistractorKind::kSingleCircle;
+  circle.pose.position_world_m = Eigen::Vector3d(2.6, -0.3, 1.0);  // 2 m ahead, 0.3 m left
+  circle.radius_m = 0.1;
+  Distractor rings = circle;
+  rings.kind = DistractorKind::kRingTexture;
+  rings.pose.position_world_m = Eigen::Vector3d(2.6, 0.3, 1.0);  // 0.3 m right
+  c.world.distractors = {circle, rings};
+  Result<SimWorld> world = SimWorld::create(c, 5);
+  ASSERT_TRUE(world.ok()) << world.error().message;
+  Recorder rec;
+  world->step(50'000'000, &rec);
+  ASSERT_EQ(rec.frames.size(), 1U);
+  const Image<std::uint8_t> img = world->renderFrame(rec.frames[0]);
+  const render::PinholeIntrinsics& k = c.vehicle.camera.intrinsics;
+  const Eigen::Isometry3d T_cam_world = rec.frames[0].T_world_cam.inverse();
+  const Eigen::Vector2d uv_circle = project(k, T_cam_world * circle.pose.position_world_m);
+  const Eigen::Vector2d uv_rings = project(k, T_cam_world * rings.pose.position_world_m);
+  EXPECT_NEAR(uv_circle.x(), 319.5 - 75.0, 0.5);  // 500 px x 0.3 m / 2 m
+  // Ink on the circle's outermost band (0.85 R: 21 px out) and at the rings' centre; paper
+  // between the disc and the sheet's edge (1.15 R).
+  const int row = static_cast<int>(std::lround(uv_circle.y()));
+  EXPECT_LT(img.at(static_cast<int>(std::lround(uv_circle.x() + 21.0)), row), 60);
+  EXPECT_GT(img.at(static_cast<int>(std::lround(uv_circle.x() + 29.0)), row), 150);
+  EXPECT_LT(img.at(static_cast<int>(std::lround(uv_rings.x())),
+                   static_cast<int>(std::lround(uv_rings.y()))),
+            60);
+  Result<Detector> det = Detector::create(DetectorConfig{}, c.world.target, 640, 480);
+  ASSERT_TRUE(det.ok());
+  LandmarkList found;
+  ASSERT_TRUE(det->detect(img.view(), {}, found).ok());
+  ASSERT_EQ(found.count, 1);
+  EXPECT_LT(std::hypot(double{found[0].x} - uv_circle.x(), double{found[0].y} - uv_circle.y()),
+            1.5);
+}
+
 TEST(SimCamera, FramesAreReproducibleAndNoiseDiffersBetweenFrames) {
   Result<SimWorld> world = SimWorld::create(testConfig(2.6), 5);
   ASSERT_TRUE(world.ok());
