@@ -246,7 +246,14 @@ void HomingService::controlStep(std::int64_t now_ns) {
   in.target.status = tracking ? control::TrackStatus::kTracking : control::TrackStatus::kNone;
   in.target.p_vehicle_target_m = e.estimate.t_vehicle_target_m;
   in.target.confidence = e.estimate.confidence;
-  in.target.t_ns = e.frame_t_ns;
+  // The estimate is as fresh as its last support: frames in which no landmark supports the
+  // track only carry it forward (IMU rotation, no translation: the vehicle's motion is not
+  // measured), so a target the camera has stopped seeing (too close when docking) reads as
+  // stale after target.max_age_s instead of steering the vehicle on a frozen position while
+  // the confidence decays over loss_timeout_s (measured in scenario D: 1.5 s of steering on
+  // the coasting estimate, the nose 0.1 m off the centre at contact).
+  in.target.t_ns =
+      e.frame_t_ns - static_cast<std::int64_t>(std::llround(e.estimate.time_since_support_s * 1e9));
   in.attitude = s.attitude;
   in.depth_m = s.depth_m;
   in.depth_t_ns = s.depth_t_ns;
