@@ -242,7 +242,26 @@ void HomingService::controlStep(std::int64_t now_ns) {
   const TrackerOutput& e = estimate_for_control_.read();
   control::ControllerInputs in;
   in.now_ns = now_ns;
-  const bool tracking = e.estimate.status == tracking::TrackStatus::kTracking;
+  bool tracking = e.estimate.status == tracking::TrackStatus::kTracking;
+  // Identification (IdentificationConfig): latched per track, cleared when it is lost.
+  if (!tracking) {
+    identified_ = false;
+  } else if (e.estimate.num_supported >= 2) {
+    identified_ = true;
+  }
+  if (tracking && !identified_ && params_.identification.enabled) {
+    bool small_expected = false;
+    for (std::size_t i = 0; i < e.estimate.roi.size(); ++i) {
+      const tracking::RoiHint& h = e.estimate.roi[i];
+      small_expected =
+          small_expected || (h.role == PatternRole::kSmall && h.in_image &&
+                             h.radius_px >= params_.identification.min_small_radius_px);
+    }
+    if (small_expected) {
+      tracking = false;
+      ++stats_.unidentified_steps;
+    }
+  }
   in.target.status = tracking ? control::TrackStatus::kTracking : control::TrackStatus::kNone;
   in.target.p_vehicle_target_m = e.estimate.t_vehicle_target_m;
   in.target.confidence = e.estimate.confidence;

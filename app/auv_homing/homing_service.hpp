@@ -43,6 +43,18 @@ struct VisionConfig {
   double min_roi_confidence = 0.3;
 };
 
+// Target identification (scenario E): a lone landmark is what the target looks like from
+// afar (only its large pattern is detectable there), and also what a single self-similar
+// circle looks like from anywhere. The controller is given a track as its target only once
+// two or more of its patterns have supported one update (the track is identified, until it is
+// lost), or while it is not: as long as its small patterns are predicted too small to be
+// detected (apparent radius below min_small_radius_px) or out of the image. A lone circle seen
+// from where the target's small patterns would show is not homed on.
+struct IdentificationConfig {
+  bool enabled = true;
+  double min_small_radius_px = 8.0;  // twice the tracker's marginal detectability (4 px)
+};
+
 // Everything the service is built from (the configuration file gives it; tests fill it).
 struct ServiceParams {
   std::optional<geometry::CameraModel> camera;  // required
@@ -50,6 +62,7 @@ struct ServiceParams {
   Eigen::Isometry3d T_vehicle_cam = Eigen::Isometry3d::Identity();
   DetectorConfig detector;
   VisionConfig vision;
+  IdentificationConfig identification;
   tracking::TrackerConfig tracker;
   control::ControllerConfig controller;
   hal::dronecan::NodeConfig node;
@@ -91,6 +104,9 @@ struct ServiceStats {
   std::uint64_t tracker_errors = 0;
   std::uint64_t control_steps = 0;
   std::uint64_t state_changes = 0;
+  // Controller steps at which a tracked target was withheld from the controller as not
+  // identified (a lone landmark where the small patterns should show).
+  std::uint64_t unidentified_steps = 0;
   // Frame capture -> the first RawCommand that carries a command computed from it.
   rt::LatencyHistogram latency_full_ns;
   rt::LatencyHistogram latency_roi_ns;
@@ -171,6 +187,7 @@ class HomingService {
   std::optional<control::HomingController> controller_;
   std::uint64_t last_estimate_generation_ = 0;
   ControlRecord record_scratch_;
+  bool identified_ = false;  // the current track has had >= 2 patterns supported at once
 
   // CAN thread.
   std::unique_ptr<hal::dronecan::DroneCanNode> node_;

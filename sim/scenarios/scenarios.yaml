@@ -5,6 +5,8 @@
 # Loaded by ssl::scenarios::loadScenarioList (tests/scenarios/scenario_runner.hpp).
 scenarios:
   a_standoff:            {world: a_standoff.yaml, standoff_m: 2.0, duration_s: 300}
+  a_standoff_short:      {world: a_standoff_short.yaml, standoff_m: 2.0, duration_s: 210}
   b_target_moves:        {world: b_target_moves.yaml, standoff_m: 2.0, duration_s: 85}
   c_dock:                {world: c_dock.yaml, standoff_m: 0.0, duration_s: 30}
   d_dock_current_turbid: {world: d_dock_current_turbid.yaml, standoff_m: 0.0, duration_s: 40}
+  e_false_targets:       {world: e_false_targets.yaml, standoff_m: 2.0, duration_s: 90}

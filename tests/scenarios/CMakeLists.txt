@@ -20,3 +20,11 @@ ssl_add_test(ssl_scenario_test
   SOURCES scenario_test.cpp
   LIBS ssl::scenario_runner ssl::sim_io
   LABELS scenario)
+
+# Scenario A at the paper's timings (300 s per seed): label scenario_long, outside the
+# scenario label's ~15-minute budget.
+ssl_add_test(ssl_scenario_long_test
+  SOURCES scenario_test.cpp
+  LIBS ssl::scenario_runner ssl::sim_io
+  LABELS scenario_long)
+target_compile_definitions(ssl_scenario_long_test PRIVATE SSL_SCENARIO_LONG)

@@ -242,7 +242,52 @@ TEST_P(ScenarioDock, DocksOnTheTargetCentre) {
   expectDocked();
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioA, ::testing::Values(Case{"a_standoff", 1}), caseName);
+// ---- E: false targets in the scene are never homed on; the real target is. ----------------
+class ScenarioE : public ScenarioTest {};
+
+TEST_P(ScenarioE, NeverHomesOnAFalseTarget) {
+  int on_distractor = 0;
+  double first_bad_s = -1.0;
+  double align_on_distractor_s = 0.0;
+  std::optional<double> home_on_target;
+  double dt_s = 0.05;
+  for (std::size_t i = 0; i < run_.samples.size(); ++i) {
+    const Sample& s = run_.samples[i];
+    if (i > 0) dt_s = s.t_s - run_.samples[i - 1].t_s;
+    const bool homing = s.state == HomingState::kHome || s.state == HomingState::kDocked;
+    if (homing && s.on_distractor) {
+      ++on_distractor;
+      if (first_bad_s < 0.0) first_bad_s = s.t_s;
+    }
+    if (s.state == HomingState::kAlign && s.on_distractor) align_on_distractor_s += dt_s;
+    if (!home_on_target && s.state == HomingState::kHome && !s.on_distractor &&
+        s.est_error_m < 0.5) {
+      home_on_target = s.t_s;
+    }
+  }
+  figure(
+      fmt("steps in HOME/DOCKED on a distractor: %d (first %.1f s); %.1f s in ALIGN on a "
+          "distractor; withheld as unidentified: %llu steps",
+          on_distractor, first_bad_s, align_on_distractor_s,
+          static_cast<unsigned long long>(run_.stats.unidentified_steps)));
+  EXPECT_EQ(on_distractor, 0) << "homed on a false target from " << first_bad_s << " s";
+  ASSERT_TRUE(home_on_target) << "never homed on the real target";
+  figure(fmt("HOME on the target at %.1f s", *home_on_target));
+  expectHeld(*home_on_target, endS(), 10.0, "on the target");
+}
+
+#ifdef SSL_SCENARIO_LONG
+// Label scenario_long: scenario A at the paper's timings (300 s each, ~2.5 min of CPU).
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioA,
+                         ::testing::Values(Case{"a_standoff", 1}, Case{"a_standoff", 2},
+                                           Case{"a_standoff", 3}),
+                         caseName);
+#else
+// Label scenario: A's short variant, B-E; three seeds each.
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioA,
+                         ::testing::Values(Case{"a_standoff_short", 1}, Case{"a_standoff_short", 2},
+                                           Case{"a_standoff_short", 3}),
+                         caseName);
 INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioB,
                          ::testing::Values(Case{"b_target_moves", 1}, Case{"b_target_moves", 2},
                                            Case{"b_target_moves", 3}),
@@ -253,6 +298,11 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioDock,
                                            Case{"d_dock_current_turbid", 2},
                                            Case{"d_dock_current_turbid", 3}),
                          caseName);
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioE,
+                         ::testing::Values(Case{"e_false_targets", 1}, Case{"e_false_targets", 2},
+                                           Case{"e_false_targets", 3}),
+                         caseName);
+#endif
 
 }  // namespace
 }  // namespace ssl::scenarios
