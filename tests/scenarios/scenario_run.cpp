@@ -136,6 +136,36 @@ int main(int argc, char** argv) {
         s.collision_adc, s.depth_m, s.depth_demand_m, s.true_depth_m,
         s.true_pitch_rad * 180.0 / M_PI, s.wrench[0], s.wrench[1], s.wrench[2], s.wrench[5]);
   }
+  // Summary: docking (first DOCKED step) or the stand-off (from 10 s after the range first
+  // came within 0.2 m of it, in HOME).
+  for (const scenarios::Sample& s : run->samples) {
+    if (s.state == control::HomingState::kDocked) {
+      std::printf("summary: DOCKED at %.2f s, ADC %d, nose to target centre %.3f m\n", s.t_s,
+                  s.collision_adc, s.nose_to_target_m);
+      break;
+    }
+  }
+  if (spec->standoff_m > 0.0) {
+    double reach = -1.0;
+    for (const scenarios::Sample& s : run->samples) {
+      if (s.state == control::HomingState::kHome && s.target_present &&
+          std::abs(s.true_range_m - spec->standoff_m) <= 0.2) {
+        reach = s.t_s;
+        break;
+      }
+    }
+    if (reach >= 0.0) {
+      const scenarios::HoldStats h =
+          scenarios::holdStats(*run, reach + 10.0, run->samples.back().t_s, spec->standoff_m, 0.2);
+      std::printf(
+          "summary: in the band at %.2f s; from %.2f s: |range - %.1f| <= %.3f m (RMS %.3f), "
+          "|bearing| <= %.2f deg, in HOME %d/%d\n",
+          reach, reach + 10.0, spec->standoff_m, h.worst_m, h.rms_m,
+          h.worst_bearing_rad * 180.0 / M_PI, h.home_samples, h.window_samples);
+    } else {
+      std::printf("summary: the stand-off band was never reached in HOME\n");
+    }
+  }
   const service::ServiceStats& st = run->stats;
   std::printf("frames %llu (full %llu, ROI %llu, three %llu), detect errors %llu\n",
               static_cast<unsigned long long>(st.frames),

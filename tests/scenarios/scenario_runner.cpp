@@ -171,12 +171,12 @@ void applyStarbugTuning(service::ServiceParams& params) {
   c.yaw_pid.kp = 20.0;
   c.yaw_pid.ki = 2.0;
   c.yaw_pid.kd = 12.0;
-  // No integral on sway: the yaw's integrator already nulls the same error (the bearing);
-  // with two (ki 2 here) their sum drifted along what keeps the bearing at 0, a steady sway
-  // force with the heading following it: the vehicle orbited the target at 1 degree/s in
-  // scenario A until it saw the target too obliquely to keep it (lost at 117 s).
-  c.sway_pid.kp = 20.0;
-  c.sway_pid.kd = 25.0;
+  // Sway keeps core/control's defaults (kp 10, kd 20, no integral). Tried: ki 2 with kp 20,
+  // kd 25: the yaw's integrator already nulls the same error (the bearing), and the two drifted
+  // together along what keeps the bearing at 0, a steady sway force with the heading
+  // following it: the vehicle orbited the target at 1 degree/s in scenario A until it saw it
+  // too obliquely to keep it (lost at 117 s); without the integral, kp 20 / kd 25 docked D
+  // 0.083 m off against 0.056 m with the defaults.
 }
 
 Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, const RunOutput& output,

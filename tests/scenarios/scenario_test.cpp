@@ -11,6 +11,7 @@
 #include <fstream>
 #include <numbers>
 #include <optional>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -36,6 +37,9 @@ struct Case {
   const char* scenario;
   std::uint64_t seed;
 };
+
+// For ctest's test list (gtest prints a parameter with it).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.scenario << " seed " << c.seed; }
 
 std::string caseName(const ::testing::TestParamInfo<Case>& info) {
   return std::string(info.param.scenario) + "_seed" + std::to_string(info.param.seed);
