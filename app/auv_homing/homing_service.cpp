@@ -242,11 +242,37 @@ void HomingService::controlStep(std::int64_t now_ns) {
   const TrackerOutput& e = estimate_for_control_.read();
   control::ControllerInputs in;
   in.now_ns = now_ns;
-  const bool tracking = e.estimate.status == tracking::TrackStatus::kTracking;
+  bool tracking = e.estimate.status == tracking::TrackStatus::kTracking;
+  // Identification (IdentificationConfig): latched per track, cleared when it is lost.
+  if (!tracking) {
+    identified_ = false;
+  } else if (e.estimate.num_supported >= 2) {
+    identified_ = true;
+  }
+  if (tracking && !identified_ && params_.identification.enabled) {
+    bool small_expected = false;
+    for (std::size_t i = 0; i < e.estimate.roi.size(); ++i) {
+      const tracking::RoiHint& h = e.estimate.roi[i];
+      small_expected =
+          small_expected || (h.role == PatternRole::kSmall && h.in_image &&
+                             h.radius_px >= params_.identification.min_small_radius_px);
+    }
+    if (small_expected) {
+      tracking = false;
+      ++stats_.unidentified_steps;
+    }
+  }
   in.target.status = tracking ? control::TrackStatus::kTracking : control::TrackStatus::kNone;
   in.target.p_vehicle_target_m = e.estimate.t_vehicle_target_m;
   in.target.confidence = e.estimate.confidence;
-  in.target.t_ns = e.frame_t_ns;
+  // The estimate is as fresh as its last support: frames in which no landmark supports the
+  // track only carry it forward (IMU rotation, no translation: the vehicle's motion is not
+  // measured), so a target the camera has stopped seeing (too close when docking) reads as
+  // stale after target.max_age_s instead of steering the vehicle on a frozen position while
+  // the confidence decays over loss_timeout_s (measured in scenario D: 1.5 s of steering on
+  // the coasting estimate, the nose 0.1 m off the centre at contact).
+  in.target.t_ns =
+      e.frame_t_ns - static_cast<std::int64_t>(std::llround(e.estimate.time_since_support_s * 1e9));
   in.attitude = s.attitude;
   in.depth_m = s.depth_m;
   in.depth_t_ns = s.depth_t_ns;
