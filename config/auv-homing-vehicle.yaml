@@ -108,6 +108,7 @@ controller:                # app/config/controller_yaml.hpp (data/config/control
     depth_timeout_s: 1.0
     camera_timeout_s: 1.0
     switch_timeout_s: 1.0
+    esc_timeout_s: 1.0     # every ESC reports esc.Status (10 Hz here); 0 if yours do not
     max_depth_m: 20.0
     mission_time_limit_s: 1800.0
     mission_time_action: surface

@@ -44,8 +44,16 @@ tracker:
 controller:               # app/config/controller_yaml.hpp; the allocation comes from the simulator
   period_s: 0.05          # 20 Hz
   search: {yaw_rate_rad_s: 0.2, depths_m: [1.0]}
-  home: {standoff_m: 2.0}   # the paper's experiment A
+  home:
+    standoff_m: 2.0         # the paper's experiment A
+    # The simulated Starbug's tuning (docs/architecture.md, Scenarios; the scenario tests use
+    # the same values, tests/scenarios/scenario_runner.cpp applyStarbugTuning):
+    dock_min_surge_n: 5.0   # 10 N pitches the hull past the camera's view (Munk moment)
+    dock_blind_range_m: 1.1 # the patterns leave the view ~0.45 m from the board
+  surge_pid: {output_min: -8.0, output_max: 8.0}   # ~0.47 m/s: faster pitches it nose-up
+  yaw_pid: {kp: 20.0, ki: 2.0, kd: 12.0}           # stiff against current and Munk yaw moment
   docked: {collision_threshold_adc: 300}
+  failsafe: {esc_timeout_s: 1.0}   # the simulated ESCs report esc.Status at 10 Hz
 
 telemetry:
   path: ../build/auv-homing-telemetry.csv   # plot: scripts/plot-telemetry.py FILE OUTDIR

@@ -11,6 +11,7 @@ function(ssl_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(unit/base)
 add_subdirectory(unit/ssl)
 add_subdirectory(unit/render)
 add_subdirectory(unit/app)

@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
+#include <limits>
 #include <span>
 
+#include "base/image_digest.hpp"
 #include "geometry/landmark_pose.hpp"
 
 namespace ssl::service {
@@ -17,6 +20,14 @@ std::int64_t cpuNowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
+}
+
+// CPU time of the calling thread (a vDSO read, no system call on Linux): what the frame cost
+// this thread, without the time it waited for a core (which cpuNowNs() includes).
+std::int64_t threadCpuNs() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0;
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
 control::Attitude attitudeOf(const hal::ImuSample& s, const Eigen::Quaterniond& q) {
@@ -123,8 +134,24 @@ int HomingService::scheduleRois(const TrackerOutput& hint, int width, int height
 
 bool HomingService::visionStep(std::int64_t timeout_ns, std::int64_t /*now_ns*/) {
   hal::CameraFrame frame;
-  if (io_.camera->acquire(timeout_ns, frame) != hal::IoResult::kOk) return false;
+  const hal::IoResult got = io_.camera->acquire(timeout_ns, frame);
+  if (got != hal::IoResult::kOk) {
+    if (got == hal::IoResult::kError) ++stats_.camera_errors;
+    return false;
+  }
   const std::int64_t t0 = cpuNowNs();
+  const std::int64_t cpu0 = threadCpuNs();
+  if (params_.vision.drop_repeated_frames) {
+    const std::uint64_t digest = imageDigest(frame.image);
+    const bool repeated = have_digest_ && digest == last_digest_;
+    last_digest_ = digest;
+    have_digest_ = true;
+    if (repeated) {
+      ++stats_.frozen_frames;
+      io_.camera->release(frame);
+      return true;
+    }
+  }
   (void)estimate_for_vision_.update();
   const TrackerOutput& hint = estimate_for_vision_.read();
   const tracking::TrackEstimate& e = hint.estimate;
@@ -163,6 +190,7 @@ bool HomingService::visionStep(std::int64_t timeout_ns, std::int64_t /*now_ns*/)
   const std::int64_t t1 = cpuNowNs();
   o.t_done_ns = t1;
   (full ? stats_.vision_full_ns : stats_.vision_roi_ns).record(t1 - t0);
+  (full ? stats_.vision_cpu_full_ns : stats_.vision_cpu_roi_ns).record(threadCpuNs() - cpu0);
   if (!observations_.tryPush(o)) ++stats_.observations_dropped;
   return true;
 }
@@ -209,6 +237,7 @@ bool HomingService::trackerStep() {
   for (Observation* o = observations_.front(); o != nullptr; o = observations_.front()) {
     did = true;
     const std::int64_t t0 = cpuNowNs();
+    const std::int64_t cpu0 = threadCpuNs();
     const std::int64_t t = o->t_capture_ns;
     if (have_update_ && t >= last_update_ns_) {
       if (!filter_->predict(motionBetween(last_update_ns_, t))) ++stats_.tracker_errors;
@@ -226,6 +255,7 @@ bool HomingService::trackerStep() {
     (void)estimate_for_vision_.write(out);
     estimate_seq_.fetch_add(1, std::memory_order_release);
     stats_.tracker_ns.record(cpuNowNs() - t0);
+    stats_.tracker_cpu_ns.record(threadCpuNs() - cpu0);
   }
   return did;
 }
@@ -283,6 +313,7 @@ void HomingService::controlStep(std::int64_t now_ns) {
   in.leak = s.leak;
   in.leak_t_ns = s.leak_t_ns;
   in.can_bus_off = s.can_bus_off;
+  in.esc_t_ns = s.esc_t_ns;
   const control::ControllerOutput out = controller_->step(in);
   ++stats_.control_steps;
   if (out.state != state_.load(std::memory_order_relaxed)) {
@@ -347,6 +378,13 @@ void HomingService::canStep(std::int64_t now_ns) {
     sensors_.leak_t_ns = now_ns;
   }
   sensors_.can_bus_off = io_.can->state() == hal::CanBusState::kBusOff;
+  std::int64_t oldest_esc_ns = std::numeric_limits<std::int64_t>::max();
+  for (std::size_t i = 0; i < params_.thrusters.count; ++i) {
+    const hal::Thrusters::EscTelemetry& esc = thrusters_->esc(i);
+    oldest_esc_ns = esc.seen ? std::min(oldest_esc_ns, esc.t_ns) : control::kNeverNs;
+    if (!esc.seen) break;
+  }
+  sensors_.esc_t_ns = oldest_esc_ns;
   (void)sensors_for_control_.write(sensors_);
 
   if (demand_.update().is_new) {

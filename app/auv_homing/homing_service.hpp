@@ -36,11 +36,15 @@ namespace ssl::service {
 // the tracker is not tracking with at least min_roi_confidence; otherwise one square ROI per
 // pattern the tracker predicts in the image, of side max(roi_size_px, roi_radius_scale x
 // predicted radius + 4 sigma), clipped to the frame.
+// drop_repeated_frames: a frame bit-identical to the one before (base/image_digest.hpp) is
+// a frozen camera or pipeline, not a new view: it is dropped and counted (frozen_frames),
+// so a frozen camera reads as a silent one and the failsafe acts on it.
 struct VisionConfig {
   int full_frame_every = 10;
   int roi_size_px = 100;
   double roi_radius_scale = 3.0;
   double min_roi_confidence = 0.3;
+  bool drop_repeated_frames = true;
 };
 
 // Target identification (scenario E): a lone landmark is what the target looks like from
@@ -97,6 +101,8 @@ struct ServiceStats {
   std::uint64_t roi_frames = 0;
   std::uint64_t frames_with_three = 0;  // frames where the pose came from three landmarks
   std::uint64_t detect_errors = 0;      // frames dropped because detection failed
+  std::uint64_t frozen_frames = 0;      // frames dropped as a repeat of the one before
+  std::uint64_t camera_errors = 0;      // acquire() failures (camera gone, being reopened)
   std::uint64_t pose_errors = 0;
   std::uint64_t observations_dropped = 0;  // vision -> tracker ring full
   std::uint64_t attitude_dropped = 0;
@@ -114,6 +120,11 @@ struct ServiceStats {
   rt::LatencyHistogram vision_full_ns;
   rt::LatencyHistogram vision_roi_ns;
   rt::LatencyHistogram tracker_ns;
+  // The same steps' CPU time on their own thread (CLOCK_THREAD_CPUTIME_ID): the cost of a
+  // frame, without the time spent waiting for a core when the machine is loaded.
+  rt::LatencyHistogram vision_cpu_full_ns;
+  rt::LatencyHistogram vision_cpu_roi_ns;
+  rt::LatencyHistogram tracker_cpu_ns;
 };
 
 // The program's work. One step function per thread; each is called by exactly one thread
@@ -171,6 +182,8 @@ class HomingService {
   // Vision thread.
   std::optional<Detector> detector_;
   std::uint64_t frame_count_ = 0;
+  std::uint64_t last_digest_ = 0;
+  bool have_digest_ = false;
   std::array<Rect, 3> rois_{};
   Observation obs_scratch_;
 

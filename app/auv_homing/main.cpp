@@ -145,12 +145,15 @@ void printSummary(const ssl::service::HomingService& s, const ssl::service::RunS
   auto ms = [](std::int64_t ns) { return 1e-6 * static_cast<double>(ns); };
   std::printf(
       "auv-homing: ran %.1f s: %llu frames (%llu full, %llu ROI, %llu with 3 landmarks), "
-      "%llu detect errors, %llu observations dropped\n",
+      "%llu detect errors, %llu repeated (frozen) frames dropped, %llu camera errors, %llu "
+      "observations dropped\n",
       1e-9 * static_cast<double>(run.ran_ns), static_cast<unsigned long long>(st.frames),
       static_cast<unsigned long long>(st.full_frames),
       static_cast<unsigned long long>(st.roi_frames),
       static_cast<unsigned long long>(st.frames_with_three),
       static_cast<unsigned long long>(st.detect_errors),
+      static_cast<unsigned long long>(st.frozen_frames),
+      static_cast<unsigned long long>(st.camera_errors),
       static_cast<unsigned long long>(st.observations_dropped));
   std::printf(
       "auv-homing: frame -> thruster command latency: full frames p50 %.2f p99 %.2f "
@@ -167,6 +170,12 @@ void printSummary(const ssl::service::HomingService& s, const ssl::service::RunS
       ms(st.tracker_ns.percentileNs(0.5)), ms(st.tracker_ns.percentileNs(0.99)),
       static_cast<unsigned long long>(run.control_deadline_misses),
       static_cast<unsigned long long>(run.control_cycles));
+  std::printf(
+      "auv-homing: CPU per frame: vision full p50 %.2f p99 %.2f ms, ROI p50 %.2f p99 %.2f ms; "
+      "tracker p50 %.2f p99 %.2f ms\n",
+      ms(st.vision_cpu_full_ns.percentileNs(0.5)), ms(st.vision_cpu_full_ns.percentileNs(0.99)),
+      ms(st.vision_cpu_roi_ns.percentileNs(0.5)), ms(st.vision_cpu_roi_ns.percentileNs(0.99)),
+      ms(st.tracker_cpu_ns.percentileNs(0.5)), ms(st.tracker_cpu_ns.percentileNs(0.99)));
   std::printf("auv-homing: thrusters: %llu commands sent, last command zero: %s\n",
               static_cast<unsigned long long>(s.thrusters().counters().commands_sent), [&] {
                 for (std::int16_t c : s.thrusters().lastCommand()) {
@@ -186,6 +195,7 @@ ssl::service::ServiceParams paramsOf(const ssl::config::ServiceConfig& c) {
   p.vision.roi_size_px = c.vision.roi_size_px;
   p.vision.roi_radius_scale = c.vision.roi_radius_scale;
   p.vision.min_roi_confidence = c.vision.min_confidence_for_roi;
+  p.vision.drop_repeated_frames = c.vision.drop_repeated_frames;
   p.tracker = c.tracker;
   p.controller = c.controller;
   p.node = c.can.node;

@@ -49,6 +49,7 @@ struct SensorSnapshot {
   bool leak = false;
   std::int64_t leak_t_ns = control::kNeverNs;
   bool can_bus_off = false;
+  std::int64_t esc_t_ns = control::kNeverNs;  // the oldest of the ESCs' last esc.Status
 };
 
 // Tracker -> controller and -> vision (triple buffer): the estimate and the frame it

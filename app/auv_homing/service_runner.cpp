@@ -59,7 +59,9 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
   std::thread vision([&] {
     started("vision");
     while (!stop_pipeline.load(std::memory_order_relaxed)) {
-      (void)service.visionStep(100'000'000, clock.nowNs());
+      // No frame: a timeout (already waited) or a camera error, which returns at once (a
+      // camera unplugged and being reopened): the pause keeps that from spinning a core.
+      if (!service.visionStep(100'000'000, clock.nowNs())) sleepNs(kIdleSleepNs);
     }
   });
   std::thread tracker([&] {

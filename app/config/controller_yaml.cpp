@@ -335,6 +335,7 @@ class Reader {
                                  num("depth_timeout_s", &c->failsafe.depth_timeout_s),
                                  num("camera_timeout_s", &c->failsafe.camera_timeout_s),
                                  num("switch_timeout_s", &c->failsafe.switch_timeout_s),
+                                 num("esc_timeout_s", &c->failsafe.esc_timeout_s),
                                  num("max_depth_m", &c->failsafe.max_depth_m),
                                  num("depth_hysteresis_m", &c->failsafe.depth_hysteresis_m),
                                  num("mission_time_limit_s", &c->failsafe.mission_time_limit_s),

@@ -502,17 +502,20 @@ class Loader {
   // ---- vision ----------------------------------------------------------------------------
   Fail visionSection(const Section& r) {
     Section s;
-    if (auto f =
-            open(r, "vision",
-                 {"full_frame_every", "roi_size_px", "roi_radius_scale", "min_confidence_for_roi"},
-                 &s)) {
+    if (auto f = open(r, "vision",
+                      {"full_frame_every", "roi_size_px", "roi_radius_scale",
+                       "min_confidence_for_roi", "drop_repeated_frames"},
+                      &s)) {
       return f;
     }
     VisionSection& v = c_->vision;
     if (auto f = integer(s, "full_frame_every", 1, 1000, &v.full_frame_every)) return f;
     if (auto f = integer(s, "roi_size_px", 16, 4096, &v.roi_size_px)) return f;
     if (auto f = real(s, "roi_radius_scale", &v.roi_radius_scale, within(0.0, 100.0))) return f;
-    return real(s, "min_confidence_for_roi", &v.min_confidence_for_roi, within(0.0, 1.0));
+    if (auto f = real(s, "min_confidence_for_roi", &v.min_confidence_for_roi, within(0.0, 1.0))) {
+      return f;
+    }
+    return boolean(s, "drop_repeated_frames", &v.drop_repeated_frames);
   }
 
   // ---- can -------------------------------------------------------------------------------

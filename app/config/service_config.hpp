@@ -56,6 +56,7 @@ struct VisionSection {
   int roi_size_px = 100;
   double roi_radius_scale = 3.0;
   double min_confidence_for_roi = 0.3;
+  bool drop_repeated_frames = true;
 };
 
 // The CAN bus and the DroneCAN devices on it (hal/vehicle/*.hpp).

@@ -40,6 +40,8 @@ const char* reasonName(std::uint32_t reason) {
       return "abort";
     case kReasonDepthLimit:
       return "depth_limit";
+    case kReasonEscSilent:
+      return "esc_silent";
     default:
       return "?";
   }
@@ -58,6 +60,7 @@ Status validateFailsafe(const FailsafeConfig& c) {
       {c.depth_hysteresis_m, "depth_hysteresis_m"},
       {c.mission_time_limit_s, "mission_time_limit_s"},
       {c.can_recovery_s, "can_recovery_s"},
+      {c.esc_timeout_s, "esc_timeout_s"},
   };
   for (const auto& [v, name] : non_negative) {
     if (Status s = detail::requireNonNegative(v, std::string("failsafe.") + name); !s) return s;
@@ -98,6 +101,9 @@ FailsafeStatus Failsafe::update(std::int64_t now_ns, const FailsafeInputs& in) {
   if (silent(now_ns, in.imu_t_ns, c.imu_timeout_s)) sensors |= kReasonImuSilent;
   if (silent(now_ns, in.depth_t_ns, c.depth_timeout_s)) sensors |= kReasonDepthSilent;
   if (silent(now_ns, in.camera_t_ns, c.camera_timeout_s)) sensors |= kReasonCameraSilent;
+  if (c.esc_timeout_s > 0.0 && silent(now_ns, in.esc_t_ns, c.esc_timeout_s)) {
+    sensors |= kReasonEscSilent;
+  }
   if (c.latch_sensor_silence) latched_ |= sensors;
   active |= latched_ | sensors;
 
@@ -135,7 +141,8 @@ FailsafeStatus Failsafe::update(std::int64_t now_ns, const FailsafeInputs& in) {
   decide(kReasonCanBusOff, FailsafeAction::kSafeStop);
   decide(kReasonLeak | kReasonLeakSilent, FailsafeAction::kSafeSurface);
   decide(kReasonAbort, safe(c.abort_action));
-  decide(kReasonImuSilent | kReasonDepthSilent | kReasonCameraSilent, safe(c.sensor_silent_action));
+  decide(kReasonImuSilent | kReasonDepthSilent | kReasonCameraSilent | kReasonEscSilent,
+         safe(c.sensor_silent_action));
   decide(kReasonMissionTime, safe(c.mission_time_action));
   decide(kReasonDepthLimit, FailsafeAction::kAscend);
   status_ = s;

@@ -27,6 +27,7 @@ enum FailsafeReason : std::uint32_t {
   kReasonMissionTime = 1U << 8,  // the mission time limit passed
   kReasonAbort = 1U << 9,        // abort() was called (operator or mission logic)
   kReasonDepthLimit = 1U << 10,  // deeper than the depth limit (until back above, hysteresis)
+  kReasonEscSilent = 1U << 11,   // an ESC has not reported (esc.Status) for too long
 };
 
 // Short name of one reason ("kill_switch", "leak"...), for logs and telemetry.
@@ -48,6 +49,10 @@ struct FailsafeConfig {
   double depth_timeout_s = 1.0;
   double camera_timeout_s = 1.0;
   double switch_timeout_s = 1.0;  // the kill switch and leak sensor inputs
+  // An ESC whose esc.Status is older than this (s) trips esc_silent: unpowered, crashed or
+  // cut off, it may hold its last command (or none) whatever is sent. 0: not watched, for
+  // ESCs that do not report (esc.Status is optional in DroneCAN).
+  double esc_timeout_s = 0.0;
   // Deeper than this (m) -> ascend; back to normal above max_depth_m - hysteresis.
   double max_depth_m = 20.0;
   double depth_hysteresis_m = 0.5;
@@ -79,6 +84,7 @@ struct FailsafeInputs {
   std::int64_t depth_t_ns = kNeverNs;
   double depth_m = 0.0;
   std::int64_t camera_t_ns = kNeverNs;  // last frame received (detection or not)
+  std::int64_t esc_t_ns = kNeverNs;     // the oldest of the ESCs' last esc.Status
 };
 
 struct FailsafeStatus {
@@ -96,7 +102,7 @@ struct FailsafeStatus {
 //                                          zero is what they must get when it returns
 //   3. leak, or leak sensor silent      -> kSafeSurface (latched): water does not go away
 //   4. abort()                          -> abort_action (latched)
-//   5. IMU, depth or camera silent      -> sensor_silent_action (latched if configured)
+//   5. IMU, depth, camera or an ESC silent -> sensor_silent_action (latched if configured)
 //   6. mission time limit               -> mission_time_action (latched)
 //   7. depth limit                      -> kAscend (clears with hysteresis)
 // Pure: time is passed in; no allocation.

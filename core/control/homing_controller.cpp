@@ -133,6 +133,7 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
   fi.depth_t_ns = in.depth_t_ns;
   fi.depth_m = in.depth_m;
   fi.camera_t_ns = in.camera_t_ns;
+  fi.esc_t_ns = in.esc_t_ns;
   const FailsafeStatus fs = failsafe_.update(now, fi);
 
   ControllerOutput out;

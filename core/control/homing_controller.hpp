@@ -58,6 +58,7 @@ struct ControllerInputs {
   bool leak = false;
   std::int64_t leak_t_ns = kNeverNs;
   bool can_bus_off = false;
+  std::int64_t esc_t_ns = kNeverNs;  // the oldest of the ESCs' last esc.Status
 };
 
 struct ControllerOutput {

@@ -34,3 +34,9 @@ add_executable(service-support-bench service_support_bench.cpp)
 target_link_libraries(service-support-bench PRIVATE ssl::telemetry ssl::os_support
   ssl::service_config benchmark::benchmark ssl::warnings)
 target_compile_definitions(service-support-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# service-bench: the homing service on the simulator in real time for a fixed number of
+# frames: latency p50/p99 (full and ROI frames), CPU per frame, peak RSS, against the goals.
+add_executable(service-bench service_bench.cpp)
+target_link_libraries(service-bench PRIVATE ssl::homing_service ssl::hal_mock ssl::sim_io
+  benchmark::benchmark ssl::warnings)
+target_compile_definitions(service-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

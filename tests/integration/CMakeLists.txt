@@ -16,3 +16,9 @@ ssl_add_test(ssl_homing_service_threads_test
   SOURCES homing_service_threads_test.cpp
   LIBS ssl::homing_service ssl::hal_mock ssl::sim_io
   LABELS tsan)
+
+# The failsafes through the whole service on the simulator: one fault injected per test.
+ssl_add_test(ssl_failsafe_sim_test
+  SOURCES failsafe_sim_test.cpp
+  LIBS ssl::homing_service ssl::hal_mock ssl::sim_io
+  LABELS integration)

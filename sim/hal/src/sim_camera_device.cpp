@@ -16,17 +16,29 @@ SimCameraDevice::SimCameraDevice(const CameraParams& params, const hal::Clock& c
     buffers_[static_cast<std::size_t>(i)].reset(format_.width, format_.height);
     (void)free_.push(i);
   }
+  last_image_.reset(format_.width, format_.height);
 }
 
 bool SimCameraDevice::deliver(const FrameEvent& frame, const SimWorld& world) {
+  if (unplugged_.load(std::memory_order_relaxed)) {
+    dropped_unplugged_.fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
   int index = -1;
   if (!free_.pop(index)) {
     dropped_no_buffer_.fetch_add(1, std::memory_order_relaxed);
     return false;
   }
   const std::int64_t t_capture_ns = clock_.nowNs();
-  const Image<std::uint8_t> img = world.renderFrame(frame);
   Image<std::uint8_t>& buf = buffers_[static_cast<std::size_t>(index)];
+  if (frozen_.load(std::memory_order_relaxed) && have_last_) {
+    for (int y = 0; y < buf.height(); ++y) {
+      std::copy_n(last_image_.view().row(y), buf.width(), buf.view().row(y));
+    }
+    (void)ready_.push(Ready{index, frame.sequence, t_capture_ns});
+    return true;
+  }
+  const Image<std::uint8_t> img = world.renderFrame(frame);
   if (img.width() != buf.width() || img.height() != buf.height()) {
     // Cannot happen with a valid configuration; counted like a driver's wrong-size frame.
     dropped_size_.fetch_add(1, std::memory_order_relaxed);
@@ -35,12 +47,15 @@ bool SimCameraDevice::deliver(const FrameEvent& frame, const SimWorld& world) {
   }
   for (int y = 0; y < img.height(); ++y) {
     std::copy_n(img.view().row(y), img.width(), buf.view().row(y));
+    std::copy_n(img.view().row(y), img.width(), last_image_.view().row(y));
   }
+  have_last_ = true;
   (void)ready_.push(Ready{index, frame.sequence, t_capture_ns});  // room for all buffers
   return true;
 }
 
 hal::IoResult SimCameraDevice::acquire(std::int64_t timeout_ns, hal::CameraFrame& frame) {
+  if (unplugged_.load(std::memory_order_relaxed)) return hal::IoResult::kError;
   Ready r;
   if (!ready_.pop(r)) {
     if (!sleep_for_ || timeout_ns <= 0) return hal::IoResult::kWouldBlock;

@@ -2,7 +2,10 @@
 #include "sim/hal/sim_vehicle_nodes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include "hal/dronecan/msg/ahrs_solution.hpp"
 #include "hal/dronecan/msg/esc_status.hpp"
@@ -91,7 +94,7 @@ void SimVehicleNodes::count(hal::IoResult r) {
 }
 
 void SimVehicleNodes::onImu(const ImuSample& s) {
-  if (!ahrs_) return;
+  if (!ahrs_ || faults_.imu_silent) return;
   const auto now_ns = s.t_sample_ns;
   msg::AhrsSolution a;
   a.timestamp_usec = static_cast<std::uint64_t>(s.t_sample_ns / 1000);
@@ -101,6 +104,10 @@ void SimVehicleNodes::onImu(const ImuSample& s) {
   for (int i = 0; i < 3; ++i) {
     a.angular_velocity_rad_s[static_cast<std::size_t>(i)] = static_cast<float>(s.gyro_rad_s[i]);
     a.linear_acceleration_m_s2[static_cast<std::size_t>(i)] = static_cast<float>(s.accel_m_s2[i]);
+  }
+  if (faults_.imu_non_finite) {
+    a.orientation_xyzw.fill(std::numeric_limits<float>::quiet_NaN());
+    a.angular_velocity_rad_s.fill(std::numeric_limits<float>::infinity());
   }
   count(ahrs_->node.publish(a, config_.sensor_priority, now_ns));
   if (config_.publish_raw_imu) {
@@ -121,9 +128,10 @@ void SimVehicleNodes::onImu(const ImuSample& s) {
 }
 
 void SimVehicleNodes::onDepth(const DepthSample& s) {
-  if (!pressure_) return;
+  if (!pressure_ || faults_.depth_silent) return;
   msg::StaticPressure p;
-  p.static_pressure_pa = static_cast<float>(s.pressure_pa);
+  if (!faults_.depth_stuck) stuck_pressure_pa_ = static_cast<float>(s.pressure_pa);
+  p.static_pressure_pa = stuck_pressure_pa_;
   p.static_pressure_variance_pa2 = pressure_variance_pa2_;  // noise and quantisation
   count(pressure_->node.publish(p, config_.sensor_priority, s.t_sample_ns));
   if (s.t_sample_ns >= next_temperature_ns_) {
@@ -136,7 +144,7 @@ void SimVehicleNodes::onDepth(const DepthSample& s) {
 }
 
 void SimVehicleNodes::onCollision(const CollisionSample& s) {
-  if (!collision_node_) return;
+  if (!collision_node_ || faults_.collision_silent) return;
   msg::KeyValue kv;
   kv.setKey("col");
   kv.value =
@@ -146,16 +154,21 @@ void SimVehicleNodes::onCollision(const CollisionSample& s) {
 
 void SimVehicleNodes::poll(std::int64_t now_ns, SimWorld& world) {
   network_.pump();
-  for (Node* n : {ahrs_.get(), pressure_.get(), collision_node_.get()}) {
-    if (n) n->node.poll(now_ns);
+  // A silent node is not polled: no heartbeat, and what reaches it is not received.
+  const std::array<std::pair<Node*, bool>, 3> sensors{
+      {{ahrs_.get(), faults_.imu_silent},
+       {pressure_.get(), faults_.depth_silent},
+       {collision_node_.get(), faults_.collision_silent}}};
+  for (const auto& [n, silent] : sensors) {
+    if (n && !silent) n->node.poll(now_ns);
   }
   for (auto& e : escs_) {
-    if (e) e->node.poll(now_ns);
+    if (e && !faults_.escs_silent) e->node.poll(now_ns);
   }
 
-  // Each ESC applies the last command while it is fresh, else stops.
-  const bool fresh =
-      esc_handler_->seen && now_ns - esc_handler_->last_ns <= config_.esc_command_timeout_ns;
+  // Each ESC applies the last command while it is fresh, else stops (unpowered: stopped).
+  const bool fresh = !faults_.escs_silent && esc_handler_->seen &&
+                     now_ns - esc_handler_->last_ns <= config_.esc_command_timeout_ns;
   for (int i = 0; i < thruster_count_; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const double c = fresh ? esc_handler_->commands[k] : 0.0;
@@ -164,7 +177,7 @@ void SimVehicleNodes::poll(std::int64_t now_ns, SimWorld& world) {
   }
   (void)world.setThrusterCommands(escCommands());
 
-  if (now_ns >= next_status_ns_) {
+  if (now_ns >= next_status_ns_ && !faults_.escs_silent) {
     next_status_ns_ = now_ns + config_.esc_status_period_ns;
     for (int i = 0; i < thruster_count_; ++i) {
       const auto k = static_cast<std::size_t>(i);

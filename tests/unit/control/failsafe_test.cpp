@@ -239,6 +239,30 @@ TEST(Failsafe, UpdateArmsItselfWhenNotStarted) {
   EXPECT_EQ(f.update(kT0 + 2 * kS, in).action, FailsafeAction::kKill);  // switch silent
 }
 
+TEST(Failsafe, SilentEscStopsOnlyWhenWatched) {
+  FailsafeConfig c;
+  const std::int64_t now = kT0 + 10 * kS;
+  FailsafeInputs in = healthy(now);
+  in.esc_t_ns = kNeverNs;  // ESCs that never report
+  // Not watched by default (esc.Status is optional): carry on.
+  Failsafe off = started(c);
+  EXPECT_EQ(off.update(now, in).action, FailsafeAction::kNone);
+  c.esc_timeout_s = 1.0;
+  Failsafe f = started(c);
+  in.esc_t_ns = now - kS;
+  EXPECT_EQ(f.update(now, in).action, FailsafeAction::kNone);
+  in.esc_t_ns = now - kS - 1;
+  const FailsafeStatus s = f.update(now, in);
+  EXPECT_EQ(s.action, FailsafeAction::kSafeStop);
+  EXPECT_EQ(s.cause, static_cast<std::uint32_t>(kReasonEscSilent));
+  EXPECT_STREQ(reasonName(kReasonEscSilent), "esc_silent");
+  // Never reported at all counts from start(), like the other inputs.
+  Failsafe g = started(c);
+  in.esc_t_ns = kNeverNs;
+  EXPECT_EQ(g.update(kT0 + kS / 2, in).action, FailsafeAction::kNone);
+  EXPECT_EQ(g.update(kT0 + 2 * kS, in).cause, static_cast<std::uint32_t>(kReasonEscSilent));
+}
+
 TEST(Failsafe, ValidateNamesTheField) {
   FailsafeConfig c;
   EXPECT_TRUE(validateFailsafe(c).ok());
@@ -253,6 +277,10 @@ TEST(Failsafe, ValidateNamesTheField) {
   c.mission_time_limit_s = -1.0;
   EXPECT_EQ(validateFailsafe(c).error().message,
             "failsafe.mission_time_limit_s: must be finite and >= 0, got -1");
+  c = FailsafeConfig{};
+  c.esc_timeout_s = -0.5;
+  EXPECT_EQ(validateFailsafe(c).error().message,
+            "failsafe.esc_timeout_s: must be finite and >= 0, got -0.5");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -171,6 +172,49 @@ TEST(SimHal, SensorsReachTheVehicleDevicesOverDroneCan) {
   EXPECT_FALSE(rig.collision.contact());
 }
 
+// Fault injection in the nodes: a silent sensor sends nothing, a NaN IMU is refused by the
+// Imu device (counted invalid), a stuck pressure sensor repeats its last reading.
+TEST(SimHal, NodeFaultsReachTheVehicleDevices) {
+  SimConfig c = testConfig(5.0);
+  c.world.start.position_world_m = Eigen::Vector3d(0.0, 0.0, 2.5);
+  ServiceRig rig(c);
+  rig.run(500 * kMs);
+  const std::size_t imu_before = rig.imu_samples.size();
+  const std::uint64_t depth_before = rig.depth.counters().samples;
+  ASSERT_GT(imu_before, 40U);
+  ASSERT_GT(depth_before, 5U);
+
+  SimNodeFaults f;
+  f.imu_silent = true;
+  f.depth_silent = true;
+  rig.sim.nodes().setFaults(f);
+  rig.run(500 * kMs);
+  EXPECT_EQ(rig.imu_samples.size(), imu_before);
+  EXPECT_EQ(rig.depth.counters().samples, depth_before);
+
+  f = SimNodeFaults{};
+  f.imu_non_finite = true;
+  rig.sim.nodes().setFaults(f);
+  rig.run(500 * kMs);
+  EXPECT_EQ(rig.imu_samples.size(), imu_before);  // every sample refused...
+  EXPECT_GE(rig.imu.counters().invalid, 45U);     // ...and counted
+  EXPECT_GT(rig.depth.counters().samples, depth_before);
+
+  // Stuck: the vehicle is moved 1 m down; the depth still reads the old 2.5 m.
+  f = SimNodeFaults{};
+  f.depth_stuck = true;
+  rig.sim.nodes().setFaults(f);
+  rig.run(200 * kMs);
+  VehicleState moved = rig.world.vehicle();
+  moved.p_world_m.z() += 1.0;
+  rig.world.setVehicleState(moved);
+  rig.run(500 * kMs);
+  EXPECT_NEAR(rig.depth.latest().depth_m, 2.5, 0.05);
+  rig.sim.nodes().setFaults(SimNodeFaults{});
+  rig.run(200 * kMs);
+  EXPECT_GT(rig.depth.latest().depth_m, 3.2);
+}
+
 TEST(SimHal, ThrustersDriveTheSimulatedEscs) {
   ServiceRig rig(testConfig(20.0));
   rig.run(100 * kMs);
@@ -306,6 +350,53 @@ TEST(SimCameraDevice, DeliversRenderedFramesThroughItsBuffers) {
   ASSERT_EQ(cam.acquire(0, f), hal::IoResult::kOk);
   EXPECT_EQ(f.sequence, 7U);  // frames 5 and 6 were lost
   EXPECT_EQ(cam.counters().frames_ok, 6U);
+  cam.release(f);
+}
+
+// Unplugged: no frames, acquire() fails, state() says so; frozen: frames keep coming with new
+// stamps and numbers but the same pixels.
+TEST(SimCameraDevice, UnpluggedAndFrozenFaults) {
+  Result<SimWorld> world = SimWorld::create(testConfig(2.6), 5);
+  ASSERT_TRUE(world.ok());
+  SimTimeClock clock(*world);
+  SimHal sim(*world, clock);
+  hal::Camera& cam = sim.camera();
+  SimCameraDevice& dev = sim.cameraDevice();
+  hal::CameraFrame f;
+
+  dev.setUnplugged(true);
+  sim.advance(100 * kMs);
+  EXPECT_EQ(cam.state(), hal::CameraState::kDisconnected);
+  EXPECT_EQ(cam.acquire(0, f), hal::IoResult::kError);
+  EXPECT_EQ(dev.droppedUnplugged(), 2U);
+  dev.setUnplugged(false);
+  EXPECT_EQ(cam.state(), hal::CameraState::kConnected);
+  EXPECT_EQ(cam.acquire(0, f), hal::IoResult::kWouldBlock);  // nothing was queued meanwhile
+
+  sim.advance(50 * kMs);
+  ASSERT_EQ(cam.acquire(0, f), hal::IoResult::kOk);
+  Image<std::uint8_t> first;
+  first.reset(640, 480);
+  for (int y = 0; y < 480; ++y) std::copy_n(f.image.row(y), 640, first.view().row(y));
+  cam.release(f);
+  dev.setFrozen(true);
+  sim.advance(50 * kMs);
+  ASSERT_EQ(cam.acquire(0, f), hal::IoResult::kOk);
+  EXPECT_EQ(f.t_capture_ns, 200 * kMs);
+  int same = 0;
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 640; ++x) same += f.image.at(x, y) == first.view().at(x, y);
+  }
+  EXPECT_EQ(same, 640 * 480);
+  cam.release(f);
+  dev.setFrozen(false);
+  sim.advance(50 * kMs);
+  ASSERT_EQ(cam.acquire(0, f), hal::IoResult::kOk);
+  same = 0;
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 640; ++x) same += f.image.at(x, y) == first.view().at(x, y);
+  }
+  EXPECT_LT(same, 640 * 480) << "still frozen";  // the sensor noise differs
   cam.release(f);
 }
 

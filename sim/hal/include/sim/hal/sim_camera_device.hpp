@@ -39,8 +39,23 @@ class SimCameraDevice final : public hal::Camera {
   hal::IoResult acquire(std::int64_t timeout_ns, hal::CameraFrame& frame) override;
   void release(const hal::CameraFrame& frame) override;
   [[nodiscard]] hal::CameraFormat format() const override { return format_; }
-  [[nodiscard]] hal::CameraState state() const override { return hal::CameraState::kConnected; }
+  [[nodiscard]] hal::CameraState state() const override {
+    return unplugged_.load(std::memory_order_relaxed) ? hal::CameraState::kDisconnected
+                                                      : hal::CameraState::kConnected;
+  }
   [[nodiscard]] hal::CameraCounters counters() const override;
+
+  // Fault injection (any thread; the simulator's fault schedule and tests):
+  //  - unplugged: the camera is gone, as a USB camera pulled out: no frames are delivered
+  //    (each counted in droppedUnplugged()), acquire() fails with kError and state() reads
+  //    kDisconnected, until it is plugged back;
+  //  - frozen: a driver or pipeline that keeps handing out the same image: frames keep
+  //    coming, newly stamped and numbered, but every one is the last image rendered before.
+  void setUnplugged(bool unplugged) { unplugged_.store(unplugged, std::memory_order_relaxed); }
+  void setFrozen(bool frozen) { frozen_.store(frozen, std::memory_order_relaxed); }
+  [[nodiscard]] std::uint64_t droppedUnplugged() const {
+    return dropped_unplugged_.load(std::memory_order_relaxed);
+  }
 
   // release() calls for a buffer not held (twice, or never acquired).
   [[nodiscard]] std::uint64_t badReleases() const {
@@ -71,6 +86,11 @@ class SimCameraDevice final : public hal::Camera {
   std::atomic<std::uint64_t> bad_releases_{0};
   std::atomic<std::uint64_t> dropped_no_buffer_{0};
   std::atomic<std::uint64_t> dropped_size_{0};
+  std::atomic<std::uint64_t> dropped_unplugged_{0};
+  std::atomic<bool> unplugged_{false};
+  std::atomic<bool> frozen_{false};
+  Image<std::uint8_t> last_image_;  // the last image rendered: what a frozen camera repeats
+  bool have_last_ = false;          // simulator thread only
 };
 
 }  // namespace ssl::sim

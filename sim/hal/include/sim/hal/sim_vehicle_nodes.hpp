@@ -35,6 +35,18 @@ struct SimNodesConfig {
   std::uint8_t esc_status_priority = 24;
 };
 
+// Fault injection: what the nodes get wrong (issue 9's faults; set from the simulator's
+// thread, e.g. by a test's fault schedule). A silent node sends nothing at all (no heartbeat
+// either: it is dead or unplugged); the others keep their heartbeats.
+struct SimNodeFaults {
+  bool imu_silent = false;
+  bool imu_non_finite = false;  // the AHRS reports NaN attitude and +Inf rates
+  bool depth_silent = false;
+  bool depth_stuck = false;  // the pressure sensor repeats its last reading
+  bool collision_silent = false;
+  bool escs_silent = false;  // the ESCs neither obey RawCommand nor report (unpowered)
+};
+
 struct SimNodesCounters {
   std::uint64_t published = 0;       // transfers published by the nodes
   std::uint64_t publish_failed = 0;  // publish() did not return kOk
@@ -66,6 +78,9 @@ class SimVehicleNodes final : public SampleSink {
   // sets the world's thruster commands and sends esc.Status when due.
   void poll(std::int64_t now_ns, SimWorld& world);
 
+  void setFaults(const SimNodeFaults& faults) { faults_ = faults; }
+  [[nodiscard]] const SimNodeFaults& faults() const { return faults_; }
+
   // The commands the ESCs apply now (after their timeout), one per thruster.
   [[nodiscard]] std::span<const double> escCommands() const {
     return {esc_cmd_.data(), static_cast<std::size_t>(thruster_count_)};
@@ -89,7 +104,9 @@ class SimVehicleNodes final : public SampleSink {
   std::int64_t next_status_ns_ = 0;
   std::int64_t next_temperature_ns_ = 0;
   std::int64_t last_imu_ns_ = -1;
+  float stuck_pressure_pa_ = 0.0F;  // the last reading before depth_stuck
   SimNodesCounters counters_;
+  SimNodeFaults faults_;
 };
 
 }  // namespace ssl::sim

@@ -1,0 +1,165 @@
+// service-bench: the homing service on the simulator in real time (its four threads, the world
+// paced to the wall clock in a fifth) for a fixed number of frames, as issue 6 asks: frame ->
+// thruster command latency p50/p99 for full and ROI frames, CPU per frame, and the process's
+// peak resident memory, each against its goal (p99 <= 10 ms, RSS <= 64 MB) as a ratio, and
+// the ROI frames' CPU against the full frames' of the same run.
+//
+//   build/release/tests/bench/service-bench                 # both worlds
+//   build/release/tests/bench/service-bench --benchmark_filter=Facing
+//
+// The peak RSS is the whole process's (the simulator's renderer and world included, so an
+// upper bound of the service's own), reset before each run through /proc/self/clear_refs.
+#include <benchmark/benchmark.h>
+
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "hal/clock.hpp"
+#include "hal/mock/mock_gpio.hpp"
+#include "homing_service.hpp"
+#include "service_runner.hpp"
+#include "sim/hal/sim_hal.hpp"
+#include "sim/io/real_time_pacer.hpp"
+#include "sim/io/sim_yaml.hpp"
+#include "sim_params.hpp"
+
+namespace {
+
+constexpr double kLatencyGoalMs = 10.0;
+constexpr double kRssGoalMb = 64.0;
+
+// A field of /proc/self/status in kB ("VmHWM", "VmRSS"); -1 if absent.
+long statusKb(const std::string& field) {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.rfind(field + ":", 0) == 0) return std::stol(line.substr(field.size() + 1));
+  }
+  return -1;
+}
+
+// Resets VmHWM to the current RSS (Linux >= 4.0), so each run reports its own peak.
+void resetPeakRss() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+double ms(std::int64_t ns) { return 1e-6 * static_cast<double>(ns); }
+
+// One real-time run of `frames` camera frames in world `world_file`, 640x480, 1000 particles.
+void runService(benchmark::State& state, const char* world_file) {
+  const int frames = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    resetPeakRss();
+    auto cfg = ssl::sim::io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
+                                           std::string(SSL_SOURCE_DIR "/") + world_file);
+    if (!cfg) {
+      state.SkipWithError(cfg.error().message.c_str());
+      return;
+    }
+    auto w = ssl::sim::SimWorld::create(*cfg, 1);
+    if (!w) {
+      state.SkipWithError(w.error().message.c_str());
+      return;
+    }
+    ssl::sim::SimWorld world(std::move(w).value());
+    ssl::hal::SteadyClock clock;
+    ssl::sim::SimNodesConfig nodes;
+    ssl::sim::SimHal hal(world, clock, nodes, [](std::int64_t ns) {
+      std::this_thread::sleep_for(std::chrono::nanoseconds(ns));
+    });
+    ssl::service::ServiceParams params;
+    if (ssl::Status s = ssl::service::applySimVehicle(*cfg, nodes, params); !s) {
+      state.SkipWithError(s.error().message.c_str());
+      return;
+    }
+    params.node.node_id = 1;
+    params.controller.home.standoff_m = 2.0;
+    params.tracker.num_particles = 1000;
+    ssl::hal::mock::MockGpioInput kill(0, false);
+    ssl::hal::mock::MockGpioInput leak(0, false);
+    const ssl::service::ServiceIo io{&hal.camera(), &hal.canBus(), &kill, &leak, nullptr};
+    auto created = ssl::service::HomingService::create(params, io, clock.nowNs());
+    if (!created) {
+      state.SkipWithError(created.error().message.c_str());
+      return;
+    }
+    ssl::service::HomingService& service = **created;
+    const int width = params.camera->intrinsics().width;
+    const int height = params.camera->intrinsics().height;
+    const double fps = cfg->vehicle.camera.fps;
+
+    std::atomic<bool> sim_stop{false};
+    std::thread sim_thread([&] {
+      ssl::sim::io::RealTimePacer pacer;
+      pacer.start(world.timeNs());
+      while (!sim_stop.load(std::memory_order_relaxed)) {
+        hal.advance(2'000'000);
+        (void)pacer.waitUntil(world.timeNs());
+      }
+    });
+    ssl::service::RunOptions ro;
+    ro.control_rate_hz = 1.0 / params.controller.period_s;
+    // The frames asked for, and half a second for the last ones to reach the thrusters.
+    ro.duration_ns = static_cast<std::int64_t>((frames / fps + 0.5) * 1e9);
+    const std::atomic<bool> stop{false};
+    const ssl::service::RunSummary run = ssl::service::runThreads(service, clock, ro, stop);
+    sim_stop.store(true);
+    sim_thread.join();
+
+    const ssl::service::ServiceStats& st = service.stats();
+    const long hwm_kb = statusKb("VmHWM");
+    ssl::rt::LatencyHistogram all = st.latency_full_ns;
+    all.merge(st.latency_roi_ns);
+    state.counters["frames"] = static_cast<double>(st.frames);
+    state.counters["full_frames"] = static_cast<double>(st.full_frames);
+    state.counters["roi_frames"] = static_cast<double>(st.roi_frames);
+    state.counters["frames_with_3"] = static_cast<double>(st.frames_with_three);
+    state.counters["lat_full_p50_ms"] = ms(st.latency_full_ns.percentileNs(0.5));
+    state.counters["lat_full_p99_ms"] = ms(st.latency_full_ns.percentileNs(0.99));
+    state.counters["lat_roi_p50_ms"] = ms(st.latency_roi_ns.percentileNs(0.5));
+    state.counters["lat_roi_p99_ms"] = ms(st.latency_roi_ns.percentileNs(0.99));
+    state.counters["lat_max_ms"] = ms(all.maxNs());
+    state.counters["lat_p99_over_goal"] = ms(all.percentileNs(0.99)) / kLatencyGoalMs;
+    state.counters["cpu_full_p50_ms"] = ms(st.vision_cpu_full_ns.percentileNs(0.5));
+    state.counters["cpu_full_p99_ms"] = ms(st.vision_cpu_full_ns.percentileNs(0.99));
+    state.counters["cpu_roi_p50_ms"] = ms(st.vision_cpu_roi_ns.percentileNs(0.5));
+    state.counters["cpu_roi_p99_ms"] = ms(st.vision_cpu_roi_ns.percentileNs(0.99));
+    state.counters["cpu_tracker_p50_ms"] = ms(st.tracker_cpu_ns.percentileNs(0.5));
+    state.counters["cpu_tracker_p99_ms"] = ms(st.tracker_cpu_ns.percentileNs(0.99));
+    // The baseline of the same run: what ROI scheduling saves over detecting every frame whole.
+    state.counters["cpu_roi_over_full"] =
+        st.vision_cpu_full_ns.meanNs() > 0.0
+            ? st.vision_cpu_roi_ns.meanNs() / st.vision_cpu_full_ns.meanNs()
+            : 0.0;
+    state.counters["deadline_misses"] = static_cast<double>(run.control_deadline_misses);
+    state.counters["obs_dropped"] = static_cast<double>(st.observations_dropped);
+    state.counters["peak_rss_mb"] = static_cast<double>(hwm_kb) / 1024.0;
+    state.counters["rss_over_goal"] = static_cast<double>(hwm_kb) / 1024.0 / kRssGoalMb;
+    state.SetLabel(std::to_string(width) + "x" + std::to_string(height) + ", " +
+                   std::to_string(params.tracker.num_particles) + " particles");
+  }
+}
+
+// The vehicle 4 m from the target, facing it: tracking at once, mostly ROI frames.
+void BM_ServiceRealTime_Facing(benchmark::State& state) {
+  runService(state, "tests/integration/worlds/facing.yaml");
+}
+// Experiment A's start: the vehicle facing away, searching (full frames) until it sees it.
+void BM_ServiceRealTime_Tank(benchmark::State& state) { runService(state, "sim/config/tank.yaml"); }
+
+BENCHMARK(BM_ServiceRealTime_Facing)
+    ->Arg(600)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK(BM_ServiceRealTime_Tank)
+    ->Arg(600)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
