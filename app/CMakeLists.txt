@@ -1,5 +1,6 @@
 # app/: executables and the support libraries only executables (and tests) use.
 add_subdirectory(common)
+add_subdirectory(recording)
 add_subdirectory(config)
 add_subdirectory(ssl_detect)
 add_subdirectory(ssl_target)

@@ -14,7 +14,8 @@ target_link_libraries(ssl_homing_service
 
 add_executable(auv-homing main.cpp)
 target_link_libraries(auv-homing PRIVATE ssl::homing_service ssl::service_config ssl::telemetry
-  ssl::os_support ssl::v4l2 ssl::socketcan ssl::gpiod ssl::hal_mock ssl::sim_io Threads::Threads
+  ssl::os_support ssl::v4l2 ssl::socketcan ssl::gpiod ssl::hal_mock ssl::sim_io ssl::recording
+  Threads::Threads
   ssl::warnings)
 # The default configuration: the simulator's, in the source tree (the installed unit passes
 # --config /etc/auv-homing/auv-homing.yaml).

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -23,6 +24,10 @@
 #include "hal/clock.hpp"
 #include "hal/mock/mock_gpio.hpp"
 #include "homing_service.hpp"
+#include "recording/recorder.hpp"
+#include "recording/recording_manifest.hpp"
+#include "recording/recording_taps.hpp"
+#include "recording/replay_hal.hpp"
 #include "rt_setup.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
@@ -49,12 +54,23 @@ struct Options {
   double duration_s = -1.0;
   double seed = -1.0;
   bool quiet = false;
+  bool config_given = false;
+  // Record and replay (app/recording).
+  std::string record_dir;
+  int record_every = 1;
+  ssl::recording::FrameFormat record_format = ssl::recording::FrameFormat::kPng;
+  std::string replay_dir;
+  bool as_fast_as_possible = false;
 };
+
+// The lock-step tick (runLockstep's default; a recording keeps the one it was made with).
+constexpr std::int64_t kLockstepTickNs = 2'000'000;
 
 constexpr const char* kUsage =
     "usage: auv-homing [--config FILE] [--check-config] [--world FILE] [--vehicle FILE]\n"
     "                  [--lockstep | --realtime] [--duration S] [--seed N] [--telemetry CSV]\n"
-    "                  [--quiet] [--help] [--version]\n"
+    "                  [--record DIR [--record-every N] [--record-format png|raw]]\n"
+    "                  [--replay DIR [--as-fast-as-possible]] [--quiet] [--help] [--version]\n"
     "\n"
     "The homing service: search, align, home, dock. On the vehicle (hal: linux) or against\n"
     "the built-in simulator (hal: sim), as the configuration file says.\n"
@@ -68,6 +84,12 @@ constexpr const char* kUsage =
     "  --duration S     stop after S seconds of (simulated) time; default: until SIGTERM\n"
     "  --seed N         simulator seed (noise, gusts)\n"
     "  --telemetry CSV  telemetry log (overrides telemetry.path; 'none' for no log)\n"
+    "  --record DIR     record the frames, the CAN traffic (both ways) and a manifest into DIR\n"
+    "  --record-every N record one frame in N (default 1: every frame)\n"
+    "  --record-format F  png (lossless, compressed; the default) or raw (uncompressed PGM)\n"
+    "  --replay DIR     play a recording back instead of the HAL (with its recorded config\n"
+    "                   unless --config is given), at the recorded pace\n"
+    "  --as-fast-as-possible  replay: lock-step, deterministic, as fast as the CPU allows\n"
     "  --quiet          no state-change lines\n";
 
 int parse(const std::vector<std::string_view>& args, Options& o) {
@@ -90,6 +112,30 @@ int parse(const std::vector<std::string_view>& args, Options& o) {
       return 0;
     } else if (a == "--config") {
       if (!value(o.config)) return 2;
+      o.config_given = true;
+    } else if (a == "--record") {
+      if (!value(o.record_dir)) return 2;
+    } else if (a == "--replay") {
+      if (!value(o.replay_dir)) return 2;
+    } else if (a == "--as-fast-as-possible") {
+      o.as_fast_as_possible = true;
+    } else if (a == "--record-format") {
+      if (!value(v)) return 2;
+      const auto f = ssl::recording::parseFrameFormat(v);
+      if (!f) {
+        std::cerr << "auv-homing: --record-format: expected png or raw, got '" << v << "'\n";
+        return 2;
+      }
+      o.record_format = *f;
+    } else if (a == "--record-every") {
+      if (!value(v)) return 2;
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || n < 1 || n > 1'000'000) {
+        std::cerr << "auv-homing: --record-every: expected an integer >= 1, got '" << v << "'\n";
+        return 2;
+      }
+      o.record_every = static_cast<int>(n);
     } else if (a == "--check-config") {
       o.check_config = true;
     } else if (a == "--telemetry") {
@@ -237,24 +283,90 @@ ssl::service::TelemetryRecord telemetryOf(const ssl::service::ControlRecord& r, 
   return t;
 }
 
+void printRecorderSummary(const ssl::recording::Recorder& r) {
+  const ssl::recording::RecorderCounters c = r.counters();
+  auto ms = [](std::int64_t ns) { return 1e-6 * static_cast<double>(ns); };
+  std::printf(
+      "auv-homing: recorded %llu frames (%s) and %llu CAN frames in %s: %llu frames left out "
+      "(--record-every), %llu dropped (recorder behind), %llu CAN frames dropped, %llu write "
+      "errors; encode + write CPU per frame p50 %.2f p99 %.2f ms\n",
+      static_cast<unsigned long long>(c.frames_written),
+      ssl::recording::frameFormatName(r.format()), static_cast<unsigned long long>(c.can_written),
+      r.dir().c_str(), static_cast<unsigned long long>(c.frames_skipped),
+      static_cast<unsigned long long>(c.frames_dropped + c.frames_wrong_size),
+      static_cast<unsigned long long>(c.can_dropped),
+      static_cast<unsigned long long>(c.write_errors), ms(r.writeTimes().percentileNs(0.5)),
+      ms(r.writeTimes().percentileNs(0.99)));
+}
+
+void printReplaySummary(const ssl::recording::ReplayHal& r) {
+  const ssl::recording::ReplayCounters& c = r.counters();
+  const ssl::recording::ReplaySendCounters s = r.sendCounters();
+  std::printf(
+      "auv-homing: replay: %llu frames delivered (%llu unreadable, %llu dropped, %llu manifest "
+      "lines refused), %llu CAN frames received (%llu bad log lines)\n"
+      "auv-homing: replay: the service sent %llu CAN frames: %llu as recorded, %llu differ, "
+      "%llu beyond the recording (%llu recorded sends replayed)\n",
+      static_cast<unsigned long long>(c.frames_delivered),
+      static_cast<unsigned long long>(c.frames_unreadable),
+      static_cast<unsigned long long>(c.frames_dropped),
+      static_cast<unsigned long long>(c.manifest_errors),
+      static_cast<unsigned long long>(c.can_delivered),
+      static_cast<unsigned long long>(c.can_bad_lines), static_cast<unsigned long long>(s.sent),
+      static_cast<unsigned long long>(s.as_recorded), static_cast<unsigned long long>(s.differing),
+      static_cast<unsigned long long>(s.unrecorded),
+      static_cast<unsigned long long>(c.can_sends_recorded));
+}
+
 int run(const Options& o) {
-  ssl::Result<ssl::config::ServiceConfig> loaded = ssl::config::loadServiceConfig(o.config);
+  // A replay reads its manifest first: it names the configuration the run used.
+  std::optional<ssl::recording::Manifest> manifest;
+  if (!o.replay_dir.empty()) {
+    ssl::Result<ssl::recording::Manifest> m = ssl::recording::loadManifest(o.replay_dir);
+    if (!m) {
+      std::cerr << "auv-homing: replay: " << m.error().message << "\n";
+      return 1;
+    }
+    manifest = std::move(m).value();
+  }
+  const bool replaying = manifest.has_value();
+  const std::string config_path =
+      replaying && !o.config_given && !manifest->header.config_path.empty()
+          ? manifest->header.config_path
+          : o.config;
+  ssl::Result<ssl::config::ServiceConfig> loaded = ssl::config::loadServiceConfig(config_path);
   if (!loaded) {
     std::cerr << "auv-homing: " << loaded.error().message << "\n";
     return 1;
   }
   ssl::config::ServiceConfig& cfg = *loaded;
   const bool sim = cfg.hal == ssl::config::HalKind::kSim;
-  if (sim && (!o.world.empty() || !o.vehicle.empty())) {
+  std::string vehicle_file = o.vehicle;
+  std::string world_file = o.world;
+  if (replaying && sim) {
+    // The simulator's files define the camera model, the target and the thrusters.
+    if (vehicle_file.empty()) vehicle_file = manifest->header.sim_vehicle_path;
+    if (world_file.empty()) world_file = manifest->header.sim_world_path;
+  }
+  if (sim && (!world_file.empty() || !vehicle_file.empty())) {
     ssl::Result<ssl::sim::SimConfig> s =
-        ssl::sim::io::loadSimConfig(o.vehicle.empty() ? cfg.sim.vehicle_path : o.vehicle,
-                                    o.world.empty() ? cfg.sim.world_path : o.world);
+        ssl::sim::io::loadSimConfig(vehicle_file.empty() ? cfg.sim.vehicle_path : vehicle_file,
+                                    world_file.empty() ? cfg.sim.world_path : world_file);
     if (!s) {
       std::cerr << "auv-homing: " << s.error().message << "\n";
       return 1;
     }
     cfg.sim.config = *s;
-    if (!o.world.empty()) cfg.sim.world_path = o.world;
+    if (!world_file.empty()) cfg.sim.world_path = world_file;
+    if (!vehicle_file.empty()) cfg.sim.vehicle_path = vehicle_file;
+  }
+  if (replaying) {
+    const ssl::Result<std::uint64_t> h = ssl::recording::hashFile(cfg.path);
+    if (h && *h != manifest->header.config_hash) {
+      std::cerr << "auv-homing: replay: warning: " << cfg.path
+                << " is not the configuration the recording was made with (its bytes differ): "
+                   "the outputs may differ\n";
+    }
   }
   if (o.lockstep >= 0) cfg.sim.realtime = o.lockstep == 0;
   if (o.duration_s >= 0.0) cfg.sim.duration_s = o.duration_s;
@@ -279,7 +391,13 @@ int run(const Options& o) {
         sim ? cfg.sim.world_path.c_str() : "");
     return 0;
   }
-  const bool lockstep = sim && !cfg.sim.realtime;
+  const bool lockstep =
+      replaying ? (o.as_fast_as_possible || o.lockstep == 1) : (sim && !cfg.sim.realtime);
+  if (replaying) {
+    // A replay is a desktop tool: real-time scheduling is used where allowed, never required.
+    cfg.threads.require_rt = false;
+    cfg.threads.lock_memory = false;
+  }
 
   if (cfg.threads.lock_memory) {
     if (ssl::Status s = ssl::service::lockMemory(); !s) {
@@ -296,13 +414,37 @@ int run(const Options& o) {
   const ssl::hal::Clock* clock = &steady;
   ssl::hal::mock::MockGpioInput sim_kill(0, false);
   ssl::hal::mock::MockGpioInput sim_leak(0, false);
+  // A replay has no GPIO recorded: the kill switch reads "run" and the leak sensor "dry".
+  ssl::hal::mock::MockGpioInput replay_kill(0, !params.kill_switch.kill_when_active);
+  std::optional<ssl::recording::PacedClock> paced_clock;
+  std::unique_ptr<ssl::recording::ReplayHal> replay;
   std::unique_ptr<ssl::drivers::V4l2Camera> v4l2;
   std::unique_ptr<ssl::drivers::SocketCanBus> can;
   std::unique_ptr<ssl::drivers::GpiodInput> kill_line;
   std::unique_ptr<ssl::drivers::GpiodInput> leak_line;
   std::unique_ptr<ssl::drivers::GpiodOutput> lights_line;
   ssl::service::ServiceIo io;
-  if (sim) {
+  auto sleep_ns = [](std::int64_t ns) {
+    std::this_thread::sleep_for(std::chrono::nanoseconds(ns));
+  };
+  if (replaying) {
+    ssl::recording::ReplayHal::Options ropt;
+    if (!lockstep) {
+      paced_clock.emplace(steady, manifest->header.start_ns);
+      ropt.clock = &*paced_clock;
+      ropt.sleep_for = sleep_ns;
+    }
+    ropt.on_error = [](const std::string& m) { std::cerr << "auv-homing: replay: " << m << "\n"; };
+    auto r = ssl::recording::ReplayHal::open(o.replay_dir, std::move(*manifest), ropt);
+    if (!r) {
+      std::cerr << "auv-homing: replay: " << r.error().message << "\n";
+      return 1;
+    }
+    replay = std::move(r).value();
+    clock = &replay->clock();
+    io = ssl::service::ServiceIo{&replay->camera(), &replay->canBus(), &replay_kill, &sim_leak,
+                                 nullptr};
+  } else if (sim) {
     ssl::Result<ssl::sim::SimWorld> w = ssl::sim::SimWorld::create(*cfg.sim.config, cfg.sim.seed);
     if (!w) {
       std::cerr << "auv-homing: " << w.error().message << "\n";
@@ -359,6 +501,50 @@ int run(const Options& o) {
     io = ssl::service::ServiceIo{v4l2.get(), can.get(), kill_line.get(), leak_line.get(),
                                  lights_line.get()};
   }
+
+  // Recording: taps between the service and its camera and bus (declared before the service,
+  // which sends a last zero through them when it is destroyed).
+  std::unique_ptr<ssl::recording::Recorder> recorder;
+  std::optional<ssl::recording::RecordingCamera> recording_camera;
+  std::optional<ssl::recording::RecordingCanBus> recording_can;
+  if (!o.record_dir.empty()) {
+    ssl::recording::RecorderOptions ropt;
+    ropt.dir = o.record_dir;
+    ropt.record_every = o.record_every;
+    ssl::recording::RecordingHeader& h = ropt.header;
+    const ssl::hal::CameraFormat fmt = io.camera->format();
+    h.width = fmt.width;
+    h.height = fmt.height;
+    h.frame_rate_hz = fmt.frame_rate_hz;
+    h.format = o.record_format;
+    h.start_ns = clock->nowNs();
+    h.tick_ns = lockstep ? (replay && replay->manifest().header.tick_ns > 0
+                                ? replay->manifest().header.tick_ns
+                                : kLockstepTickNs)
+                         : 0;
+    std::error_code ec;
+    h.config_path = std::filesystem::absolute(cfg.path, ec).string();
+    if (const ssl::Result<std::uint64_t> hash = ssl::recording::hashFile(cfg.path); hash) {
+      h.config_hash = *hash;
+    }
+    if (sim) {
+      h.sim_vehicle_path = std::filesystem::absolute(cfg.sim.vehicle_path, ec).string();
+      h.sim_world_path = std::filesystem::absolute(cfg.sim.world_path, ec).string();
+    }
+    ropt.can_interface = replaying ? "replay0" : sim ? "sim0" : cfg.can.bus.interface;
+    ropt.config_file = cfg.path;
+    auto r = ssl::recording::Recorder::open(
+        ropt, [](const std::string& m) { std::cerr << "auv-homing: " << m << "\n"; });
+    if (!r) {
+      std::cerr << "auv-homing: record: " << r.error().message << "\n";
+      return 1;
+    }
+    recorder = std::move(r).value();
+    recording_camera.emplace(*io.camera, *recorder);
+    recording_can.emplace(*io.can, *recorder, *clock);
+    io.camera = &*recording_camera;
+    io.can = &*recording_can;
+  }
   auto service = ssl::service::HomingService::create(params, io, clock->nowNs());
   if (!service) {
     std::cerr << "auv-homing: " << service.error().message << "\n";
@@ -389,10 +575,15 @@ int run(const Options& o) {
   ssl::service::RunOptions ro;
   ro.control_rate_hz = 1.0 / params.controller.period_s;
   ro.duration_ns = static_cast<std::int64_t>(cfg.sim.duration_s * 1e9);
+  if (replay) {
+    // The recording's length, unless --duration says otherwise.
+    ro.duration_ns = o.duration_s >= 0.0 ? static_cast<std::int64_t>(o.duration_s * 1e9)
+                                         : replay->endNs() - replay->startNs();
+  }
   ro.on_record = [&](const ssl::service::ControlRecord& r) {
     if (!o.quiet) printRecord(r, last, t0);
     if (telemetry) {
-      if (ssl::Status s = telemetry->write(telemetryOf(r, t0, sim ? &*world : nullptr)); !s) {
+      if (ssl::Status s = telemetry->write(telemetryOf(r, t0, world ? &*world : nullptr)); !s) {
         std::cerr << "auv-homing: telemetry: " << s.error().message << "\n";
         telemetry.reset();
       }
@@ -420,16 +611,50 @@ int run(const Options& o) {
     }
   };
   if (!o.quiet) {
-    std::printf("auv-homing: %s (hal: %s%s); state SEARCH\n", cfg.path.c_str(),
-                ssl::config::halName(cfg.hal),
-                sim ? (lockstep ? ", lock-step" : ", real time") : "");
-    if (sim) std::printf("auv-homing: world %s\n", cfg.sim.world_path.c_str());
+    if (replay) {
+      std::printf("auv-homing: replay of %s (%s, %.1f s, %zu frames); config %s; state SEARCH\n",
+                  o.replay_dir.c_str(), lockstep ? "as fast as possible" : "at the recorded pace",
+                  1e-9 * static_cast<double>(ro.duration_ns), replay->manifest().frames.size(),
+                  cfg.path.c_str());
+    } else {
+      std::printf("auv-homing: %s (hal: %s%s); state SEARCH\n", cfg.path.c_str(),
+                  ssl::config::halName(cfg.hal),
+                  sim ? (lockstep ? ", lock-step" : ", real time") : "");
+      if (sim) std::printf("auv-homing: world %s\n", cfg.sim.world_path.c_str());
+    }
+    if (recorder) std::printf("auv-homing: recording into %s\n", recorder->dir().c_str());
   }
   (void)ssl::service::systemd::ready();
   ssl::service::RunSummary summary;
+  if (recorder && !lockstep) recorder->start();
   if (lockstep) {
+    // Lock-step: the recorder writes between ticks, in this thread (nothing is dropped).
+    const std::int64_t tick_ns = replay && replay->manifest().header.tick_ns > 0
+                                     ? replay->manifest().header.tick_ns
+                                     : kLockstepTickNs;
     summary = ssl::service::runLockstep(
-        **service, *clock, [&](std::int64_t dt) { sim_hal->advance(dt); }, ro, g_stop);
+        **service, *clock,
+        [&](std::int64_t dt) {
+          if (replay) {
+            replay->advance(dt);
+          } else {
+            sim_hal->advance(dt);
+          }
+          if (recorder) recorder->drain();
+        },
+        ro, g_stop, tick_ns);
+  } else if (replay) {
+    // The feeder hands frames and CAN lines over as the paced clock reaches them.
+    std::atomic<bool> feed_stop{false};
+    std::thread feeder([&] {
+      while (!feed_stop.load(std::memory_order_relaxed)) {
+        replay->deliverUntil(clock->nowNs());
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+    });
+    summary = ssl::service::runThreads(**service, *clock, ro, g_stop);
+    feed_stop.store(true);
+    feeder.join();
   } else if (sim) {
     // The world runs in its own thread, paced to the wall clock, in 2 ms slices.
     std::atomic<bool> sim_stop{false};
@@ -448,6 +673,11 @@ int run(const Options& o) {
     summary = ssl::service::runThreads(**service, *clock, ro, g_stop);
   }
   (void)ssl::service::systemd::stopping();
+  if (recorder) {
+    if (ssl::Status s = recorder->finish(clock->nowNs()); !s) {
+      std::cerr << "auv-homing: record: " << s.error().message << "\n";
+    }
+  }
   if (telemetry) {
     (void)telemetry->close();
     if (!o.quiet) {
@@ -459,6 +689,8 @@ int run(const Options& o) {
     }
   }
   printSummary(**service, summary);
+  if (recorder) printRecorderSummary(*recorder);
+  if (replay) printReplaySummary(*replay);
   return rt_failed.load() ? 1 : 0;
 }
 

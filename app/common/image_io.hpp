@@ -24,6 +24,9 @@ Result<Image<std::uint8_t>> decodeImage(const std::uint8_t* bytes, std::size_t s
 
 Status writePgm(const std::string& path, ImageView<const std::uint8_t> image);
 Status writePng(const std::string& path, ImageView<const std::uint8_t> image);
+// The same, tuned for speed (Up filter, run-length zlib): what recordings use. About 10x less
+// CPU than writePng on noisy camera frames, for a file about as small.
+Status writePngFast(const std::string& path, ImageView<const std::uint8_t> image);
 // RGB (3 bytes per pixel, packed rows of 3 * width), for detection overlays.
 Status writePngRgb(const std::string& path, const std::uint8_t* rgb, int width, int height);
 

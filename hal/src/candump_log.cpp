@@ -128,6 +128,7 @@ Result<CandumpRecord> parseCandumpLine(std::string_view line, int line_number) {
   if ((!direction.empty() && direction != "R" && direction != "T") || !nextToken(rest).empty()) {
     return lineError(line_number, "unexpected text after the frame");
   }
+  rec.direction = direction.empty() ? '\0' : direction.front();
 
   // Timestamp.
   const std::size_t dot = ts.find('.');
@@ -253,6 +254,10 @@ void writeCandumpLog(std::ostream& out, std::span<const CandumpRecord> records) 
     f.timestamp_ns = r.t_ns;
     const std::size_t n = formatCandump(f, r.ifaceView(), buf);
     out.write(buf.data(), static_cast<std::streamsize>(n));
+    if (r.direction == 'R' || r.direction == 'T') {
+      out.put(' ');
+      out.put(r.direction);
+    }
     out.put('\n');
   }
 }

@@ -16,3 +16,9 @@ ssl_add_test(ssl_homing_service_threads_test
   SOURCES homing_service_threads_test.cpp
   LIBS ssl::homing_service ssl::hal_mock ssl::sim_io
   LABELS tsan)
+
+# Record a simulated lock-step run, replay it to the same outputs; damaged recordings.
+ssl_add_test(ssl_record_replay_test
+  SOURCES record_replay_test.cpp
+  LIBS ssl::homing_service ssl::recording ssl::hal_mock ssl::sim_io
+  LABELS integration)

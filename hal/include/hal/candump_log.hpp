@@ -20,11 +20,13 @@ namespace ssl::hal {
 // (uppercase when written; '.' separators accepted when read). Remote frames are 'R'
 // optionally followed by the length digit; error frames are 8-digit ids with CAN_ERR_FLAG
 // (0x20000000) set. A trailing direction token (R or T, as asc2log and `candump -x` write)
-// is accepted and ignored. CAN FD lines ("##") are refused with an error.
+// is accepted and kept in `direction` (the service's recordings use it to tell what the bus
+// received from what the service sent). CAN FD lines ("##") are refused with an error.
 struct CandumpRecord {
   std::int64_t t_ns = 0;         // the log's clock (candump writes wall-clock time)
   std::array<char, 16> iface{};  // NUL-terminated, at most 15 characters (IFNAMSIZ)
   CanFrame frame;                // frame.timestamp_ns == t_ns
+  char direction = 0;            // 'R' (received), 'T' (transmitted), 0: the line had none
 
   [[nodiscard]] std::string_view ifaceView() const;
 };
@@ -42,7 +44,7 @@ Result<CandumpRecord> parseCandumpLine(std::string_view line, int line_number);
 // Reads a whole log (blank lines skipped). Errors are "SOURCE:LINE: message".
 Result<std::vector<CandumpRecord>> readCandumpLog(std::istream& in, std::string_view source_name);
 
-// Writes records, one line each.
+// Writes records, one line each (with " R" / " T" after the frame when `direction` is set).
 void writeCandumpLog(std::ostream& out, std::span<const CandumpRecord> records);
 
 }  // namespace ssl::hal

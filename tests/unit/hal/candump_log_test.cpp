@@ -148,6 +148,19 @@ TEST(Candump, AcceptsTheDirectionTokenOfAsc2log) {
   EXPECT_FALSE(parseCandumpLine("(1.000000) can0 123#00 X", 1).ok());
 }
 
+// The direction is kept (recordings tell received from sent frames by it) and written back.
+TEST(Candump, KeepsAndWritesTheDirection) {
+  EXPECT_EQ(parseCandumpLine("(1.000000) can0 123#00 R", 1)->direction, 'R');
+  EXPECT_EQ(parseCandumpLine("(1.000000) can0 123#00 T", 1)->direction, 'T');
+  EXPECT_EQ(parseCandumpLine("(1.000000) can0 123#00", 1)->direction, '\0');
+  std::istringstream in("(1.000000) can0 123#00 T\n(2.000000) can0 456#01\n");
+  const auto records = readCandumpLog(in, "x.log");
+  ASSERT_TRUE(records.ok()) << records.error().message;
+  std::ostringstream out;
+  writeCandumpLog(out, *records);
+  EXPECT_EQ(out.str(), "(0000000001.000000) can0 123#00 T\n(0000000002.000000) can0 456#01\n");
+}
+
 // Our log through can-utils and back: log2asc must read what we write, and we must read
 // what asc2log writes. asc2log re-bases the timestamps on the current date, so only the
 // intervals, ids and data are compared.
