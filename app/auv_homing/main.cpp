@@ -299,23 +299,32 @@ void printRecorderSummary(const ssl::recording::Recorder& r) {
       ms(r.writeTimes().percentileNs(0.99)));
 }
 
-void printReplaySummary(const ssl::recording::ReplayHal& r) {
+void printReplaySummary(const ssl::recording::ReplayHal& r, bool lockstep) {
   const ssl::recording::ReplayCounters& c = r.counters();
   const ssl::recording::ReplaySendCounters s = r.sendCounters();
   std::printf(
       "auv-homing: replay: %llu frames delivered (%llu unreadable, %llu dropped, %llu manifest "
-      "lines refused), %llu CAN frames received (%llu bad log lines)\n"
-      "auv-homing: replay: the service sent %llu CAN frames: %llu as recorded, %llu differ, "
-      "%llu beyond the recording (%llu recorded sends replayed)\n",
+      "lines refused), %llu CAN frames received (%llu bad log lines)\n",
       static_cast<unsigned long long>(c.frames_delivered),
       static_cast<unsigned long long>(c.frames_unreadable),
       static_cast<unsigned long long>(c.frames_dropped),
       static_cast<unsigned long long>(c.manifest_errors),
       static_cast<unsigned long long>(c.can_delivered),
-      static_cast<unsigned long long>(c.can_bad_lines), static_cast<unsigned long long>(s.sent),
-      static_cast<unsigned long long>(s.as_recorded), static_cast<unsigned long long>(s.differing),
-      static_cast<unsigned long long>(s.unrecorded),
-      static_cast<unsigned long long>(c.can_sends_recorded));
+      static_cast<unsigned long long>(c.can_bad_lines));
+  if (lockstep) {
+    std::printf(
+        "auv-homing: replay: the service sent %llu CAN frames: %llu as recorded, %llu differ, "
+        "%llu beyond the recording (%llu recorded sends replayed)\n",
+        static_cast<unsigned long long>(s.sent), static_cast<unsigned long long>(s.as_recorded),
+        static_cast<unsigned long long>(s.differing), static_cast<unsigned long long>(s.unrecorded),
+        static_cast<unsigned long long>(c.can_sends_recorded));
+  } else {
+    // Paced, the service's threads run on the wall clock: its sends cannot fall on the
+    // recorded microsecond, so only the counts are worth a line.
+    std::printf("auv-homing: replay: the service sent %llu CAN frames (%llu recorded)\n",
+                static_cast<unsigned long long>(s.sent),
+                static_cast<unsigned long long>(c.can_sends_recorded));
+  }
 }
 
 int run(const Options& o) {
@@ -690,7 +699,7 @@ int run(const Options& o) {
   }
   printSummary(**service, summary);
   if (recorder) printRecorderSummary(*recorder);
-  if (replay) printReplaySummary(*replay);
+  if (replay) printReplaySummary(*replay, lockstep);
   return rt_failed.load() ? 1 : 0;
 }
 

@@ -22,3 +22,12 @@ ssl_add_test(ssl_record_replay_test
   SOURCES record_replay_test.cpp
   LIBS ssl::homing_service ssl::recording ssl::hal_mock ssl::sim_io
   LABELS integration)
+
+# The same through the executable: auv-homing --record, then --replay --as-fast-as-possible.
+ssl_add_test(ssl_record_replay_cli_test
+  SOURCES record_replay_cli_test.cpp
+  LIBS
+  LABELS integration)
+add_dependencies(ssl_record_replay_cli_test auv-homing)
+target_compile_definitions(ssl_record_replay_cli_test PRIVATE
+  SSL_AUV_HOMING="$<TARGET_FILE:auv-homing>")
