@@ -334,8 +334,9 @@ bool writeFastRows(FILE* file, const std::uint8_t* data, int width, int height,
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
-  // Up filter + run-length zlib: on the simulator's noisy 640x480 frames about 10x less CPU
-  // than the default (level 6, adaptive filters) for a file as small (46 % of raw vs 49 %).
+  // Up filter + run-length zlib: on the simulator's noisy 640x480 frames 2.9 ms of CPU
+  // instead of the default's 56 ms (level 6, adaptive filters), for a file of 46 % of the raw
+  // size instead of 45 % (tests/bench/record_bench.cpp).
   png_set_filter(png, 0, PNG_FILTER_UP);
   png_set_compression_strategy(png, Z_RLE);
   png_set_compression_level(png, 1);

@@ -24,7 +24,7 @@ Result<Image<std::uint8_t>> decodeImage(const std::uint8_t* bytes, std::size_t s
 
 Status writePgm(const std::string& path, ImageView<const std::uint8_t> image);
 Status writePng(const std::string& path, ImageView<const std::uint8_t> image);
-// The same, tuned for speed (Up filter, run-length zlib): what recordings use. About 10x less
+// The same, tuned for speed (Up filter, run-length zlib): what recordings use. About 20x less
 // CPU than writePng on noisy camera frames, for a file about as small.
 Status writePngFast(const std::string& path, ImageView<const std::uint8_t> image);
 // RGB (3 bytes per pixel, packed rows of 3 * width), for detection overlays.

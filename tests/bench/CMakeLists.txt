@@ -34,3 +34,9 @@ add_executable(service-support-bench service_support_bench.cpp)
 target_link_libraries(service-support-bench PRIVATE ssl::telemetry ssl::os_support
   ssl::service_config benchmark::benchmark ssl::warnings)
 target_compile_definitions(service-support-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# record-bench: recording's costs: the vision thread's tap against a plain copy, PNG (default,
+# fast) and raw encode + write per frame, a replay's decode.
+add_executable(record-bench record_bench.cpp)
+target_link_libraries(record-bench PRIVATE ssl::recording ssl::appcommon ssl::sim ssl::sim_io
+  benchmark::benchmark ssl::warnings)
+target_compile_definitions(record-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
