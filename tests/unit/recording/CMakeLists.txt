@@ -3,3 +3,10 @@ ssl_add_test(ssl_recording_manifest_test
   SOURCES recording_manifest_test.cpp
   LIBS ssl::recording
   LABELS unit)
+
+# The recorder's handoff under threads: a vision and a CAN producer against the writer thread
+# (what CI runs under ThreadSanitizer: label tsan).
+ssl_add_test(ssl_recorder_threads_test
+  SOURCES recorder_threads_test.cpp
+  LIBS ssl::recording ssl::appcommon ssl::hal
+  LABELS tsan)
