@@ -10,3 +10,9 @@ ssl_add_test(ssl_recorder_threads_test
   SOURCES recorder_threads_test.cpp
   LIBS ssl::recording ssl::appcommon ssl::hal
   LABELS tsan)
+
+# A paced replay's feeder against a vision and a CAN consumer thread (label tsan).
+ssl_add_test(ssl_replay_threads_test
+  SOURCES replay_threads_test.cpp
+  LIBS ssl::recording ssl::hal
+  LABELS tsan)
