@@ -74,6 +74,22 @@ TEST(ImageIo, PngRoundTripGrey) {
   expectSame(img, *back);
 }
 
+// The recorder's fast PNG: lossless too, from a strided view; a path it cannot create is an
+// error naming it.
+TEST(ImageIo, FastPngRoundTripGrey) {
+  const Image<std::uint8_t> img = testImage(41, 19);  // stride (64-byte rows) != width
+  const std::string path = tempPath(".png");
+  ASSERT_TRUE(writePngFast(path, img.view()).ok());
+  const auto back = readImage(path);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  expectSame(img, *back);
+  const Status bad = writePngFast("/nonexistent-dir/x.png", img.view());
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message.rfind("/nonexistent-dir/x.png: cannot create", 0), 0U)
+      << bad.error().message;
+  EXPECT_FALSE(writePngFast(path, ImageView<const std::uint8_t>{}).ok());
+}
+
 TEST(ImageIo, PngRgbIsReadAsBt601Luma) {
   const int w = 5;
   const int h = 3;
