@@ -511,6 +511,11 @@ int run(const Options& o) {
                                  lights_line.get()};
   }
 
+  // A replay keeps the tick it was recorded with.
+  const std::int64_t lockstep_tick_ns = replay && replay->manifest().header.tick_ns > 0
+                                            ? replay->manifest().header.tick_ns
+                                            : kLockstepTickNs;
+
   // Recording: taps between the service and its camera and bus (declared before the service,
   // which sends a last zero through them when it is destroyed).
   std::unique_ptr<ssl::recording::Recorder> recorder;
@@ -527,10 +532,7 @@ int run(const Options& o) {
     h.frame_rate_hz = fmt.frame_rate_hz;
     h.format = o.record_format;
     h.start_ns = clock->nowNs();
-    h.tick_ns = lockstep ? (replay && replay->manifest().header.tick_ns > 0
-                                ? replay->manifest().header.tick_ns
-                                : kLockstepTickNs)
-                         : 0;
+    h.tick_ns = lockstep ? lockstep_tick_ns : 0;
     std::error_code ec;
     h.config_path = std::filesystem::absolute(cfg.path, ec).string();
     if (const ssl::Result<std::uint64_t> hash = ssl::recording::hashFile(cfg.path); hash) {
@@ -638,9 +640,6 @@ int run(const Options& o) {
   if (recorder && !lockstep) recorder->start();
   if (lockstep) {
     // Lock-step: the recorder writes between ticks, in this thread (nothing is dropped).
-    const std::int64_t tick_ns = replay && replay->manifest().header.tick_ns > 0
-                                     ? replay->manifest().header.tick_ns
-                                     : kLockstepTickNs;
     summary = ssl::service::runLockstep(
         **service, *clock,
         [&](std::int64_t dt) {
@@ -651,9 +650,10 @@ int run(const Options& o) {
           }
           if (recorder) recorder->drain();
         },
-        ro, g_stop, tick_ns);
+        ro, g_stop, lockstep_tick_ns);
   } else if (replay) {
     // The feeder hands frames and CAN lines over as the paced clock reaches them.
+    paced_clock->start();
     std::atomic<bool> feed_stop{false};
     std::thread feeder([&] {
       while (!feed_stop.load(std::memory_order_relaxed)) {

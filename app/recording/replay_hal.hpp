@@ -20,17 +20,27 @@
 
 namespace ssl::recording {
 
-// A clock that runs at the rate of `base` from the recording's start: the time a paced
-// replay gives the service, so the recorded timestamps fall due at the recorded pace.
+// The time a paced replay gives the service: the recording's start_ns until start(), then
+// running at the rate of `base`, so the recorded timestamps fall due at the recorded pace.
+// Held at the start while the service is set up (the detector and the particle filter take
+// a while), so the first frames do not all fall due at once. start() before the threads
+// that read it are started.
 class PacedClock final : public hal::Clock {
  public:
-  PacedClock(const hal::Clock& base, std::int64_t start_ns)
-      : base_(base), offset_ns_(start_ns - base.nowNs()) {}
-  [[nodiscard]] std::int64_t nowNs() const override { return base_.nowNs() + offset_ns_; }
+  PacedClock(const hal::Clock& base, std::int64_t start_ns) : base_(base), start_ns_(start_ns) {}
+  void start() {
+    offset_ns_ = start_ns_ - base_.nowNs();
+    started_ = true;
+  }
+  [[nodiscard]] std::int64_t nowNs() const override {
+    return started_ ? base_.nowNs() + offset_ns_ : start_ns_;
+  }
 
  private:
   const hal::Clock& base_;
-  std::int64_t offset_ns_;
+  std::int64_t start_ns_;
+  std::int64_t offset_ns_ = 0;
+  bool started_ = false;
 };
 
 // Feeder-side counters (exact once the feeder has stopped).

@@ -79,6 +79,8 @@ TEST(ReplayThreads, PacedReplayDeliversTheRecordingToConsumerThreads) {
   ASSERT_TRUE(r) << r.error().message;
   ReplayHal& replay = **r;
 
+  EXPECT_EQ(clock.nowNs(), kStartNs);  // held at the start until start()
+  clock.start();
   std::atomic<bool> fed{false};
   std::thread feeder([&] {
     while (!replay.exhausted()) {
