@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "control/angle.hpp"
@@ -91,6 +92,7 @@ void HomingController::enter(HomingState s, std::int64_t now_ns, double yaw_rad)
     case HomingState::kHome:
       blind_ = false;
       last_surge_n_ = 0.0;
+      closest_range_m_ = std::numeric_limits<double>::infinity();
       surge_pid_.reset();
       sway_pid_.reset();
       break;
@@ -198,7 +200,10 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
         enter(HomingState::kDocked, now, yaw);
       } else if (!seen) {
         // Docking: the camera loses the target at close range; keep going blind a while.
-        const bool may_go_blind = dock && last_range_m_ <= c.home.dock_blind_range_m;
+        // Once this approach has been inside the blind range, a last estimate farther out
+        // does not cancel it: near the board a lone pattern, half out of the view, can put
+        // the estimate back out (scenario D: 1.18 m after 1.03 m, then lost -> LOST).
+        const bool may_go_blind = dock && closest_range_m_ <= c.home.dock_blind_range_m;
         if (may_go_blind && !blind_) {
           blind_ = true;
           blind_since_ns_ = now;
@@ -274,6 +279,7 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
         surge = gate * (dock ? std::max(pid, c.home.dock_min_surge_n) : pid);
         sway = sway_pid_.update(0.0, -lateral, dt_s);
         last_range_m_ = range;
+        closest_range_m_ = std::min(closest_range_m_, range);
         last_surge_n_ = surge;
       } else if (blind_) {
         // Dead reckoning of the last half metre: the depth demand held; the line of sight

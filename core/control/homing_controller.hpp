@@ -146,7 +146,8 @@ class HomingController {
   bool aligned_ = false;
   // HOME
   double last_range_m_ = 0.0;
-  double last_surge_n_ = 0.0;  // the surge force of the last step with the target seen
+  double last_surge_n_ = 0.0;     // the surge force of the last step with the target seen
+  double closest_range_m_ = 0.0;  // the closest range seen since entering HOME
   std::int64_t blind_since_ns_ = 0;
   bool blind_ = false;
   // LOST

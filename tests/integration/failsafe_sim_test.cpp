@@ -68,6 +68,7 @@ class FailsafeSim : public ::testing::Test {
 
   // Runs lock-step until `seconds`, calling `schedule(t_s)` before every tick (the faults).
   void run(double seconds, const std::function<void(double)>& schedule) {
+    ASSERT_NE(service_, nullptr) << "build() failed";
     RunOptions ro;
     ro.control_rate_hz = 20.0;
     ro.duration_ns = static_cast<std::int64_t>(seconds * 1e9);
@@ -325,12 +326,14 @@ TEST_F(FailsafeSim, CanBusOffStopsAndRecovers) {
   EXPECT_GT(escMax(*left, 25.0), 0.01);
 }
 
-// Depth limit below the start depth (1 m): the vehicle ascends (not SAFE: the mission goes
-// on) and stays within the limit's band afterwards.
+// Depth limit above the start depth (1 m): the vehicle ascends (not SAFE: the mission goes
+// on) and stays within the limit's band afterwards. The depth controller's own limit may not
+// be deeper than the failsafe's (refused by the configuration), so it is the same 0.8 m.
 TEST_F(FailsafeSim, DepthLimitAscendsAndHolds) {
   build(2.0, [](ServiceParams& p) {
     p.controller.failsafe.max_depth_m = 0.8;
     p.controller.failsafe.depth_hysteresis_m = 0.2;
+    p.controller.depth.max_depth_m = 0.8;
   });
   run(25.0, [](double) {});
   EXPECT_FALSE(everIn(HomingState::kSafe, 1.0, 25.0));

@@ -209,6 +209,28 @@ TEST(HomingController, LostGoesBackToSearchAfterTheTimeout) {
   EXPECT_EQ(sim.history.back().state, HomingState::kSearch);
 }
 
+// Docking: once the approach has been inside the blind range, a last estimate farther out
+// (a lone pattern half out of the view near the board: scenario D) does not cancel the
+// blind approach when the target is then lost; without having been inside, it is LOST.
+TEST(HomingController, DockBlindRangeOnceReachedStaysEligible) {
+  for (const bool reached : {true, false}) {
+    ControllerConfig c = testConfig();
+    c.home.standoff_m = 0.0;
+    c.home.dock_blind_range_m = 1.1;
+    c.home.dock_blind_timeout_s = 2.0;
+    Sim sim(c);
+    placeTarget(sim, 0.0, 3.0);
+    ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
+    const auto at = [](double x) {
+      return [x](ControllerInputs& in) { in.target.p_vehicle_target_m = Eigen::Vector3d(x, 0, 0); };
+    };
+    if (reached) EXPECT_EQ(sim.step(at(1.0)).state, HomingState::kHome);
+    EXPECT_EQ(sim.step(at(1.25)).state, HomingState::kHome);
+    sim.world.target_present = false;
+    EXPECT_EQ(sim.step().state, reached ? HomingState::kHome : HomingState::kLost) << reached;
+  }
+}
+
 // The collision sensor must exceed the threshold (300): 300 itself is not contact.
 TEST(HomingController, HomeGoesToDockedWhenTheCollisionAdcExceedsTheThreshold) {
   Sim sim(testConfig());
