@@ -224,7 +224,9 @@ TEST(HomingController, DockBlindRangeOnceReachedStaysEligible) {
     const auto at = [](double x) {
       return [x](ControllerInputs& in) { in.target.p_vehicle_target_m = Eigen::Vector3d(x, 0, 0); };
     };
-    if (reached) EXPECT_EQ(sim.step(at(1.0)).state, HomingState::kHome);
+    if (reached) {
+      EXPECT_EQ(sim.step(at(1.0)).state, HomingState::kHome);
+    }
     EXPECT_EQ(sim.step(at(1.25)).state, HomingState::kHome);
     sim.world.target_present = false;
     EXPECT_EQ(sim.step().state, reached ? HomingState::kHome : HomingState::kLost) << reached;
