@@ -5,6 +5,7 @@ project(ssl-homing VERSION 0.1.0 DESCRIPTION "Self-similar landmark homing for A
 option(SSL_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(SSL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SSL_BUILD_BENCH "Build the Google Benchmark suite (ssl-bench)" ON)
+option(SSL_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; preset fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,6 +23,11 @@ target_compile_options(ssl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow 
   -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
   -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
   $<$<BOOL:${SSL_WERROR}>:-Werror>)
+# GCC's -Wdouble-promotion flags float operands promoted in arithmetic (the accident it is
+# meant to catch, kept by the GCC builds); clang's also flags every deliberate widening
+# initialisation (`const double c = cos_[i]`, `double{f}`), which the code uses to compute in
+# double on float data. The clang builds (the fuzz preset) keep GCC's meaning by not using it.
+target_compile_options(ssl_warnings INTERFACE $<$<CXX_COMPILER_ID:Clang>:-Wno-double-promotion>)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
@@ -35,6 +41,13 @@ add_subdirectory(drivers)
 add_subdirectory(sim)
 add_subdirectory(app)
 add_subdirectory(systemd)
+
+if(SSL_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SSL_BUILD_FUZZ needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(SSL_BUILD_TESTS)
   enable_testing()

@@ -5,13 +5,6 @@
 #include <cmath>
 
 namespace ssl::tracking {
-namespace {
-
-// Detectability of a pattern that projects into the image but is below the size or beyond the
-// view-angle limit, relative to detection_probability.
-constexpr double marginal_ = 0.5;
-
-}  // namespace
 
 Result<TargetProjector> TargetProjector::create(const geometry::CameraModel& camera,
                                                 const TargetGeometry& target,
