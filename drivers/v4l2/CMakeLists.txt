@@ -2,6 +2,7 @@
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 add_library(ssl_v4l2
   src/buffer_check.cpp
+  src/frame_conversion.cpp
   src/luma_copy.cpp
   src/mjpeg_decoder.cpp
   src/pixel_format.cpp

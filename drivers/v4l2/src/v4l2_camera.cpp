@@ -12,8 +12,7 @@
 #include <ctime>
 #include <utility>
 
-#include "drivers/buffer_check.hpp"
-#include "drivers/luma_copy.hpp"
+#include "drivers/frame_conversion.hpp"
 #include "drivers/sys_error.hpp"
 
 namespace ssl::drivers {
@@ -179,16 +178,10 @@ Status V4l2Camera::open() {
                  std::to_string(config_.height) + " (it offers" + has + ";" + refusals + ")"};
   }
   const LumaSource luma = lumaSource(fmt.fmt.pix.pixelformat);
-  const std::uint32_t min_stride =
-      static_cast<std::uint32_t>(config_.width) *
-      (luma == LumaSource::kPlanar || luma == LumaSource::kJpeg ? 1 : 2);
-  if (luma != LumaSource::kJpeg &&
-      (fmt.fmt.pix.bytesperline < min_stride ||
-       fmt.fmt.pix.sizeimage <
-           fmt.fmt.pix.bytesperline * static_cast<std::uint32_t>(config_.height))) {
-    return Error{who + ": inconsistent format: bytesperline " +
-                 std::to_string(fmt.fmt.pix.bytesperline) + ", sizeimage " +
-                 std::to_string(fmt.fmt.pix.sizeimage)};
+  if (Status s = checkFrameLayout(
+          {luma, config_.width, config_.height, fmt.fmt.pix.bytesperline, fmt.fmt.pix.sizeimage});
+      !s) {
+    return Error{who + ": " + s.error().message};
   }
 
   // --- Frame rate: the camera may round it (vivid gives 25 for 30); format() tells.
@@ -360,49 +353,27 @@ void V4l2Camera::tryReopen(std::int64_t now_ns) {
 hal::IoResult V4l2Camera::deliver(Buffer& b, std::uint32_t index, const void* v4l2_buf,
                                   hal::CameraFrame& frame) {
   const auto& vb = *static_cast<const v4l2_buffer*>(v4l2_buf);
-  const BufferVerdict verdict =
-      checkBuffer({vb.flags, vb.bytesused, static_cast<std::uint32_t>(b.length)},
-                  negotiated_.sizeimage, luma_ == LumaSource::kJpeg);
+  const FrameLayout layout{luma_, config_.width, config_.height, negotiated_.bytesperline,
+                           negotiated_.sizeimage};
   ImageView<const std::uint8_t> image;
-  switch (verdict) {
-    case BufferVerdict::kGood:
+  switch (convertFrame(layout, {vb.flags, vb.bytesused, static_cast<std::uint32_t>(b.length)},
+                       static_cast<const std::uint8_t*>(b.map), b.luma.view(),
+                       jpeg_ ? &*jpeg_ : nullptr, image)) {
+    case FrameVerdict::kGood:
       break;
-    case BufferVerdict::kErrorFlag:
+    case FrameVerdict::kErrorFlag:
       ++counters_.dropped_error_flag;
       return hal::IoResult::kWouldBlock;
-    case BufferVerdict::kShort:
+    case FrameVerdict::kShort:
       ++counters_.dropped_short;
       return hal::IoResult::kWouldBlock;
-    case BufferVerdict::kWrongSize:
+    case FrameVerdict::kWrongSize:
       ++counters_.dropped_size;
       return hal::IoResult::kWouldBlock;
-  }
-  const auto* data = static_cast<const std::uint8_t*>(b.map);
-  switch (luma_) {
-    case LumaSource::kPlanar:
-      image = {data, config_.width, config_.height,
-               static_cast<std::ptrdiff_t>(negotiated_.bytesperline)};
-      break;
-    case LumaSource::kPackedY0:
-    case LumaSource::kPackedY1:
-      copyPackedLuma(data, negotiated_.bytesperline, luma_ == LumaSource::kPackedY1 ? 1 : 0,
-                     b.luma.view());
-      image = b.luma.view();
-      break;
-    case LumaSource::kJpeg:
-      switch (jpeg_->decodeLuma(data, vb.bytesused, b.luma.view())) {
-        case JpegResult::kOk:
-          break;
-        case JpegResult::kCorrupt:
-          ++stats_.dropped_corrupt;
-          return hal::IoResult::kWouldBlock;
-        case JpegResult::kWrongSize:
-          ++counters_.dropped_size;
-          return hal::IoResult::kWouldBlock;
-      }
-      image = b.luma.view();
-      break;
-    case LumaSource::kUnsupported:
+    case FrameVerdict::kCorrupt:
+      ++stats_.dropped_corrupt;
+      return hal::IoResult::kWouldBlock;
+    case FrameVerdict::kUnsupported:
       return hal::IoResult::kError;
   }
   // Monotonic buffer timestamps are the driver's capture time; others (COPY from an M2M

@@ -1,0 +1,52 @@
+# auv-homing on the simulator: the README's main job (`auv-homing --config config/auv-homing.yaml`)
+# and the desktop default. The paper's experiment A in its test tank (sim/config/tank.yaml) with
+# a Starbug-like vehicle (sim/config/starbug.yaml). Loaded by ssl::config::loadServiceConfig
+# (app/config/service_config.hpp); relative paths are relative to this file's folder.
+# With hal: sim, what the simulator defines is taken from it unless given here: the camera
+# model and mount, the target, the thrusters' allocation matrix.
+hal: sim
+
+sim:
+  vehicle: ../sim/config/starbug.yaml
+  world: ../sim/config/tank.yaml
+  seed: 1
+  realtime: true          # false: lock-step, deterministic, as fast as the CPU allows
+  duration_s: 0           # 0: until SIGINT / SIGTERM
+
+# target: default         # or a target file; absent with hal: sim: the world's target
+
+vision:
+  full_frame_every: 10    # a full-frame search at least every 10th frame (the paper's)
+  roi_size_px: 100        # else 100x100 ROIs around the predicted landmarks...
+  roi_radius_scale: 3.0   # ...grown to 3 x the predicted radius for close patterns
+  min_confidence_for_roi: 0.3  # below this tracker confidence: full frames
+
+can:
+  node_id: 1              # ours; the simulated nodes are 10 (AHRS), 11 (pressure), 12 (ADC), 20+ (ESCs)
+  imu: {node_id: 10}
+  depth: {node_id: 11, water_density_kg_m3: 1000.0}   # the tank is fresh water
+  collision: {node_id: 12}
+
+# A desktop: the normal scheduler, no locked memory (an unprivileged user gets neither).
+threads:
+  lock_memory: false
+  require_rt: false
+  vision: {sched: other}
+  tracker: {sched: other}
+  control: {sched: other}
+  can: {sched: other}
+  telemetry: {sched: other}
+
+tracker:
+  num_particles: 1000
+  seed: 1
+
+controller:               # app/config/controller_yaml.hpp; the allocation comes from the simulator
+  period_s: 0.05          # 20 Hz
+  search: {yaw_rate_rad_s: 0.2, depths_m: [1.0]}
+  home: {standoff_m: 2.0}   # the paper's experiment A
+  docked: {collision_threshold_adc: 300}
+
+telemetry:
+  path: ../build/auv-homing-telemetry.csv   # plot: scripts/plot-telemetry.py FILE OUTDIR
+  rate_hz: 20

@@ -1,0 +1,102 @@
+# Homing controller configuration: every key, with the defaults of ControllerConfig, for a
+# "vectored six" vehicle (four horizontal thrusters at the corners pointing 45 degrees inwards,
+# two vertical ones). Units are in the key names; frames: vehicle x forward, y right, z down.
+# Loaded by ssl::config::loadControllerYaml (app/config/controller_yaml.hpp); the tests check
+# that it equals the configuration of the controller's closed-loop tests.
+period_s: 0.05          # nominal step period (20 Hz)
+max_dt_s: 0.5           # a longer gap between steps counts as this much
+target:
+  min_confidence: 0.5   # the tracker's estimate counts as "seen" from this confidence...
+  max_age_s: 0.5        # ...and at most this old
+search:
+  yaw_rate_rad_s: 0.2   # constant spin (> 0 turns right)
+  max_yaw_lead_rad: 0.5
+  depths_m: [1.0, 2.0, 3.0]
+  depth_step: full_turn  # full_turn | timer
+  step_period_s: 60.0    # for timer
+align:
+  tolerance_rad: 0.0873  # 5 degrees...
+  dwell_s: 1.0           # ...for this long -> HOME
+home:
+  standoff_m: 2.0        # 0: dock
+  max_bearing_for_surge_rad: 0.5
+  track_target_depth: true
+  depth_offset_m: 0.0
+  dock_min_surge_n: 10.0
+  dock_blind_range_m: 0.6
+  dock_blind_timeout_s: 5.0
+docked:
+  collision_threshold_adc: 300
+  action: hold           # stop | hold | back_off
+  backoff_surge_n: 10.0
+  backoff_s: 3.0
+lost:
+  timeout_s: 10.0
+safe:
+  surface_heave_n: 20.0
+depth:
+  min_depth_m: 0.3
+  max_depth_m: 10.0
+  ascend_heave_n: 20.0
+yaw_pid:                 # rad -> N m
+  kp: 8.0
+  ki: 0.8
+  kd: 6.0
+  output_min: -10.0
+  output_max: 10.0
+  rate_limit_per_s: 40.0
+  derivative_filter_s: 0.1
+  anti_windup: back_calculation   # none | clamp | back_calculation
+  tracking_gain_per_s: 0.0        # 0: ki / kp
+  integral_limit: 0.0             # 0: none
+  integral_zone: 0.35
+  wrap_angle: true
+depth_pid:               # m -> N (+ down)
+  kp: 40.0
+  ki: 4.0
+  kd: 40.0
+  output_min: -40.0
+  output_max: 40.0
+  rate_limit_per_s: 100.0
+  derivative_filter_s: 0.15
+  integral_zone: 0.3
+surge_pid:               # range error m -> N
+  kp: 20.0
+  ki: 1.0
+  kd: 30.0
+  output_min: -30.0
+  output_max: 30.0
+  rate_limit_per_s: 60.0
+  derivative_filter_s: 0.2
+  integral_limit: 10.0
+  integral_zone: 0.3
+sway_pid:                # lateral offset m -> N
+  kp: 10.0
+  kd: 20.0
+  output_min: -15.0
+  output_max: 15.0
+  rate_limit_per_s: 40.0
+  derivative_filter_s: 0.2
+allocation:
+  thrusters:             # position of the thruster, direction of its thrust at command +1
+    - {position_m: [0.3, 0.2, 0.0], direction: [1, -1, 0], max_thrust_n: 25.0}
+    - {position_m: [0.3, -0.2, 0.0], direction: [1, 1, 0], max_thrust_n: 25.0}
+    - {position_m: [-0.3, 0.2, 0.0], direction: [1, 1, 0], max_thrust_n: 25.0}
+    - {position_m: [-0.3, -0.2, 0.0], direction: [1, -1, 0], max_thrust_n: 25.0}
+    - {position_m: [0.0, 0.2, 0.0], direction: [0, 0, 1], max_thrust_n: 25.0}
+    - {position_m: [0.0, -0.2, 0.0], direction: [0, 0, 1], max_thrust_n: 25.0}
+  weights: [1, 1, 1, 1, 1, 1]
+  axis_priority: {surge: 2, sway: 2, heave: 1, roll: 0, pitch: 0, yaw: 0}
+failsafe:
+  imu_timeout_s: 0.5
+  depth_timeout_s: 1.0
+  camera_timeout_s: 1.0
+  switch_timeout_s: 1.0  # kill switch and leak sensor inputs
+  max_depth_m: 20.0
+  depth_hysteresis_m: 0.5
+  mission_time_limit_s: 0.0  # 0: none
+  mission_time_action: surface   # stop | surface
+  sensor_silent_action: stop
+  latch_sensor_silence: true
+  abort_action: surface
+  can_recovery_s: 1.0
