@@ -152,6 +152,15 @@ Result<CandumpRecord> parseCandumpLine(std::string_view line, int line_number) {
     return lineError(line_number,
                      "interface name \"" + std::string(iface) + "\" is longer than 15");
   }
+  // What Linux accepts as a name (dev_valid_name: no '/' or ':'), and no control character:
+  // a NUL would cut the name short (ifaceView) and the record could not be written back.
+  const auto bad = std::find_if(iface.begin(), iface.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u < 0x20 || u == 0x7f || c == '/' || c == ':';
+  });
+  if (bad != iface.end()) {
+    return lineError(line_number, "interface name has a control character, '/' or ':'");
+  }
   std::copy(iface.begin(), iface.end(), rec.iface.begin());
 
   // Frame.

@@ -14,10 +14,13 @@ Status checkFrameLayout(const FrameLayout& layout) {
   }
   if (layout.luma == LumaSource::kUnsupported) return Error{"unsupported pixel format"};
   if (layout.luma == LumaSource::kJpeg) return {};  // the decoder checks the size itself
-  const std::uint32_t min_stride =
-      static_cast<std::uint32_t>(layout.width) * (layout.luma == LumaSource::kPlanar ? 1 : 2);
-  if (layout.bytesperline < min_stride ||
-      layout.sizeimage < layout.bytesperline * static_cast<std::uint32_t>(layout.height)) {
+  // In 64 bits: bytesperline x height wraps in 32 (0x40000000 x 516 is 0 mod 2^32), and a
+  // wrapped product let any sizeimage pass while the rows reached 2^30 bytes apart.
+  const std::uint64_t min_stride =
+      static_cast<std::uint64_t>(layout.width) * (layout.luma == LumaSource::kPlanar ? 1 : 2);
+  const std::uint64_t rows_bytes =
+      std::uint64_t{layout.bytesperline} * static_cast<std::uint64_t>(layout.height);
+  if (layout.bytesperline < min_stride || layout.sizeimage < rows_bytes) {
     return Error{"inconsistent format: bytesperline " + std::to_string(layout.bytesperline) +
                  ", sizeimage " + std::to_string(layout.sizeimage)};
   }

@@ -36,7 +36,9 @@ inline constexpr std::size_t kCandumpMaxLine = 64;
 // or the interface name is longer than 15. No allocation: usable from the loop.
 std::size_t formatCandump(const CanFrame& frame, std::string_view iface, std::span<char> out);
 
-// Parses one line; the error says what is wrong, prefixed with "line N".
+// Parses one line; the error says what is wrong, prefixed with "line N". The interface name
+// is refused when longer than 15 or holding a control character, '/' or ':' (what Linux
+// refuses too): every record read can be written back by formatCandump.
 Result<CandumpRecord> parseCandumpLine(std::string_view line, int line_number);
 
 // Reads a whole log (blank lines skipped). Errors are "SOURCE:LINE: message".

@@ -10,7 +10,7 @@ ssl_add_test(ssl_can_error_report_test
   LABELS unit)
 
 ssl_add_test(ssl_v4l2_formats_test
-  SOURCES v4l2_formats_test.cpp
+  SOURCES v4l2_formats_test.cpp frame_conversion_test.cpp
   LIBS ssl::v4l2
   LABELS unit)
 

@@ -106,6 +106,21 @@ TEST(Candump, ErrorsNameTheLineAndTheProblem) {
   EXPECT_EQ(log.error().message.rfind("dive.log:3: ", 0), 0u) << log.error().message;
 }
 
+// Found by candump_log_fuzzer: an interface name starting with NUL bytes was accepted, read
+// back as "" (ifaceView stops at the NUL) and formatCandump refused to write the record.
+TEST(Candump, RefusesInterfaceNamesItCouldNotWriteBack) {
+  const std::string fuzz_input("(169.123456)\t\0\0\0$0 123#", 23);
+  std::istringstream in(fuzz_input);
+  const auto log = readCandumpLog(in, "fuzz.log");
+  ASSERT_FALSE(log.ok());
+  EXPECT_EQ(log.error().message, "fuzz.log:1: interface name has a control character, '/' or ':'");
+  for (const char* line :
+       {"(1.000000) ca\x01n0 123#00", "(1.000000) can/0 123#00", "(1.000000) can0:1 123#00"}) {
+    EXPECT_FALSE(parseCandumpLine(line, 1).ok()) << line;
+  }
+  EXPECT_TRUE(parseCandumpLine("(1.000000) vcan-0_a.b 123#00", 1).ok());
+}
+
 TEST(Candump, RoundTripsRandomFrames) {
   std::mt19937 rng(5);
   std::vector<CandumpRecord> records;
