@@ -13,6 +13,9 @@ packages=(
   libeigen3-dev libpng-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format clang-tidy
+  # The fuzz preset (scripts/ci-fuzz.sh): clang 14 and its compiler-rt, which holds libFuzzer
+  # and the ASan/UBSan runtimes clang links.
+  clang libclang-rt-14-dev
   python3-skimage gnome-backgrounds webp
   libgpiod-dev libturbojpeg0-dev
   # can-utils: the hal tests check our candump logs against log2asc/asc2log, and the kernel
