@@ -327,13 +327,15 @@ TEST_F(FailsafeSim, CanBusOffStopsAndRecovers) {
 }
 
 // Depth limit above the start depth (1 m): the vehicle ascends (not SAFE: the mission goes
-// on) and stays within the limit's band afterwards. The depth controller's own limit may not
-// be deeper than the failsafe's (refused by the configuration), so it is the same 0.8 m.
+// on) and stays within the limit's band afterwards. The depth controller's own limits may not
+// be deeper than the failsafe's (refused by the configuration): the same 0.8 m, a 0.7 m
+// search depth; the vehicle starts at 1 m, beyond all of them.
 TEST_F(FailsafeSim, DepthLimitAscendsAndHolds) {
   build(2.0, [](ServiceParams& p) {
     p.controller.failsafe.max_depth_m = 0.8;
     p.controller.failsafe.depth_hysteresis_m = 0.2;
     p.controller.depth.max_depth_m = 0.8;
+    p.controller.search.depths_m = {0.7};
   });
   run(25.0, [](double) {});
   EXPECT_FALSE(everIn(HomingState::kSafe, 1.0, 25.0));
