@@ -157,13 +157,17 @@ Status V4l2Camera::open() {
                    (r == -EBUSY ? " (another process is streaming from it)" : "")};
     }
     if (fmt.fmt.pix.pixelformat != want) {
-      refusals += " " + fourccText(want) + " became " + fourccText(fmt.fmt.pix.pixelformat) + ";";
+      // Appended piecewise: `" " + std::string` trips GCC 12's -Wrestrict false positive at -O3
+      // (PR 105651), which -Werror makes fatal in the release preset.
+      refusals.append(" ").append(fourccText(want)).append(" became ");
+      refusals.append(fourccText(fmt.fmt.pix.pixelformat)).append(";");
       continue;
     }
     if (fmt.fmt.pix.width != static_cast<std::uint32_t>(config_.width) ||
         fmt.fmt.pix.height != static_cast<std::uint32_t>(config_.height)) {
-      refusals += " " + fourccText(want) + " only at " + std::to_string(fmt.fmt.pix.width) + "x" +
-                  std::to_string(fmt.fmt.pix.height) + ";";
+      refusals.append(" ").append(fourccText(want)).append(" only at ");
+      refusals.append(std::to_string(fmt.fmt.pix.width)).append("x");
+      refusals.append(std::to_string(fmt.fmt.pix.height)).append(";");
       continue;
     }
     accepted = true;
@@ -171,9 +175,9 @@ Status V4l2Camera::open() {
   }
   if (!accepted) {
     std::string wanted;
-    for (const std::uint32_t f : config_.pixel_formats) wanted += " " + fourccText(f);
+    for (const std::uint32_t f : config_.pixel_formats) wanted.append(" ").append(fourccText(f));
     std::string has;
-    for (const std::uint32_t f : offered) has += " " + fourccText(f);
+    for (const std::uint32_t f : offered) has.append(" ").append(fourccText(f));
     return Error{who + ": refuses" + wanted + " at " + std::to_string(config_.width) + "x" +
                  std::to_string(config_.height) + " (it offers" + has + ";" + refusals + ")"};
   }
