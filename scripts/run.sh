@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 scripts/install-deps.sh
 cmake --preset release
-cmake --build --preset release
+cmake --build --preset release --target auv-homing   # the main job needs only the service
 
 args=("$@")
 if [ ${#args[@]} -eq 0 ]; then args=(--duration 120); fi
