@@ -43,6 +43,9 @@ mkdir -p /host/run/ssl-vm
 mount -t 9p -o "$p9" vmrun /host/run/ssl-vm || fail "cannot mount the run directory"
 while read -r tag path; do
   [ -n "$tag" ] || continue
+  # A share under /tmp, /run or /var/tmp lands on the tmpfs mounted there above: make its
+  # mount point (elsewhere it exists on the host's /, and mkdir -p leaves it be).
+  mkdir -p "/host$path" 2>/dev/null
   mount -t 9p -o "$p9" "$tag" "/host$path" || fail "cannot mount $tag at $path"
 done </host/run/ssl-vm/mounts
 mount -t proc proc /host/proc
