@@ -29,9 +29,9 @@ bool SimCameraDevice::deliver(const FrameEvent& frame, const SimWorld& world) {
     dropped_no_buffer_.fetch_add(1, std::memory_order_relaxed);
     return false;
   }
-  const std::int64_t t_capture_ns = clock_.nowNs();
   Image<std::uint8_t>& buf = buffers_[static_cast<std::size_t>(index)];
   if (frozen_.load(std::memory_order_relaxed) && have_last_) {
+    const std::int64_t t_capture_ns = clock_.nowNs();
     for (int y = 0; y < buf.height(); ++y) {
       std::copy_n(last_image_.view().row(y), buf.width(), buf.view().row(y));
     }
@@ -39,6 +39,10 @@ bool SimCameraDevice::deliver(const FrameEvent& frame, const SimWorld& world) {
     return true;
   }
   const Image<std::uint8_t> img = world.renderFrame(frame);
+  // Stamped once rendered, as a camera stamps a frame when its exposure is read out: in real
+  // time, rendering takes 13-18 ms of the simulator's CPU, which is not the service's latency
+  // (in lock-step the clock does not move while rendering, so nothing changes there).
+  const std::int64_t t_capture_ns = clock_.nowNs();
   if (img.width() != buf.width() || img.height() != buf.height()) {
     // Cannot happen with a valid configuration; counted like a driver's wrong-size frame.
     dropped_size_.fetch_add(1, std::memory_order_relaxed);
