@@ -381,8 +381,11 @@ void HomingService::canStep(std::int64_t now_ns) {
   std::int64_t oldest_esc_ns = std::numeric_limits<std::int64_t>::max();
   for (std::size_t i = 0; i < params_.thrusters.count; ++i) {
     const hal::Thrusters::EscTelemetry& esc = thrusters_->esc(i);
-    oldest_esc_ns = esc.seen ? std::min(oldest_esc_ns, esc.t_ns) : control::kNeverNs;
-    if (!esc.seen) break;
+    if (!esc.seen) {
+      oldest_esc_ns = control::kNeverNs;  // an ESC never heard from counts from start-up
+      break;
+    }
+    oldest_esc_ns = std::min(oldest_esc_ns, esc.t_ns);
   }
   sensors_.esc_t_ns = oldest_esc_ns;
   (void)sensors_for_control_.write(sensors_);
