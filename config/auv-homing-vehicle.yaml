@@ -38,6 +38,7 @@ can:
   thrusters:
     count: 5               # = controller.allocation (ESC indices 0..4)
     rate_hz: 100
+    send_on_new_setpoint: true  # a new demand goes out at once; the 100 Hz slots are the keep-alive
     priority: 8
     setpoint_timeout_ms: 200   # zero thrust if the controller stalls this long
     limit: [1.0, 1.0, 1.0, 1.0, 0.8]

@@ -629,8 +629,8 @@ class Loader {
     Section m;
     hal::ThrustersConfig& t = c_->can.thrusters;
     if (auto f = open(s, "thrusters",
-                      {"count", "rate_hz", "priority", "setpoint_timeout_ms", "limit", "reversed",
-                       "status_check"},
+                      {"count", "rate_hz", "send_on_new_setpoint", "priority",
+                       "setpoint_timeout_ms", "limit", "reversed", "status_check"},
                       &m)) {
       return f;
     }
@@ -640,6 +640,7 @@ class Loader {
                                 std::to_string(allocated) + " thrusters");
     }
     if (auto f = real(m, "rate_hz", &t.rate_hz, within(50.0, 200.0))) return f;
+    if (auto f = boolean(m, "send_on_new_setpoint", &t.send_on_new_setpoint)) return f;
     if (auto f = integer(m, "priority", 0, 31, &t.priority)) return f;
     if (auto f = millis(m, "setpoint_timeout_ms", &t.setpoint_timeout_ns)) return f;
     if (m.has("limit")) {

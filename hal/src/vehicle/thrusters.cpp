@@ -60,6 +60,7 @@ void Thrusters::setCommand(std::span<const float> normalized, std::int64_t now_n
   }
   setpoint_t_ns_ = now_ns;
   have_setpoint_ = true;
+  if (config_.send_on_new_setpoint && armed_) send_early_ = true;
 }
 
 void Thrusters::poll(std::int64_t now_ns) {
@@ -68,7 +69,16 @@ void Thrusters::poll(std::int64_t now_ns) {
     scheduled_ = true;
     next_send_ns_ = now_ns;
   }
+  if (now_ns < next_send_ns_ && send_early_ && armed_ &&
+      (!sent_once_ || now_ns - last_send_ns_ >= period_ns_ / 2)) {
+    send_early_ = false;
+    ++counters_.early_sends;
+    (void)send(false, now_ns);
+    next_send_ns_ = now_ns + period_ns_;
+    return;
+  }
   if (now_ns < next_send_ns_) return;
+  send_early_ = false;  // the slot sends the newest setpoint anyway
   const bool stale = have_setpoint_ && now_ns - setpoint_t_ns_ > config_.setpoint_timeout_ns;
   if (armed_ && stale) ++counters_.stale_setpoints;
   (void)send(!armed_ || !have_setpoint_ || stale, now_ns);
@@ -80,6 +90,8 @@ void Thrusters::poll(std::int64_t now_ns) {
 }
 
 IoResult Thrusters::send(bool zero, std::int64_t now_ns) {
+  last_send_ns_ = now_ns;
+  sent_once_ = true;
   RawCommand rc;
   rc.count = config_.count;
   for (std::size_t i = 0; i < config_.count; ++i) {

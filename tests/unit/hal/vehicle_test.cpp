@@ -180,6 +180,63 @@ TEST(Thrusters, LatePollSkipsSlotsInsteadOfBursting) {
   EXPECT_EQ(th.counters().commands_sent, 3u);
 }
 
+TEST(Thrusters, NewSetpointGoesOutAtOnceAtMostEveryHalfPeriod) {
+  Rig rig;
+  Thrusters th(rig.node, {.count = 4, .rate_hz = 100.0});
+  th.arm();
+  const std::vector<float> a{0.2f, 0.2f, 0.2f, 0.2f};
+  const std::vector<float> b{0.4f, 0.4f, 0.4f, 0.4f};
+  const std::vector<float> c{0.6f, 0.6f, 0.6f, 0.6f};
+  th.setCommand(a, 0);
+  th.poll(0);  // first send: 1638
+  th.poll(3 * kMs);
+  EXPECT_EQ(th.counters().commands_sent, 1u);
+  th.setCommand(b, 6 * kMs);
+  th.poll(6 * kMs);  // 6 ms after the last send (>= 5): at once, not at the 10 ms slot
+  EXPECT_EQ(th.counters().commands_sent, 2u);
+  EXPECT_EQ(th.lastCommand()[0], 3276);  // lround(0.4 * 8191)
+  EXPECT_EQ(th.counters().early_sends, 1u);
+  th.poll(10 * kMs);  // the keep-alive restarted from 6 ms: next slot 16 ms
+  EXPECT_EQ(th.counters().commands_sent, 2u);
+  th.setCommand(c, 10 * kMs);
+  th.poll(10 * kMs);  // 4 ms after the last send: waits (the bus load stays bounded)
+  EXPECT_EQ(th.counters().commands_sent, 2u);
+  th.poll(11 * kMs);  // 5 ms after: the half period has passed, so it goes now
+  EXPECT_EQ(th.counters().commands_sent, 3u);
+  EXPECT_EQ(th.lastCommand()[0], 4915);  // lround(0.6 * 8191)
+  EXPECT_EQ(th.counters().early_sends, 2u);
+  th.poll(21 * kMs);  // the keep-alive slot, 10 ms after
+  EXPECT_EQ(th.counters().commands_sent, 4u);
+  EXPECT_EQ(th.counters().early_sends, 2u);
+}
+
+TEST(Thrusters, NewSetpointWaitsForItsSlotWhenSendingAtOnceIsOff) {
+  Rig rig;
+  Thrusters th(rig.node, {.count = 4, .rate_hz = 100.0, .send_on_new_setpoint = false});
+  th.arm();
+  const std::vector<float> a{0.2f, 0.2f, 0.2f, 0.2f};
+  th.poll(0);
+  th.setCommand(a, 6 * kMs);
+  th.poll(6 * kMs);
+  EXPECT_EQ(th.counters().commands_sent, 1u);
+  EXPECT_EQ(th.lastCommand()[0], 0);
+  th.poll(10 * kMs);
+  EXPECT_EQ(th.lastCommand()[0], 1638);
+  EXPECT_EQ(th.counters().early_sends, 0u);
+}
+
+TEST(Thrusters, DisarmedSetpointsAreNotSentEarly) {
+  Rig rig;
+  Thrusters th(rig.node, {.count = 4, .rate_hz = 100.0});
+  const std::vector<float> a{0.2f, 0.2f, 0.2f, 0.2f};
+  th.poll(0);
+  th.setCommand(a, 6 * kMs);
+  th.poll(6 * kMs);
+  EXPECT_EQ(th.counters().commands_sent, 1u);
+  th.poll(10 * kMs);
+  EXPECT_EQ(th.lastCommand()[0], 0);  // disarmed: zero
+}
+
 TEST(Thrusters, BusRefusalIsCounted) {
   Rig rig;
   Thrusters th(rig.node, {.count = 4, .rate_hz = 100.0});

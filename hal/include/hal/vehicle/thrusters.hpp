@@ -14,8 +14,13 @@
 namespace ssl::hal {
 
 struct ThrustersConfig {
-  std::size_t count = 4;      // thrusters = RawCommand entries (ESC indices 0..count-1)
-  double rate_hz = 100.0;     // RawCommand rate, 50..200 Hz
+  std::size_t count = 4;   // thrusters = RawCommand entries (ESC indices 0..count-1)
+  double rate_hz = 100.0;  // RawCommand rate, 50..200 Hz
+  // A new setpoint goes out at once instead of waiting for its slot (up to a period, 10 ms
+  // at 100 Hz, of the frame-to-thruster latency), as ArduPilot sends esc.RawCommand when its
+  // main loop pushes the outputs; the fixed-rate slots stay as the keep-alive. At most one
+  // such early send per half period, so the bus load stays below twice rate_hz.
+  bool send_on_new_setpoint = true;
   std::uint8_t priority = 8;  // high: setpoints must not wait behind telemetry
   // A setpoint older than this is replaced by zero: the controller died or stalled.
   std::int64_t setpoint_timeout_ns = 200'000'000;
@@ -31,6 +36,7 @@ struct ThrustersCounters {
   std::uint64_t commands_sent = 0;    // RawCommand transfers fully queued
   std::uint64_t send_failures = 0;    // refused by the bus (would block or error)
   std::uint64_t missed_slots = 0;     // send slots skipped because poll() came too late
+  std::uint64_t early_sends = 0;      // new setpoints sent at once, before their slot
   std::uint64_t stale_setpoints = 0;  // sends where the setpoint had timed out
   std::uint64_t status_decode_errors = 0;
   std::uint64_t status_bad_index = 0;  // esc.Status for an index we do not drive
@@ -68,6 +74,8 @@ class Thrusters final : public dronecan::TransferHandler {
 
   // Setpoints in [-1, 1], one per thruster (missing entries are zero, extra ignored, NaN
   // is zero); clamped to the limiter. Effective until setpoint_timeout_ns after now_ns.
+  // With send_on_new_setpoint (and armed), the next poll() sends it at once when the last
+  // command went out at least half a period before; the keep-alive slots then restart.
   void setCommand(std::span<const float> normalized, std::int64_t now_ns);
 
   // Sends the RawCommand when its slot is due. Call it at least at the command rate.
@@ -99,6 +107,9 @@ class Thrusters final : public dronecan::TransferHandler {
   std::array<std::int16_t, kMaxThrusters> last_cmd_{};
   std::int64_t next_send_ns_ = 0;
   bool scheduled_ = false;
+  bool send_early_ = false;        // a new setpoint waits for poll() to send it at once
+  std::int64_t last_send_ns_ = 0;  // the last send attempt (for the half-period gap)
+  bool sent_once_ = false;
   std::int64_t last_now_ns_ = 0;
   std::array<EscTelemetry, kMaxThrusters> esc_{};
   ThrustersCounters counters_;
