@@ -10,6 +10,7 @@ add_library(ssl::homing_service ALIAS ssl_homing_service)
 target_include_directories(ssl_homing_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ssl_homing_service
   PUBLIC ssl::ssl ssl::geometry ssl::tracking ssl::control ssl::rt ssl::hal ssl::sim_hal ssl::sim
+    ssl::os_support
   PRIVATE ssl::config Threads::Threads ssl::warnings)
 
 add_executable(auv-homing main.cpp)
@@ -24,7 +25,8 @@ target_compile_definitions(auv-homing PRIVATE SSL_VERSION="${PROJECT_VERSION}"
 
 # app/auv_homing: the homing service. Its support libraries:
 #   ssl::telemetry  - TelemetryRecord and its CSV writer (scripts/plot-telemetry.py plots it)
-#   ssl::os_support - Linux process set-up: thread policies, mlockall, systemd notifications
+#   ssl::os_support - Linux process set-up: thread policies, mlockall, systemd notifications,
+#                     the threads' futex wake-ups
 pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 
 add_library(ssl_telemetry telemetry.cpp)
@@ -33,7 +35,7 @@ target_include_directories(ssl_telemetry PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ssl_telemetry PUBLIC ssl::control ssl::rt ssl::base
   PRIVATE ssl::driver_support ssl::warnings)
 
-add_library(ssl_os_support rt_setup.cpp systemd_notify.cpp)
+add_library(ssl_os_support rt_setup.cpp systemd_notify.cpp wakeup.cpp)
 add_library(ssl::os_support ALIAS ssl_os_support)
 target_include_directories(ssl_os_support PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ssl_os_support PUBLIC ssl::base

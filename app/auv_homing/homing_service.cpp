@@ -192,6 +192,7 @@ bool HomingService::visionStep(std::int64_t timeout_ns, std::int64_t /*now_ns*/)
   (full ? stats_.vision_full_ns : stats_.vision_roi_ns).record(t1 - t0);
   (full ? stats_.vision_cpu_full_ns : stats_.vision_cpu_roi_ns).record(threadCpuNs() - cpu0);
   if (!observations_.tryPush(o)) ++stats_.observations_dropped;
+  tracker_wake_.notify();
   return true;
 }
 
@@ -298,6 +299,7 @@ bool HomingService::trackerStep() {
     (void)estimate_for_control_.write(out);
     (void)estimate_for_vision_.write(out);
     estimate_seq_.fetch_add(1, std::memory_order_release);
+    control_wake_.notify();
     stats_.tracker_ns.record(cpuNowNs() - t0);
     stats_.tracker_cpu_ns.record(threadCpuNs() - cpu0);
   }
@@ -374,6 +376,7 @@ void HomingService::controlStep(std::int64_t now_ns) {
   d.frame_t_ns = eu.is_new ? e.frame_t_ns : 0;
   d.full_frame = e.full_frame;
   (void)demand_.publish();
+  can_wake_.notify();
 
   ControlRecord& r = record_scratch_;
   r.t_ns = now_ns;

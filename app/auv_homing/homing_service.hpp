@@ -29,6 +29,7 @@
 #include "ssl/target.hpp"
 #include "tracking/particle_filter.hpp"
 #include "tracking/tracker_config.hpp"
+#include "wakeup.hpp"
 
 namespace ssl::service {
 
@@ -164,6 +165,12 @@ class HomingService {
   // Telemetry thread: the next controller record, if any.
   bool popRecord(ControlRecord& out);
 
+  // What each thread may sleep on between steps (real-time runner): a new observation for
+  // the tracker, a new estimate for the controller, a new thruster demand for the CAN thread.
+  [[nodiscard]] Wakeup& trackerWakeup() { return tracker_wake_; }
+  [[nodiscard]] Wakeup& controlWakeup() { return control_wake_; }
+  [[nodiscard]] Wakeup& canWakeup() { return can_wake_; }
+
   [[nodiscard]] const ServiceStats& stats() const { return stats_; }
   [[nodiscard]] control::HomingState state() const { return state_.load(); }
   [[nodiscard]] const hal::Thrusters& thrusters() const { return *thrusters_; }
@@ -231,6 +238,9 @@ class HomingService {
   rt::SpscRing<ControlRecord, 256> records_;
   std::atomic<control::HomingState> state_{control::HomingState::kSearch};
   std::atomic<std::uint64_t> estimate_seq_{0};  // tracker: estimates published
+  Wakeup tracker_wake_;                         // vision -> tracker: an observation was pushed
+  Wakeup control_wake_;                         // tracker -> control: an estimate was published
+  Wakeup can_wake_;                             // control -> CAN: a demand was published
 
   ServiceStats stats_;
 };

@@ -1,6 +1,7 @@
 // The service's threads (real time) and the single-threaded lock-step loop.
 #include "service_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -39,6 +40,8 @@ class ControlSchedule {
     }
     return estimate_pending;
   }
+  // Time until the next period starts (<= 0: due).
+  [[nodiscard]] std::int64_t untilDueNs(std::int64_t now_ns) const { return next_ns_ - now_ns; }
 
  private:
   std::int64_t period_ns_;
@@ -66,28 +69,37 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
   });
   std::thread tracker([&] {
     started("tracker");
+    Wakeup& wake = service.trackerWakeup();
     while (!stop_pipeline.load(std::memory_order_relaxed)) {
-      if (!service.trackerStep()) sleepNs(kIdleSleepNs / 2);
+      const std::uint32_t seen = wake.value();
+      if (!service.trackerStep()) wake.waitFor(seen, kIdleSleepNs);
     }
   });
   RunSummary control_summary;
   std::thread control([&] {
     started("control");
     ControlSchedule schedule(options.control_rate_hz, clock.nowNs());
+    Wakeup& wake = service.controlWakeup();
     while (!stop_pipeline.load(std::memory_order_relaxed)) {
+      const std::uint32_t seen = wake.value();
       const std::int64_t now = clock.nowNs();
       if (schedule.due(now, service.estimatePending(), control_summary)) {
         service.controlStep(now);
       } else {
-        sleepNs(kIdleSleepNs / 2);
+        // Until a new estimate or the next period, whichever comes first (at most 1 ms, so
+        // that a stop request is seen).
+        wake.waitFor(seen, std::clamp<std::int64_t>(schedule.untilDueNs(now), 1, kIdleSleepNs));
       }
     }
   });
   std::thread can([&] {
     started("can");
+    Wakeup& wake = service.canWakeup();
     while (!stop_can.load(std::memory_order_relaxed)) {
+      const std::uint32_t seen = wake.value();
       service.canStep(clock.nowNs());
-      sleepNs(kIdleSleepNs);
+      // Every 1 ms (the bus, the keep-alive slots), and at once on a new demand.
+      wake.waitFor(seen, kIdleSleepNs);
     }
     // Every way out of the run ends here: zero to the thrusters, disarmed.
     service.stopThrusters(clock.nowNs());

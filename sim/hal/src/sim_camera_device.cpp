@@ -58,6 +58,10 @@ bool SimCameraDevice::deliver(const FrameEvent& frame, const SimWorld& world) {
   return true;
 }
 
+namespace {
+constexpr std::int64_t kPollNs = 200'000;  // see the class comment
+}  // namespace
+
 hal::IoResult SimCameraDevice::acquire(std::int64_t timeout_ns, hal::CameraFrame& frame) {
   if (unplugged_.load(std::memory_order_relaxed)) return hal::IoResult::kError;
   Ready r;
@@ -67,7 +71,7 @@ hal::IoResult SimCameraDevice::acquire(std::int64_t timeout_ns, hal::CameraFrame
     while (!ready_.pop(r)) {
       const std::int64_t left_ns = deadline_ns - clock_.nowNs();
       if (left_ns <= 0) return hal::IoResult::kWouldBlock;
-      sleep_for_(std::min<std::int64_t>(left_ns, 1'000'000));
+      sleep_for_(std::min<std::int64_t>(left_ns, kPollNs));
     }
   }
   const Image<std::uint8_t>& buf = buffers_[static_cast<std::size_t>(r.index)];

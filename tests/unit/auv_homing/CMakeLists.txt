@@ -27,3 +27,9 @@ ssl_add_test(ssl_systemd_unit_test
   LIBS ssl::service_config
   LABELS unit)
 target_compile_definitions(ssl_systemd_unit_test PRIVATE SSL_CMAKE_COMMAND="${CMAKE_COMMAND}")
+
+# The threads' futex wake-ups: no notify lost.
+ssl_add_test(ssl_wakeup_test
+  SOURCES wakeup_test.cpp
+  LIBS ssl::os_support ssl::rt Threads::Threads
+  LABELS unit)

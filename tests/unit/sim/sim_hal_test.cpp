@@ -409,9 +409,10 @@ TEST(SimCameraDevice, WaitsUpToTheTimeoutWithASleepFunction) {
     clock.advance(ns);
   });
   hal::CameraFrame f;
-  EXPECT_EQ(cam.acquire(3'500'000, f), hal::IoResult::kWouldBlock);
-  EXPECT_EQ(sleeps, (std::vector<std::int64_t>{kMs, kMs, kMs, kMs / 2}));
-  EXPECT_EQ(clock.nowNs(), 3'500'000);
+  EXPECT_EQ(cam.acquire(500'000, f), hal::IoResult::kWouldBlock);
+  // 0.2 ms polls, the last one cut to the timeout.
+  EXPECT_EQ(sleeps, (std::vector<std::int64_t>{200'000, 200'000, 100'000}));
+  EXPECT_EQ(clock.nowNs(), 500'000);
 }
 
 // The real-time split: the simulator's thread sends (nodes) and pumps, the service's thread

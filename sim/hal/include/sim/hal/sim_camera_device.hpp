@@ -23,7 +23,9 @@ namespace ssl::sim {
 // acquire(timeout) with nothing queued: in lock-step (no `sleep_for`) it returns
 // kWouldBlock at once, since only the caller's own stepping can produce a frame; in real
 // time, with a `sleep_for(ns)` given (e.g. std::this_thread::sleep_for), it polls every
-// millisecond until the timeout on `clock`.
+// 0.2 ms until the timeout on `clock`. A V4L2 camera's DQBUF wakes its waiter at once; a
+// 1 ms poll added ~0.6 ms on average to every frame's measured latency (service-bench),
+// which is the simulator's, not the service's. 0.2 ms costs ~2% of a core in wake-ups.
 class SimCameraDevice final : public hal::Camera {
  public:
   static constexpr int kBuffers = 4;
