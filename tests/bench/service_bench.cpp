@@ -5,11 +5,13 @@
 // the ROI frames' CPU against the full frames' of the same run.
 //
 //   build/release/tests/bench/service-bench                 # both worlds
-//   build/release/tests/bench/service-bench --benchmark_filter=Facing
+//   build/release/tests/bench/service-bench --benchmark_filter=Facing$
 //
 // The peak RSS is the whole process's (the simulator's renderer and world included, so an
 // upper bound of the service's own), reset before each run through /proc/self/clear_refs.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cstdio>
@@ -47,8 +49,16 @@ void resetPeakRss() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
 double ms(std::int64_t ns) { return 1e-6 * static_cast<double>(ns); }
 
+// The simulator's thread stands for hardware: the camera (its 13-18 ms of rendering per frame
+// is the sensor's exposure and the driver's DMA on the vehicle, which take no CPU from the
+// service) and the CAN nodes. At the same priority it preempts the service's threads on
+// these 2 cores, which the vehicle's camera never does; at nice 10 it runs in the time they
+// leave (its frames are stamped once rendered, so its own delays are not counted). Both are
+// measured: _Facing and _Tank with the simulator at nice 10, _FacingSimSamePriority without.
+constexpr int kSimNice = 10;
+
 // One real-time run of `frames` camera frames in world `world_file`, 640x480, 1000 particles.
-void runService(benchmark::State& state, const char* world_file) {
+void runService(benchmark::State& state, const char* world_file, int sim_nice) {
   const int frames = static_cast<int>(state.range(0));
   for (auto _ : state) {
     resetPeakRss();
@@ -92,6 +102,8 @@ void runService(benchmark::State& state, const char* world_file) {
 
     std::atomic<bool> sim_stop{false};
     std::thread sim_thread([&] {
+      // Linux: the nice value is per thread, so this lowers the simulator only.
+      if (sim_nice != 0) (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), sim_nice);
       ssl::sim::io::RealTimePacer pacer;
       pacer.start(world.timeNs());
       while (!sim_stop.load(std::memory_order_relaxed)) {
@@ -144,10 +156,16 @@ void runService(benchmark::State& state, const char* world_file) {
 
 // The vehicle 4 m from the target, facing it: tracking at once, mostly ROI frames.
 void BM_ServiceRealTime_Facing(benchmark::State& state) {
-  runService(state, "tests/integration/worlds/facing.yaml");
+  runService(state, "tests/integration/worlds/facing.yaml", kSimNice);
 }
 // Experiment A's start: the vehicle facing away, searching (full frames) until it sees it.
-void BM_ServiceRealTime_Tank(benchmark::State& state) { runService(state, "sim/config/tank.yaml"); }
+void BM_ServiceRealTime_Tank(benchmark::State& state) {
+  runService(state, "sim/config/tank.yaml", kSimNice);
+}
+// As _Facing, the simulator's renderer competing with the service at the same priority.
+void BM_ServiceRealTime_FacingSimSamePriority(benchmark::State& state) {
+  runService(state, "tests/integration/worlds/facing.yaml", 0);
+}
 
 BENCHMARK(BM_ServiceRealTime_Facing)
     ->Arg(600)
@@ -155,6 +173,11 @@ BENCHMARK(BM_ServiceRealTime_Facing)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 BENCHMARK(BM_ServiceRealTime_Tank)
+    ->Arg(600)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK(BM_ServiceRealTime_FacingSimSamePriority)
     ->Arg(600)
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
