@@ -17,6 +17,11 @@ constexpr double kUnitQuaternionTolerance = 1e-3;
 constexpr int kMaxAnchors = 4;
 // Injected P3P candidates must lie within this fraction of the range of the mean position.
 constexpr double kInjectionGateFraction = 0.1;
+// A landmark within this distance (px) of the mean pose's pattern counts as explained by it
+// (roleConflict).
+constexpr double kRoleConflictGatePx = 5.0;
+// Share of the particles the first P3P candidates of a track get (see inject).
+constexpr double kFirstPoseFraction = 0.5;
 
 bool finiteNonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
 
@@ -221,6 +226,7 @@ Status ParticleFilter::update(std::int64_t t_ns, const LandmarkList& landmarks,
     ++counters_.initialisations;
     status_ = TrackStatus::kTentative;
     roll_observed_ = false;  // set again below if the landmarks show two patterns
+    pose_drawn_ = false;     // set by drawFromPose for a case-3 estimate
     tentative_hits_ = 0;
     tentative_misses_ = 0;
     reinit_streak_ = 0;
@@ -285,40 +291,45 @@ Status ParticleFilter::update(std::int64_t t_ns, const LandmarkList& landmarks,
     }
   }
 
-  if (status_ != TrackStatus::kNoTarget && ess_fraction_ < config_.resample_ess_fraction) {
-    resampleSystematic();
-  }
-  // After the weighing, so that newcomers first meet a frame they were not drawn from (drawn
-  // from this frame and weighed by it, they would win on the spot: measured, mirror-tilt
-  // spikes of 10-30 degrees in the mean).
-  if (usable && pose.landmark_case == 3 &&
-      (status_ == TrackStatus::kTracking || status_ == TrackStatus::kTentative) &&
-      !started_this_update) {
-    injectCandidates(pose);
-  }
   // While a single pattern has ever supported the track, nothing has measured the target's
   // roll about the line of sight to it, so its posterior is the prior: uniform. Resampling
   // alone would let the particles' rolls drift together (genetic drift; measured: the small
   // patterns' predicted spread fell from 9.4 to 6 px over 5 s at 7 m), and when a second
   // pattern first appears the few particles near it would then decide the range by chance
   // (range jumps of 2-4% of range measured at that moment). Redrawing the roll keeps the
-  // ring of hypotheses whole.
+  // ring of hypotheses whole. Each particle turns about the pattern it explains the landmark
+  // with (they differ: the same landmark is the large pattern for some, a small one for
+  // others), before resampling, while the per-particle association is at hand.
   if (num_supported_ >= 2) roll_observed_ = true;
   if (!roll_observed_ && num_supported_ == 1 &&
       (status_ == TrackStatus::kTracking || status_ == TrackStatus::kTentative)) {
-    std::size_t supported = 0;
-    for (std::size_t i = 1; i < 3; ++i) {
-      if (support_[i] > support_[supported]) supported = i;
-    }
-    spreadRoll(supported);
+    spreadRoll();
+  }
+  if (status_ != TrackStatus::kNoTarget && ess_fraction_ < config_.resample_ess_fraction) {
+    resampleSystematic();
+  }
+  // After the weighing, so that newcomers first meet a frame they were not drawn from (drawn
+  // from this frame and weighed by it, they would win on the spot: measured, mirror-tilt
+  // spikes of 10-30 degrees in the mean).
+  if (usable && (status_ == TrackStatus::kTracking || status_ == TrackStatus::kTentative) &&
+      !started_this_update) {
+    inject(pose);
   }
   return Status::okStatus();
 }
 
-void ParticleFilter::spreadRoll(std::size_t pattern) noexcept {
+void ParticleFilter::spreadRoll() noexcept {
   const Eigen::Vector3d camera_v = projector_.T_vehicle_cam().translation();
-  const Eigen::Vector3d& c = projector_.target().centre_target_m[pattern];
-  for (Particle& p : particles_) {
+  const TargetModel& target = projector_.target();
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    const std::array<double, 3>& d = detected_[k];
+    std::size_t pattern = 0;
+    for (std::size_t i = 1; i < 3; ++i) {
+      if (d[i] > d[pattern]) pattern = i;
+    }
+    if (!(d[pattern] > 0.5)) continue;  // this particle explains no landmark: leave it
+    Particle& p = particles_[k];
+    const Eigen::Vector3d& c = target.centre_target_m[pattern];
     const Eigen::Vector3d pattern_v = p.t_vehicle_target_m + p.q_vehicle_target * c;
     const Eigen::Vector3d axis = (pattern_v - camera_v).normalized();
     const double roll = (2.0 * rng_.uniform() - 1.0) * std::numbers::pi;
@@ -395,8 +406,7 @@ bool ParticleFilter::selected(int k, double fraction) const noexcept {
 
 void ParticleFilter::drawFromPose(const geometry::PoseEstimate& pose, double fraction) noexcept {
   if (pose.landmark_case == 3) {
-    drawAroundCandidates(pose, fraction,
-                         fraction < 1.0 ? CandidateDraw::kMixed : CandidateDraw::kPose);
+    (void)drawAroundCandidates(pose, fraction, false, false);
   } else {
     drawAlongBearing(pose, fraction);
   }
@@ -404,26 +414,56 @@ void ParticleFilter::drawFromPose(const geometry::PoseEstimate& pose, double fra
   std::fill(weights_.begin(), weights_.end(), 1.0 / static_cast<double>(weights_.size()));
 }
 
-void ParticleFilter::injectCandidates(const geometry::PoseEstimate& pose) noexcept {
-  if (!(config_.candidate_injection_fraction > 0.0)) return;
-  if (!drawAroundCandidates(pose, config_.candidate_injection_fraction,
-                            CandidateDraw::kOrientation)) {
+void ParticleFilter::inject(const geometry::PoseEstimate& pose) noexcept {
+  if (pose.landmark_case == 3 && !pose_drawn_) {
+    // The track's orientation has only ever come from bearing-and-range draws and the
+    // likelihood (started from one or two landmarks): half the particles take the
+    // orientation of the first P3P candidates near it, on an equal footing, so that both
+    // tilts of the mirror ambiguity are held, in comparable numbers, when the vehicle starts
+    // moving (measured: with only the low-weight injection below, a track that had settled
+    // on the mirror tilt needed up to 25 frames of motion to turn). Orientation only: they
+    // keep their large pattern where it was, since the track's range often rests on many
+    // frames of its radius and is better than one P3P solve on small patterns first seen a
+    // few pixels wide (measured: full poses raised the worst search-and-home error at the 6.6
+    // m where the small patterns appear from 3.5% to 5%).
+    if (drawAroundCandidates(pose, kFirstPoseFraction, true, true)) {
+      std::fill(log_weights_.begin(), log_weights_.end(), 0.0);
+      normalise();
+      pose_drawn_ = true;
+      ++counters_.injections;
+    }
     return;
+  }
+  if (!(config_.candidate_injection_fraction > 0.0)) return;
+  if (pose.landmark_case == 3) {
+    if (!drawAroundCandidates(pose, config_.candidate_injection_fraction, true, false)) return;
+  } else {
+    // Bearing-and-range draws on a landmark whose role the track contradicts: what they
+    // repair is a track that took a landmark for the wrong pattern (a large one for a small
+    // one: half the range), which no gate around the track would let through (measured: 1
+    // seed of 32 tracked at half the range for 5 s at 30% misses and one false landmark per
+    // frame). Only then: fresh draws on every landmark each frame were as often drawn on a
+    // false landmark, and won whenever the next false one fell near them in a frame that
+    // missed the target (spikes of 1.5 m at 7 m measured).
+    const int conflict = roleConflict();
+    if (conflict < 0) return;
+    drawAlongBearing(pose, config_.candidate_injection_fraction, conflict);
   }
   // A newcomer enters with candidate_injection_weight of the weight of the particle it
   // replaces: it stands for a small prior probability of "the track is in the wrong mode",
   // so it takes over only when later frames favour it by more than the inverse of that.
   const double log_w = std::log(config_.candidate_injection_weight);
   for (std::size_t k = 0; k < particles_.size(); ++k) {
-    if (selected(static_cast<int>(k), config_.candidate_injection_fraction))
+    if (selected(static_cast<int>(k), config_.candidate_injection_fraction)) {
       log_weights_[k] += log_w;
+    }
   }
   normalise();
   ++counters_.injections;
 }
 
 bool ParticleFilter::drawAroundCandidates(const geometry::PoseEstimate& pose, double fraction,
-                                          CandidateDraw mode) noexcept {
+                                          bool gated, bool orientation_only) noexcept {
   const Eigen::Isometry3d& T_vc = projector_.T_vehicle_cam();
   const Eigen::Quaterniond q_vc(T_vc.linear());
   const TargetModel& target = projector_.target();
@@ -431,23 +471,20 @@ bool ParticleFilter::drawAroundCandidates(const geometry::PoseEstimate& pose, do
   for (std::size_t i = 0; i < 3; ++i) {
     if (target.role[i] == PatternRole::kLarge) c_large = target.centre_target_m[i];
   }
-  // Which candidates: all, except for orientation-only draws, which take those near the
-  // current mean position (the mirror tilt of the P3P ambiguity is; a solve that used a false
-  // landmark usually is not).
+  // Which candidates: all, or (gated) those near the current mean position: the mirror tilt
+  // of the P3P ambiguity is, a solve that used a false landmark usually is not.
   std::array<int, 8> use{};
   int num = 0;
-  if (mode == CandidateDraw::kOrientation) {
-    Eigen::Vector3d mean_v = Eigen::Vector3d::Zero();
+  Eigen::Vector3d mean_v = Eigen::Vector3d::Zero();
+  if (gated) {
     for (std::size_t k = 0; k < particles_.size(); ++k) {
       mean_v += weights_[k] * particles_[k].t_vehicle_target_m;
     }
-    const double gate_m = kInjectionGateFraction * mean_v.norm();
-    for (int c = 0; c < pose.num_candidates; ++c) {
-      const Eigen::Vector3d t_v = T_vc * pose.candidates[static_cast<std::size_t>(c)].t_cam_target;
-      if ((t_v - mean_v).norm() <= gate_m) use[static_cast<std::size_t>(num++)] = c;
-    }
-  } else {
-    for (int c = 0; c < pose.num_candidates; ++c) use[static_cast<std::size_t>(num++)] = c;
+  }
+  const double gate_m = kInjectionGateFraction * mean_v.norm();
+  for (int c = 0; c < pose.num_candidates; ++c) {
+    const Eigen::Vector3d t_v = T_vc * pose.candidates[static_cast<std::size_t>(c)].t_cam_target;
+    if (!gated || (t_v - mean_v).norm() <= gate_m) use[static_cast<std::size_t>(num++)] = c;
   }
   if (num == 0) return false;
 
@@ -456,43 +493,72 @@ bool ParticleFilter::drawAroundCandidates(const geometry::PoseEstimate& pose, do
     if (!selected(k, fraction)) continue;
     // Every candidate gets an equal share: the likelihood, not the single-frame ranking,
     // decides between them (the ranking is often wrong for the P3P mirror solutions).
-    const int idx = m++;
     const geometry::PoseCandidate& c =
-        pose.candidates[static_cast<std::size_t>(use[static_cast<std::size_t>(idx % num)])];
+        pose.candidates[static_cast<std::size_t>(use[static_cast<std::size_t>(m++ % num)])];
     const double sr = config_.init_rotation_sigma_rad;
     const Eigen::Quaterniond q_cam =
         perturb(c.q_cam_target, sr * Eigen::Vector3d(rng_.normal(), rng_.normal(), rng_.normal()));
     const Eigen::Quaterniond q_new = (q_vc * q_cam).normalized();
     Particle& p = particles_[static_cast<std::size_t>(k)];
-    const bool orientation_only = mode == CandidateDraw::kOrientation ||
-                                  (mode == CandidateDraw::kMixed && ((idx / num) & 1) != 0);
     if (orientation_only) {
       // Keep where this particle had the large pattern, take the candidate's orientation.
-      // Why: the track's range often rests on many frames of the large pattern's radius and
-      // is better than one P3P solve on small patterns first seen a few pixels wide.
       const Eigen::Vector3d large_v = p.t_vehicle_target_m + p.q_vehicle_target * c_large;
+      p.q_vehicle_target = q_new;
       p.t_vehicle_target_m = large_v - q_new * c_large;
-    } else {
-      const double range = c.t_cam_target.norm();
-      const Eigen::Vector3d b = c.t_cam_target / range;
-      Eigen::Vector3d e1;
-      Eigen::Vector3d e2;
-      perpendicularBasis(b, e1, e2);
-      const double sigma_along =
-          std::max(pose.range_sigma_m, config_.init_range_sigma_fraction * range);
-      const double sigma_lat = config_.init_lateral_sigma_rad * range;
-      const Eigen::Vector3d t_cam = c.t_cam_target + b * (sigma_along * rng_.normal()) +
-                                    e1 * (sigma_lat * rng_.normal()) +
-                                    e2 * (sigma_lat * rng_.normal());
-      p.t_vehicle_target_m = T_vc * t_cam;
+      continue;
     }
+    const double range = c.t_cam_target.norm();
+    const Eigen::Vector3d b = c.t_cam_target / range;
+    Eigen::Vector3d e1;
+    Eigen::Vector3d e2;
+    perpendicularBasis(b, e1, e2);
+    const double sigma_along =
+        std::max(pose.range_sigma_m, config_.init_range_sigma_fraction * range);
+    const double sigma_lat = config_.init_lateral_sigma_rad * range;
+    const Eigen::Vector3d t_cam = c.t_cam_target + b * (sigma_along * rng_.normal()) +
+                                  e1 * (sigma_lat * rng_.normal()) +
+                                  e2 * (sigma_lat * rng_.normal());
     p.q_vehicle_target = q_new;
+    p.t_vehicle_target_m = T_vc * t_cam;
   }
+  pose_drawn_ = true;
   return true;
 }
 
-void ParticleFilter::drawAlongBearing(const geometry::PoseEstimate& pose,
-                                      double fraction) noexcept {
+int ParticleFilter::roleConflict() const noexcept {
+  // The mean pose's patterns against the landmarks with a known role: a landmark that the
+  // track explains best with a pattern of the other role, and not with one of its own.
+  QuaternionMean qmean;
+  Eigen::Vector3d t_mean = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    qmean.add(particles_[k].q_vehicle_target, weights_[k]);
+    t_mean += weights_[k] * particles_[k].t_vehicle_target_m;
+  }
+  ProjectedTarget projected;
+  projector_.project(qmean.mean(), t_mean, projected);
+  const double gate2 = kRoleConflictGatePx * kRoleConflictGatePx;
+  for (int j = 0; j < obs_.count; ++j) {
+    const Observation& o = obs_.items[static_cast<std::size_t>(j)];
+    if (o.role == LandmarkRole::kUnknown) continue;
+    double best_d2 = gate2;
+    int best = -1;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (!projected[i].projects) continue;
+      const double d2 = (projected[i].centre_px - o.centre_px).squaredNorm();
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = static_cast<int>(i);
+      }
+    }
+    if (best < 0) continue;  // not explained by the track: clutter, or nothing to repair
+    const bool best_large = projected[static_cast<std::size_t>(best)].role == PatternRole::kLarge;
+    if (best_large != (o.role == LandmarkRole::kLarge)) return j;
+  }
+  return -1;
+}
+
+void ParticleFilter::drawAlongBearing(const geometry::PoseEstimate& pose, double fraction,
+                                      int only_anchor) noexcept {
   // Anchors: the frame's landmarks, known roles first, then by score (obs_ is sorted by
   // score), at most kMaxAnchors. Each particle puts one pattern on one anchor's bearing, at
   // the depth the anchor's apparent radius gives for that pattern (fx R / depth, the
@@ -517,6 +583,7 @@ void ParticleFilter::drawAlongBearing(const geometry::PoseEstimate& pose,
   const Eigen::Vector3d down_cam = projector_.R_cam_vehicle().col(2);
   for (int pass = 0; pass < 2; ++pass) {
     for (int j = 0; j < obs_.count && num_anchors < kMaxAnchors; ++j) {
+      if (only_anchor >= 0 && j != only_anchor) continue;
       const Observation& o = obs_.items[static_cast<std::size_t>(j)];
       const bool known = o.role != LandmarkRole::kUnknown;
       if (known != (pass == 0)) continue;

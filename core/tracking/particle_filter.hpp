@@ -74,9 +74,9 @@ struct TrackerCounters {
 //     row--> started again from the last of them
 //   kTracking / kTentative --no support for loss_timeout_s--> kLost (kNoTarget if it never
 //     tracked)
-//   kTracking / kTentative, every frame with P3P candidates (case 3):
-//     candidate_injection_fraction of the particles get their orientation, entering with a
-//     small weight (candidate_injection_weight).
+//   kTracking / kTentative, after every frame with landmarks: candidate_injection_fraction
+//     of the particles redrawn from the frame's pose estimate, entering with a small weight
+//     (candidate_injection_weight); the first P3P candidates of a track get half of them.
 //   kTracking --pose estimate (case >= reinit_min_case) with two landmarks more than the
 //     support, target predicted in view, reinit_after_updates times in a row-->
 //     reinit_fraction of the particles redrawn.
@@ -144,27 +144,29 @@ class ParticleFilter {
   // Redraws the particles selected by `fraction` (1: all) around the pose estimate; all
   // weights become uniform.
   void drawFromPose(const geometry::PoseEstimate& pose, double fraction) noexcept;
-  enum class CandidateDraw {
-    kPose,         // the candidate's pose, spread
-    kMixed,        // every other draw orientation-only
-    kOrientation,  // the particle keeps its large-pattern position, takes the candidate's
-                   // orientation; only candidates near the mean position are used
-  };
-  // False when no candidate qualified (nothing drawn).
-  bool drawAroundCandidates(const geometry::PoseEstimate& pose, double fraction,
-                            CandidateDraw mode) noexcept;
-  // Replaces candidate_injection_fraction of the particles by orientation-only draws around
-  // the P3P candidates, with candidate_injection_weight of their weights.
-  void injectCandidates(const geometry::PoseEstimate& pose) noexcept;
-  void drawAlongBearing(const geometry::PoseEstimate& pose, double fraction) noexcept;
+  // Draws around every P3P candidate, or (gated) those within 10% of the range of the
+  // mean position; orientation_only: the particle keeps its large pattern's position. False
+  // when no candidate qualified (nothing drawn).
+  bool drawAroundCandidates(const geometry::PoseEstimate& pose, double fraction, bool gated,
+                            bool orientation_only) noexcept;
+  // After a frame's update: the first P3P candidates of a track get half the particles;
+  // later, candidate_injection_fraction of them are redrawn from the frame's pose estimate
+  // (gated candidates, or bearing and range), entering with candidate_injection_weight.
+  void inject(const geometry::PoseEstimate& pose) noexcept;
+  // only_anchor >= 0: draws on that observation only.
+  void drawAlongBearing(const geometry::PoseEstimate& pose, double fraction,
+                        int only_anchor = -1) noexcept;
+  // The first landmark (index in obs_) with a known role that the mean pose explains with a
+  // pattern of the other role, or -1.
+  [[nodiscard]] int roleConflict() const noexcept;
   [[nodiscard]] bool selected(int k, double fraction) const noexcept;
   // Multiplies the weights by the likelihood of obs_ and normalises them; fills the
   // per-pattern support posterior and the prior probability that the target is in view.
   void weigh() noexcept;
   void normalise() noexcept;
-  // Redraws every particle's roll about the line of sight to `pattern`, uniformly, keeping
-  // that pattern where it is (see update()).
-  void spreadRoll(std::size_t pattern) noexcept;
+  // Redraws each particle's roll about the line of sight to the pattern it explains this
+  // frame's landmark with, uniformly, keeping that pattern where it is (see update()).
+  void spreadRoll() noexcept;
   void resampleSystematic() noexcept;
   // q Exp(omega) with the small-angle map, renormalised.
   static Eigen::Quaterniond perturb(const Eigen::Quaterniond& q, const Eigen::Vector3d& omega);
@@ -184,6 +186,7 @@ class ParticleFilter {
   TrackStatus status_ = TrackStatus::kNoTarget;
   bool ever_tracked_ = false;   // a loss of a tentative track goes back to kLost, not kNoTarget
   bool roll_observed_ = false;  // two patterns have supported the track since it started
+  bool pose_drawn_ = false;     // particles have been drawn around P3P candidates
   bool has_update_ = false;
   std::int64_t last_update_ns_ = 0;
   std::int64_t last_support_ns_ = 0;
