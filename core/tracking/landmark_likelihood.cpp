@@ -47,7 +47,8 @@ double LandmarkLikelihood::ratio(const ProjectedPattern& p, const Observation& o
 }
 
 double LandmarkLikelihood::logLikelihood(const ProjectedTarget& patterns, const ObservationSet& obs,
-                                         std::array<double, 3>* detected_posterior) const noexcept {
+                                         std::array<double, 3>* detected_posterior,
+                                         BestPattern* best_pattern) const noexcept {
   std::array<double, 3> d{};
   std::array<bool, 3> expected{};
   for (std::size_t i = 0; i < 3; ++i) {
@@ -56,6 +57,7 @@ double LandmarkLikelihood::logLikelihood(const ProjectedTarget& patterns, const 
   }
   // Per-pattern sums S_i = sum_j r_ij, pairwise C_ab = sum_j r_aj r_bj (one landmark taken
   // by two patterns) and the triple T = sum_j r_0j r_1j r_2j: what the exclusion needs.
+  if (best_pattern != nullptr) best_pattern->fill(-1);
   std::array<double, 3> sum{};
   double c01 = 0.0;
   double c02 = 0.0;
@@ -66,6 +68,19 @@ double LandmarkLikelihood::logLikelihood(const ProjectedTarget& patterns, const 
     const double r0 = expected[0] ? ratio(patterns[0], o) : 0.0;
     const double r1 = expected[1] ? ratio(patterns[1], o) : 0.0;
     const double r2 = expected[2] ? ratio(patterns[2], o) : 0.0;
+    if (best_pattern != nullptr && j < kAssociated) {
+      std::int8_t best = -1;
+      double best_w = 0.0;
+      const std::array<double, 3> r{r0, r1, r2};
+      for (std::size_t i = 0; i < 3; ++i) {
+        const double w = d[i] * r[i];
+        if (w > 1.0 - d[i] && w > best_w) {
+          best_w = w;
+          best = static_cast<std::int8_t>(i);
+        }
+      }
+      (*best_pattern)[static_cast<std::size_t>(j)] = best;
+    }
     sum[0] += r0;
     sum[1] += r1;
     sum[2] += r2;

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 
 #include "ssl/landmark.hpp"
 #include "tracking/target_projector.hpp"
@@ -64,8 +65,14 @@ class LandmarkLikelihood {
   // Log likelihood ratio of the observations given the particle's patterns. When
   // `detected_posterior` is given it receives, per pattern, the probability that one of the
   // landmarks is that pattern's detection. Allocates nothing.
+  // When `best_pattern` is given, entry j (for the first kAssociated observations) receives
+  // the pattern that explains observation j best, if that explanation outweighs a miss
+  // (d_i r_ij > 1 - d_i), else -1.
+  static constexpr int kAssociated = 4;
+  using BestPattern = std::array<std::int8_t, kAssociated>;
   [[nodiscard]] double logLikelihood(const ProjectedTarget& patterns, const ObservationSet& obs,
-                                     std::array<double, 3>* detected_posterior) const noexcept;
+                                     std::array<double, 3>* detected_posterior,
+                                     BestPattern* best_pattern = nullptr) const noexcept;
 
  private:
   // r_ij of the model above (0 when beyond the gate).

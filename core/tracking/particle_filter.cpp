@@ -17,9 +17,9 @@ constexpr double kUnitQuaternionTolerance = 1e-3;
 constexpr int kMaxAnchors = 4;
 // Injected P3P candidates must lie within this fraction of the range of the mean position.
 constexpr double kInjectionGateFraction = 0.1;
-// A landmark within this distance (px) of the mean pose's pattern counts as explained by it
-// (roleConflict).
-constexpr double kRoleConflictGatePx = 5.0;
+// A landmark is in role conflict when this share of the weight explains it with patterns of
+// the other role (roleConflict).
+constexpr double kRoleConflictShare = 0.9;
 // Share of the particles the first P3P candidates of a track get (see inject).
 constexpr double kFirstPoseFraction = 0.5;
 
@@ -75,12 +75,14 @@ ParticleFilter::ParticleFilter(const TrackerConfig& config, TargetProjector proj
   log_weights_.assign(n, 0.0);
   weights_.assign(n, 1.0 / static_cast<double>(n));
   detected_.resize(n);
+  best_pattern_.resize(n);
 }
 
 void ParticleFilter::reset() noexcept {
   status_ = TrackStatus::kNoTarget;
   ever_tracked_ = false;
   num_supported_ = 0;
+  num_predicted_supported_ = 0;
   tentative_hits_ = 0;
   reinit_streak_ = 0;
   ess_fraction_ = 0.0;
@@ -245,12 +247,13 @@ Status ParticleFilter::update(std::int64_t t_ns, const LandmarkList& landmarks,
       } else if (status_ == TrackStatus::kLost) {
         weigh();  // keeps the lost track's particles consistent with what is (not) seen
         num_supported_ = 0;
+        num_predicted_supported_ = 0;
       }
       break;
     case TrackStatus::kTentative:
       weigh();
+      if (num_predicted_supported_ > 0) last_support_ns_ = t_ns;
       if (num_supported_ > 0) {
-        last_support_ns_ = t_ns;
         tentative_misses_ = 0;
         if (++tentative_hits_ >= config_.confirm_updates) {
           status_ = TrackStatus::kTracking;
@@ -281,7 +284,7 @@ Status ParticleFilter::update(std::int64_t t_ns, const LandmarkList& landmarks,
         reinit_streak_ = 0;
         weigh();
       }
-      if (num_supported_ > 0) {
+      if (num_predicted_supported_ > 0) {
         last_support_ns_ = t_ns;
       } else if (timed_out()) {
         status_ = TrackStatus::kLost;
@@ -300,6 +303,8 @@ Status ParticleFilter::update(std::int64_t t_ns, const LandmarkList& landmarks,
   // ring of hypotheses whole. Each particle turns about the pattern it explains the landmark
   // with (they differ: the same landmark is the large pattern for some, a small one for
   // others), before resampling, while the per-particle association is at hand.
+  // Before resampling, while the per-particle associations line up with the particles.
+  role_conflict_ = status_ == TrackStatus::kNoTarget ? -1 : roleConflict();
   if (num_supported_ >= 2) roll_observed_ = true;
   if (!roll_observed_ && num_supported_ == 1 &&
       (status_ == TrackStatus::kTracking || status_ == TrackStatus::kTentative)) {
@@ -350,9 +355,23 @@ void ParticleFilter::weigh() noexcept {
                          projected[1].detect_probability > 0.0 ||
                          projected[2].detect_probability > 0.0;
     if (expects) in_view += weights_[k];  // weights_ still hold the prior here
-    log_weights_[k] += likelihood_.logLikelihood(projected, obs_, &detected_[k]);
+    log_weights_[k] += likelihood_.logLikelihood(projected, obs_, &detected_[k], &best_pattern_[k]);
   }
   prior_in_view_ = in_view;
+  // Two measures of support. For loss and for the output, the share of the *predicted*
+  // particles (prior weights) that explain a landmark with the pattern: under the posterior,
+  // any landmark that a few stray particles of a spreading cloud happen to explain counts,
+  // and a lost track feeds on clutter (measured: with one false landmark per frame, loss
+  // came 3.6-7 s instead of 3 s after the target was removed, or never). For the track's own
+  // decisions (confirmation, redraws, roll), the posterior share: what the particles now
+  // say, which is what they were tuned on (the prior share there broke the search-and-home
+  // sequences: a re-detection after a miss often falls outside half of the spread cloud).
+  std::array<double, 3> predicted{};
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t i = 0; i < 3; ++i) predicted[i] += weights_[k] * detected_[k][i];
+  }
+  num_predicted_supported_ = 0;
+  for (const double s : predicted) num_predicted_supported_ += s > 0.5 ? 1 : 0;
   normalise();
   support_ = {};
   for (std::size_t k = 0; k < n; ++k) {
@@ -445,20 +464,10 @@ void ParticleFilter::inject(const geometry::PoseEstimate& pose) noexcept {
     // frame). Only then: fresh draws on every landmark each frame were as often drawn on a
     // false landmark, and won whenever the next false one fell near them in a frame that
     // missed the target (spikes of 1.5 m at 7 m measured).
-    const int conflict = roleConflict();
-    if (conflict < 0) return;
-    drawAlongBearing(pose, config_.candidate_injection_fraction, conflict);
+    if (role_conflict_ < 0) return;
+    drawAlongBearing(pose, config_.candidate_injection_fraction, role_conflict_);
   }
-  // A newcomer enters with candidate_injection_weight of the weight of the particle it
-  // replaces: it stands for a small prior probability of "the track is in the wrong mode",
-  // so it takes over only when later frames favour it by more than the inverse of that.
-  const double log_w = std::log(config_.candidate_injection_weight);
-  for (std::size_t k = 0; k < particles_.size(); ++k) {
-    if (selected(static_cast<int>(k), config_.candidate_injection_fraction)) {
-      log_weights_[k] += log_w;
-    }
-  }
-  normalise();
+  // The newcomers keep the replaced particles' weights (see TrackerConfig).
   ++counters_.injections;
 }
 
@@ -526,33 +535,25 @@ bool ParticleFilter::drawAroundCandidates(const geometry::PoseEstimate& pose, do
 }
 
 int ParticleFilter::roleConflict() const noexcept {
-  // The mean pose's patterns against the landmarks with a known role: a landmark that the
-  // track explains best with a pattern of the other role, and not with one of its own.
-  QuaternionMean qmean;
-  Eigen::Vector3d t_mean = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < particles_.size(); ++k) {
-    qmean.add(particles_[k].q_vehicle_target, weights_[k]);
-    t_mean += weights_[k] * particles_[k].t_vehicle_target_m;
-  }
-  ProjectedTarget projected;
-  projector_.project(qmean.mean(), t_mean, projected);
-  const double gate2 = kRoleConflictGatePx * kRoleConflictGatePx;
-  for (int j = 0; j < obs_.count; ++j) {
+  // Over the particles (posterior weights of this frame's update), which role explains each
+  // of the first landmarks: a conflict is a landmark with a known role that the track
+  // explains, almost entirely, with patterns of the other role. Per particle, not with the
+  // mean pose: a bearing-only track's roll is uniform, and its mean pose means nothing.
+  const int num = std::min(obs_.count, LandmarkLikelihood::kAssociated);
+  const TargetModel& target = projector_.target();
+  for (int j = 0; j < num; ++j) {
     const Observation& o = obs_.items[static_cast<std::size_t>(j)];
     if (o.role == LandmarkRole::kUnknown) continue;
-    double best_d2 = gate2;
-    int best = -1;
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (!projected[i].projects) continue;
-      const double d2 = (projected[i].centre_px - o.centre_px).squaredNorm();
-      if (d2 < best_d2) {
-        best_d2 = d2;
-        best = static_cast<int>(i);
-      }
+    const bool large = o.role == LandmarkRole::kLarge;
+    double own = 0.0;
+    double other = 0.0;
+    for (std::size_t k = 0; k < particles_.size(); ++k) {
+      const int i = best_pattern_[k][static_cast<std::size_t>(j)];
+      if (i < 0) continue;
+      const bool pattern_large = target.role[static_cast<std::size_t>(i)] == PatternRole::kLarge;
+      (pattern_large == large ? own : other) += weights_[k];
     }
-    if (best < 0) continue;  // not explained by the track: clutter, or nothing to repair
-    const bool best_large = projected[static_cast<std::size_t>(best)].role == PatternRole::kLarge;
-    if (best_large != (o.role == LandmarkRole::kLarge)) return j;
+    if (other > kRoleConflictShare && own < 1.0 - kRoleConflictShare) return j;
   }
   return -1;
 }
@@ -697,7 +698,7 @@ void ParticleFilter::estimate(TrackEstimate& out) const noexcept {
   out.t_vehicle_target_m = t_mean;
   out.covariance = cov;
   out.range_m = t_mean.norm();
-  out.num_supported = num_supported_;
+  out.num_supported = num_predicted_supported_;
   out.ess_fraction = ess_fraction_;
   out.time_since_support_s = static_cast<double>(last_update_ns_ - last_support_ns_) * 1e-9;
 

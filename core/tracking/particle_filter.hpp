@@ -75,8 +75,9 @@ struct TrackerCounters {
 //   kTracking / kTentative --no support for loss_timeout_s--> kLost (kNoTarget if it never
 //     tracked)
 //   kTracking / kTentative, after every frame with landmarks: candidate_injection_fraction
-//     of the particles redrawn from the frame's pose estimate, entering with a small weight
-//     (candidate_injection_weight); the first P3P candidates of a track get half of them.
+//     of the particles redrawn around the frame's P3P candidates near the track, or along
+//     the bearing of a landmark whose role the track contradicts; the first P3P candidates
+//     of a track give their orientation to half of them.
 //   kTracking --pose estimate (case >= reinit_min_case) with two landmarks more than the
 //     support, target predicted in view, reinit_after_updates times in a row-->
 //     reinit_fraction of the particles redrawn.
@@ -149,15 +150,15 @@ class ParticleFilter {
   // when no candidate qualified (nothing drawn).
   bool drawAroundCandidates(const geometry::PoseEstimate& pose, double fraction, bool gated,
                             bool orientation_only) noexcept;
-  // After a frame's update: the first P3P candidates of a track get half the particles;
-  // later, candidate_injection_fraction of them are redrawn from the frame's pose estimate
-  // (gated candidates, or bearing and range), entering with candidate_injection_weight.
+  // After a frame's update: the first P3P candidates of a track give their orientation to
+  // half the particles; later, candidate_injection_fraction of them are redrawn from the
+  // frame's pose estimate (gated candidates, or bearing and range on a role conflict).
   void inject(const geometry::PoseEstimate& pose) noexcept;
   // only_anchor >= 0: draws on that observation only.
   void drawAlongBearing(const geometry::PoseEstimate& pose, double fraction,
                         int only_anchor = -1) noexcept;
-  // The first landmark (index in obs_) with a known role that the mean pose explains with a
-  // pattern of the other role, or -1.
+  // The first landmark (index in obs_, among the first LandmarkLikelihood::kAssociated) with
+  // a known role that the particles explain with patterns of the other role, or -1.
   [[nodiscard]] int roleConflict() const noexcept;
   [[nodiscard]] bool selected(int k, double fraction) const noexcept;
   // Multiplies the weights by the likelihood of obs_ and normalises them; fills the
@@ -181,6 +182,7 @@ class ParticleFilter {
   std::vector<double> log_weights_;              // unnormalised, max 0 after normalise()
   std::vector<double> weights_;                  // normalised
   std::vector<std::array<double, 3>> detected_;  // per particle: P(pattern i was detected)
+  std::vector<LandmarkLikelihood::BestPattern> best_pattern_;  // per particle and landmark
   ObservationSet obs_{};
 
   TrackStatus status_ = TrackStatus::kNoTarget;
@@ -190,13 +192,15 @@ class ParticleFilter {
   bool has_update_ = false;
   std::int64_t last_update_ns_ = 0;
   std::int64_t last_support_ns_ = 0;
-  int num_supported_ = 0;
+  int num_supported_ = 0;            // patterns the posterior explains with a landmark
+  int num_predicted_supported_ = 0;  // ... the prediction does (loss, output)
   int tentative_hits_ = 0;
   int tentative_misses_ = 0;  // consecutive unsupported updates with landmarks
+  int role_conflict_ = -1;    // roleConflict() of the last update
   int reinit_streak_ = 0;
   double ess_fraction_ = 0.0;
   double prior_in_view_ = 0.0;       // weighted fraction of particles expecting a pattern
-  std::array<double, 3> support_{};  // posterior probability each pattern was detected
+  std::array<double, 3> support_{};  // posterior share explaining a landmark, per pattern
   TrackerCounters counters_{};
 };
 

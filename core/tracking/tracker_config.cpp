@@ -58,8 +58,6 @@ std::optional<std::string> validateConfig(const TrackerConfig& c) {
   if (auto e = outside("reinit_min_case", c.reinit_min_case, 1, 4)) return e;
   if (auto e = outside("candidate_injection_fraction", c.candidate_injection_fraction, 0.0, 0.5))
     return e;
-  if (auto e = outside("candidate_injection_weight", c.candidate_injection_weight, 0.0, 1.0, true))
-    return e;
   if (auto e = outside("confirm_updates", c.confirm_updates, 0, 1000)) return e;
   if (auto e =
           outside("tentative_restart_after_updates", c.tentative_restart_after_updates, 1, 1000))

@@ -51,16 +51,18 @@ struct TrackerConfig {
   // --- Motion model ---------------------------------------------------------------------
   // The target drifts (paper anchored in current): a random walk of its position (m per
   // sqrt(s)) and orientation (rad per sqrt(s)), added to the vehicle motion's own noise.
-  // Heavy-tailed: each step, each particle walks with the manoeuvre sigma with probability
-  // target_manoeuvre_fraction, else with the small one. The small walk lets a still target
-  // be averaged over many frames; the manoeuvring particles follow a target that is being
-  // moved (measured: a single 0.1 m/sqrt(s) walk gave twice the range error on a still
-  // target, and a single 0.03 m/sqrt(s) walk lagged 0.25 m/s moves by more than 0.1 m).
+  // Heavy-tailed in position: each step, each particle walks with the manoeuvre sigma with
+  // probability target_manoeuvre_fraction, else with the small one, so that a still target
+  // is averaged over many frames while some particles can follow a target being moved.
+  // The rotation walk is kept below the rate at which the view of the target changes while
+  // the vehicle moves past it (0.3 m/s at 3 m: 0.56 degrees per frame at 10 Hz): at 0.05
+  // rad/sqrt(s) (0.9 degrees per frame) the mirror tilt of the P3P ambiguity could turn with
+  // the view and stay as likely as the truth (measured: 3 of 32 seeds of the P3P sequence
+  // needed 14-26 frames of motion to resolve it, against at most 5 at 0.02).
   double target_position_walk_m_per_sqrt_s = 0.03;
   double target_manoeuvre_walk_m_per_sqrt_s = 0.3;
   double target_manoeuvre_fraction = 0.1;
-  double target_rotation_walk_rad_per_sqrt_s = 0.05;
-
+  double target_rotation_walk_rad_per_sqrt_s = 0.02;
   // --- Resampling, loss, (re)initialisation ---------------------------------------------
   // Systematic resampling when the effective sample size falls below this fraction of the
   // particle count.
@@ -81,19 +83,18 @@ struct TrackerConfig {
   int reinit_after_updates = 2;
   double reinit_fraction = 0.5;
   int reinit_min_case = 2;
-  // Every frame with P3P candidates (case 3), while tracking, this fraction of the particles
-  // takes the orientation of a candidate near the mean position (keeping its own position).
-  // A particle filter keeps only the hypotheses it has: one that settled on the mirror tilt
-  // of the P3P ambiguity (e.g. started from a frame with two landmarks), which explains the
-  // centres almost as well, would otherwise never meet the true one again (measured: 1 seed
-  // of 8 stuck at 39 degrees for 3 s of motion without it). Newcomers enter with
-  // candidate_injection_weight of a particle's weight: a small prior probability that the
-  // track is in the wrong mode, so that they take over only when later frames favour them
-  // by more than its inverse. With full weight, the near-equally likely mirror of the moment
-  // kept coming in and drifted into the majority (measured: flips to 90 degrees while the
-  // vehicle moved).
-  double candidate_injection_fraction = 0.02;
-  double candidate_injection_weight = 0.05;
+  // After every frame with P3P candidates (case 3), while tracking, this fraction of the
+  // particles is redrawn around the candidates near the mean position (a gate of 10% of the
+  // range). A particle filter keeps only the hypotheses it has: one that settled on the
+  // mirror tilt of the P3P ambiguity (which explains the centres almost as well while the
+  // vehicle is still) would otherwise never meet the true one again (measured: 1 seed of 8
+  // stuck at 39 degrees for 3 s of motion without it). After the weighing, so that the
+  // newcomers first meet a frame they were not drawn from (weighed by the frame they came
+  // from, they won on the spot: mirror spikes of 10-30 degrees in the mean); with full
+  // weight, so that they survive resampling and several frames of evidence can build up for
+  // them (entering with 5% of the weight they had to win within one frame, which took up to
+  // 26 frames of motion over 32 seeds). Cost: ~1% of the weight on the wrong tilt.
+  double candidate_injection_fraction = 0.01;
   // A new track (from kNoTarget or kLost, any landmark_case >= 1) is kTentative until this
   // many later updates have supported it; after tentative_restart_after_updates updates in a
   // row with landmarks but without support it starts again from the last of them, so a

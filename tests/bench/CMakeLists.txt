@@ -6,3 +6,7 @@ target_link_libraries(ssl-bench PRIVATE ssl::ssl ssl::render benchmark::benchmar
 # p3p-bench: the P3P solver's time per solve.
 add_executable(p3p-bench p3p_bench.cpp)
 target_link_libraries(p3p-bench PRIVATE ssl::geometry benchmark::benchmark ssl::warnings)
+
+# tracker-bench: the particle filter's step time (predict + update + estimate) per particle count.
+add_executable(tracker-bench tracker_bench.cpp)
+target_link_libraries(tracker-bench PRIVATE ssl::tracking benchmark::benchmark ssl::warnings)

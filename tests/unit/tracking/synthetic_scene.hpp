@@ -190,76 +190,12 @@ class Scene {
       }
 
       LandmarkList lm = detect(truth);
-      if (std::getenv("DEBUG_NEAR") && truth[0].visible) {
-        // Particles whose large (resp. a small) pattern is predicted within 5 px of the true
-        // large pattern, before the update.
-        int large_near = 0;
-        int small_near = 0;
-        ProjectedTarget pt;
-        for (const Particle& p : filter_.particles()) {
-          filter_.projector().project(p.q_vehicle_target, p.t_vehicle_target_m, pt);
-          if (pt[0].projects && (pt[0].centre_px - truth[0].px).norm() < 5.0) ++large_near;
-          for (std::size_t i = 1; i < 3; ++i) {
-            if (pt[i].projects && (pt[i].centre_px - truth[0].px).norm() < 5.0) ++small_near;
-          }
-        }
-        Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-        double sq = 0.0;
-        int np = 0;
-        for (const Particle& p : filter_.particles()) {
-          filter_.projector().project(p.q_vehicle_target, p.t_vehicle_target_m, pt);
-          if (!pt[0].projects) continue;
-          const Eigen::Vector2d d = pt[0].centre_px - truth[0].px;
-          mean += d;
-          sq += d.squaredNorm();
-          ++np;
-        }
-        mean /= std::max(np, 1);
-        std::printf("  t %.1f near: large %d small %d lm %d  off %.1f %.1f rms %.1f\n", t,
-                    large_near, small_near, lm.count, mean.x(), mean.y(),
-                    std::sqrt(sq / std::max(np, 1)));
-        for (const Landmark& l : lm) {
-          std::printf("     lm (%.1f %.1f) r %.1f role %d score %.2f | truth (%.1f %.1f) r %.1f\n",
-                      double{l.x}, double{l.y}, double{l.radius_px}, static_cast<int>(l.role),
-                      double{l.score}, truth[0].px.x(), truth[0].px.y(), truth[0].radius_px);
-        }
-      }
       r.num_landmarks = lm.count;
       geometry::PoseEstimate pose;
       if (!geometry::estimatePose(camera_, target_, lm, pose).ok()) ++pose_errors;
       r.landmark_case = pose.landmark_case;
       const auto t_ns = static_cast<std::int64_t>(std::llround(t * 1e9));
       if (!filter_.update(t_ns, lm, pose).ok()) ++call_errors;
-      if (std::getenv("DEBUG_NEAR") && truth[0].visible) {
-        double w_large = 0.0;
-        double w_small = 0.0;
-        int large_near = 0;
-        ProjectedTarget pt;
-        const auto parts = filter_.particles();
-        const auto w = filter_.weights();
-        for (std::size_t k = 0; k < parts.size(); ++k) {
-          filter_.projector().project(parts[k].q_vehicle_target, parts[k].t_vehicle_target_m, pt);
-          if (pt[0].projects && (pt[0].centre_px - truth[0].px).norm() < 5.0) {
-            w_large += w[k];
-            ++large_near;
-          }
-          for (std::size_t i = 1; i < 3; ++i) {
-            if (pt[i].projects && (pt[i].centre_px - truth[0].px).norm() < 5.0) w_small += w[k];
-          }
-        }
-        std::printf("  t %.1f after: large %d w_large %.3f w_small %.3f case %d\n", t, large_near,
-                    w_large, w_small, pose.landmark_case);
-        if (std::getenv("DEBUG_AT") && std::abs(t - std::atof(std::getenv("DEBUG_AT"))) < 1e-6) {
-          const Eigen::Vector3d t_true = (T_wv.inverse() * T_wt).translation();
-          for (std::size_t k = 0; k < parts.size(); ++k) {
-            if (w[k] < 0.01) continue;
-            std::printf("     k %zu w %.3f pos (%.2f %.2f %.2f) truth (%.2f %.2f %.2f)\n", k, w[k],
-                        parts[k].t_vehicle_target_m.x(), parts[k].t_vehicle_target_m.y(),
-                        parts[k].t_vehicle_target_m.z(), t_true.x(), t_true.y(), t_true.z());
-          }
-        }
-      }
-
       const TrackEstimate e = filter_.estimate();
       r.status = e.status;
       r.range_m = T_vt.translation().norm();
