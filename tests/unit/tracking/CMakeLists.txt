@@ -1,4 +1,14 @@
+# Unit tests of core/tracking (fast), the allocation test (its own executable: it replaces the
+# global operator new), and the synthetic sequences of issue 4 (integration: ~15 s).
+ssl_add_test(ssl_tracking_random_test SOURCES random_test.cpp LIBS ssl::tracking LABELS unit)
+ssl_add_test(ssl_tracking_quaternion_mean_test
+  SOURCES quaternion_mean_test.cpp LIBS ssl::tracking LABELS unit)
+ssl_add_test(ssl_tracking_likelihood_test
+  SOURCES landmark_likelihood_test.cpp LIBS ssl::tracking LABELS unit)
+ssl_add_test(ssl_tracking_projector_test
+  SOURCES target_projector_test.cpp LIBS ssl::tracking LABELS unit)
+ssl_add_test(ssl_tracking_filter_test SOURCES particle_filter_test.cpp LIBS ssl::tracking LABELS unit)
+ssl_add_test(ssl_tracking_alloc_test
+  SOURCES particle_filter_alloc_test.cpp LIBS ssl::tracking LABELS unit)
 ssl_add_test(ssl_tracker_sequences_test
-  SOURCES tracker_sequences_test.cpp
-  LIBS ssl::tracking
-  LABELS integration)
+  SOURCES tracker_sequences_test.cpp LIBS ssl::tracking LABELS integration)

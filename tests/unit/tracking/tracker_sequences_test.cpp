@@ -31,11 +31,6 @@ int numSeeds() {
 TrackerConfig configWithSeed(int seed) {
   TrackerConfig config;  // the defaults: these tests are what they were chosen on
   config.seed = static_cast<std::uint64_t>(seed);
-  if (const char* v = std::getenv("XPX")) config.pixel_sigma_px = std::atof(v);
-  if (const char* v = std::getenv("XIF")) config.candidate_injection_fraction = std::atof(v);
-  if (const char* v = std::getenv("XRW")) config.target_rotation_walk_rad_per_sqrt_s = std::atof(v);
-  if (const char* v = std::getenv("XMF")) config.target_manoeuvre_fraction = std::atof(v);
-  if (const char* v = std::getenv("XPW")) config.target_position_walk_m_per_sqrt_s = std::atof(v);
   return config;
 }
 
@@ -173,7 +168,7 @@ TEST(TrackerSequences, RoiHintsHoldThePatterns) {
 // changes, which only the true tilt predicts.
 TEST(TrackerSequences, P3PAmbiguityResolvedOnceTheVehicleMoves) {
   constexpr double kStill = 1.0;
-  static const double kSwayMps = std::getenv("XSWAY") ? std::atof(std::getenv("XSWAY")) : 0.3;
+  constexpr double kSwayMps = 0.3;
   const auto vehicle = [](double t) {
     const double y = kSwayMps * std::max(0.0, t - kStill);
     return testing::vehiclePose({0.0, y, 0.0}, std::atan2(-y, 3.0));
@@ -223,16 +218,6 @@ TEST(TrackerSequences, P3PAmbiguityResolvedOnceTheVehicleMoves) {
       ++motion_frames;
     }
     if (err_still >= kResolvedRad) ++wrong_when_still;
-    if (const char* v = std::getenv("XDUMP"); v && std::atoi(v) == seed) {
-      for (const FrameRecord& r : rec) {
-        std::printf(
-            "t %.1f st %d case %d rot %.1f (%.1f %.1f %.1f) err %.3f sup %d inits %d reinit %d\n",
-            r.t_s, static_cast<int>(r.status), r.landmark_case, r.rotation_error_rad / kDeg,
-            r.rotation_error_target.x() / kDeg, r.rotation_error_target.y() / kDeg,
-            r.rotation_error_target.z() / kDeg, r.position_error_m, r.num_supported,
-            r.initialisations, r.reinitialisations);
-      }
-    }
     const int frames = last_bad + 1;
     worst_frames = std::max(worst_frames, frames);
     EXPECT_LE(frames, 10) << "seed " << seed;
