@@ -76,10 +76,12 @@ ParticleFilter::ParticleFilter(const TrackerConfig& config, TargetProjector proj
   weights_.assign(n, 1.0 / static_cast<double>(n));
   detected_.resize(n);
   best_pattern_.resize(n);
+  pixels_.resize(n);
 }
 
 void ParticleFilter::reset() noexcept {
   status_ = TrackStatus::kNoTarget;
+  roi_sums_valid_ = false;
   ever_tracked_ = false;
   num_supported_ = 0;
   num_predicted_supported_ = 0;
@@ -113,6 +115,7 @@ Status ParticleFilter::predict(const MotionDelta& m) {
   }
   ++counters_.predictions;
   if (status_ == TrackStatus::kNoTarget) return Status::okStatus();
+  roi_sums_valid_ = false;
 
   const Eigen::Quaterniond q_pc = m.q_prev_curr.normalized();
   const Eigen::Vector3d& t_pc = m.t_prev_curr_m;
@@ -324,6 +327,7 @@ Status ParticleFilter::update(std::int64_t t_ns, const LandmarkList& landmarks,
 }
 
 void ParticleFilter::spreadRoll() noexcept {
+  roi_sums_valid_ = false;
   const Eigen::Vector3d camera_v = projector_.T_vehicle_cam().translation();
   const TargetModel& target = projector_.target();
   for (std::size_t k = 0; k < particles_.size(); ++k) {
@@ -356,6 +360,10 @@ void ParticleFilter::weigh() noexcept {
                          projected[2].detect_probability > 0.0;
     if (expects) in_view += weights_[k];  // weights_ still hold the prior here
     log_weights_[k] += likelihood_.logLikelihood(projected, obs_, &detected_[k], &best_pattern_[k]);
+    for (std::size_t i = 0; i < 3; ++i) {
+      pixels_[k][i] =
+          PatternPixel{projected[i].centre_px, projected[i].radius_px, projected[i].projects};
+    }
   }
   prior_in_view_ = in_view;
   // Two measures of support. For loss and for the output, the share of the *predicted*
@@ -379,6 +387,19 @@ void ParticleFilter::weigh() noexcept {
   }
   num_supported_ = 0;
   for (const double s : support_) num_supported_ += s > 0.5 ? 1 : 0;
+  roi_sums_ = RoiSums{};
+  for (std::size_t k = 0; k < n; ++k) roi_sums_.add(pixels_[k], weights_[k]);
+  roi_sums_valid_ = true;
+}
+
+void ParticleFilter::RoiSums::add(const std::array<PatternPixel, 3>& px, double w) noexcept {
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!px[i].projects) continue;
+    weight[i] += w;
+    centre[i] += w * px[i].centre_px;
+    squared[i] += w * px[i].centre_px.squaredNorm();
+    radius[i] += w * px[i].radius_px;
+  }
 }
 
 void ParticleFilter::normalise() noexcept {
@@ -424,6 +445,7 @@ bool ParticleFilter::selected(int k, double fraction) const noexcept {
 }
 
 void ParticleFilter::drawFromPose(const geometry::PoseEstimate& pose, double fraction) noexcept {
+  roi_sums_valid_ = false;
   if (pose.landmark_case == 3) {
     (void)drawAroundCandidates(pose, fraction, false, false);
   } else {
@@ -672,12 +694,11 @@ void ParticleFilter::estimate(TrackEstimate& out) const noexcept {
   const Eigen::Quaterniond q_mean_inv = q_mean.conjugate();
 
   Eigen::Matrix<double, 6, 6> cov = Eigen::Matrix<double, 6, 6>::Zero();
-  std::array<double, 3> w_px{};
-  std::array<Eigen::Vector2d, 3> sum_px{};
-  std::array<double, 3> sum_sq_px{};
-  std::array<double, 3> sum_radius{};
-  for (auto& s : sum_px) s.setZero();
+  RoiSums sums = roi_sums_;
+  const bool project = !roi_sums_valid_;
+  if (project) sums = RoiSums{};
   ProjectedTarget projected;
+  std::array<PatternPixel, 3> px;
   for (std::size_t k = 0; k < n; ++k) {
     const Particle& p = particles_[k];
     const double w = weights_[k];
@@ -685,14 +706,12 @@ void ParticleFilter::estimate(TrackEstimate& out) const noexcept {
     e.head<3>() = p.t_vehicle_target_m - t_mean;
     e.tail<3>() = rotationVector(q_mean_inv * p.q_vehicle_target);
     cov.noalias() += w * e * e.transpose();
+    if (!project) continue;
     projector_.project(p.q_vehicle_target, p.t_vehicle_target_m, projected);
     for (std::size_t i = 0; i < 3; ++i) {
-      if (!projected[i].projects) continue;
-      w_px[i] += w;
-      sum_px[i] += w * projected[i].centre_px;
-      sum_sq_px[i] += w * projected[i].centre_px.squaredNorm();
-      sum_radius[i] += w * projected[i].radius_px;
+      px[i] = PatternPixel{projected[i].centre_px, projected[i].radius_px, projected[i].projects};
     }
+    sums.add(px, w);
   }
   out.q_vehicle_target = q_mean;
   out.t_vehicle_target_m = t_mean;
@@ -706,11 +725,12 @@ void ParticleFilter::estimate(TrackEstimate& out) const noexcept {
   for (std::size_t i = 0; i < 3; ++i) {
     RoiHint& h = out.roi[i];
     // Most of the weight must project, or the mean pixel says little.
-    if (!(w_px[i] > 0.5)) continue;
-    h.centre_px = sum_px[i] / w_px[i];
-    const double var = std::max(0.0, sum_sq_px[i] / w_px[i] - h.centre_px.squaredNorm());
+    const double w = sums.weight[i];
+    if (!(w > 0.5)) continue;
+    h.centre_px = sums.centre[i] / w;
+    const double var = std::max(0.0, sums.squared[i] / w - h.centre_px.squaredNorm());
     h.sigma_px = std::sqrt(0.5 * var);
-    h.radius_px = sum_radius[i] / w_px[i];
+    h.radius_px = sums.radius[i] / w;
     h.in_image = h.centre_px.x() >= -0.5 && h.centre_px.x() <= in.width - 0.5 &&
                  h.centre_px.y() >= -0.5 && h.centre_px.y() <= in.height - 0.5;
   }

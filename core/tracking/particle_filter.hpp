@@ -183,6 +183,26 @@ class ParticleFilter {
   std::vector<double> weights_;                  // normalised
   std::vector<std::array<double, 3>> detected_;  // per particle: P(pattern i was detected)
   std::vector<LandmarkLikelihood::BestPattern> best_pattern_;  // per particle and landmark
+  // Per particle, the patterns' predicted centres and radii of the last weigh() (what the
+  // ROI hints need), and their weighted sums under the posterior: estimate() uses the sums
+  // while no predict() or roll redraw has moved the particles since (saves a projection of
+  // every particle; resampling keeps the sums, and the few particles injected after the
+  // weighing are left out of the hints on purpose: nothing has vetted them yet).
+  struct PatternPixel {
+    Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();
+    double radius_px = 0.0;
+    bool projects = false;
+  };
+  std::vector<std::array<PatternPixel, 3>> pixels_;
+  struct RoiSums {
+    std::array<double, 3> weight{};
+    std::array<Eigen::Vector2d, 3> centre{};
+    std::array<double, 3> squared{};
+    std::array<double, 3> radius{};
+    void add(const std::array<PatternPixel, 3>& px, double w) noexcept;
+  };
+  RoiSums roi_sums_{};
+  bool roi_sums_valid_ = false;
   ObservationSet obs_{};
 
   TrackStatus status_ = TrackStatus::kNoTarget;
