@@ -39,8 +39,8 @@ struct ObservationSet {
 // sums (1 - d_i) + d_i sum_j r_ij minus the terms in which one landmark serves two or three
 // patterns (inclusion-exclusion with sum_j r_aj r_bj and sum_j r_0j r_1j r_2j). The
 // exclusion matters: without it, a pose that lines two patterns up behind one landmark (the
-// target seen edge-on, or a scale error) is rewarded twice for it (measured: 1 seed of 16
-// locked on half the range with a lone landmark supporting "two" patterns).
+// target seen edge-on, or a scale error) is rewarded twice for it (measured: without it, a
+// lone landmark at 8 m counted as supporting two patterns of a track at half the range).
 // Why this form:
 //  - no assumed order: every landmark is tried against every pattern;
 //  - false landmarks: a landmark far from every pattern contributes ~0 to every term, so it

@@ -269,8 +269,9 @@ Status ParticleFilter::update(std::int64_t t_ns, const LandmarkList& landmarks,
         // then throw a real track onto whatever false landmark the frame has. Not by
         // redrawing part of the particles either: newcomers from a false landmark that
         // predict the target too small to be seen pay nothing for the next miss, while the
-        // true half pays (1 - d) for it, so one miss wiped out the true half (measured:
-        // tracks took up to 4.5 s to confirm at 30% misses and one false landmark per frame).
+        // true half pays (1 - d) for it, so one miss could wipe out the true half (measured,
+        // 30% misses and one false landmark per frame: restarting at the first miss, tracks
+        // took up to 4.5 s to confirm; redrawing half, a seed was seen losing its true half).
         start_track();
       } else if (timed_out()) {
         status_ = ever_tracked_ ? TrackStatus::kLost : TrackStatus::kNoTarget;
@@ -302,7 +303,7 @@ Status ParticleFilter::update(std::int64_t t_ns, const LandmarkList& landmarks,
   // alone would let the particles' rolls drift together (genetic drift; measured: the small
   // patterns' predicted spread fell from 9.4 to 6 px over 5 s at 7 m), and when a second
   // pattern first appears the few particles near it would then decide the range by chance
-  // (range jumps of 2-4% of range measured at that moment). Redrawing the roll keeps the
+  // (range jumps of 2-5% of range measured at that moment). Redrawing the roll keeps the
   // ring of hypotheses whole. Each particle turns about the pattern it explains the landmark
   // with (they differ: the same landmark is the large pattern for some, a small one for
   // others), before resampling, while the per-particle association is at hand.
@@ -372,8 +373,8 @@ void ParticleFilter::weigh() noexcept {
   // and a lost track feeds on clutter (measured: with one false landmark per frame, loss
   // came 3.6-7 s instead of 3 s after the target was removed, or never). For the track's own
   // decisions (confirmation, redraws, roll), the posterior share: what the particles now
-  // say, which is what they were tuned on (the prior share there broke the search-and-home
-  // sequences: a re-detection after a miss often falls outside half of the spread cloud).
+  // say, which is what they were tuned on (measured: the prior share there broke the
+  // search-and-home sequences, worst 5.4% of range clean and far beyond 10% with clutter).
   std::array<double, 3> predicted{};
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t i = 0; i < 3; ++i) predicted[i] += weights_[k] * detected_[k][i];
@@ -465,8 +466,8 @@ void ParticleFilter::inject(const geometry::PoseEstimate& pose) noexcept {
     // on the mirror tilt needed up to 25 frames of motion to turn). Orientation only: they
     // keep their large pattern where it was, since the track's range often rests on many
     // frames of its radius and is better than one P3P solve on small patterns first seen a
-    // few pixels wide (measured: full poses raised the worst search-and-home error at the 6.6
-    // m where the small patterns appear from 3.5% to 5%).
+    // few pixels wide (measured: full poses raised the worst search-and-home error, 16 seeds,
+    // from 3.5% to 4.8-5.2% of range).
     if (drawAroundCandidates(pose, kFirstPoseFraction, true, true)) {
       std::fill(log_weights_.begin(), log_weights_.end(), 0.0);
       normalise();
@@ -587,7 +588,7 @@ void ParticleFilter::drawAlongBearing(const geometry::PoseEstimate& pose, double
   // the depth the anchor's apparent radius gives for that pattern (fx R / depth, the
   // likelihood's own radius model), so every particle explains its anchor; the other
   // landmarks and later frames sort out the rest. All anchors get an equal share: with a
-  // false landmark in the frame, the single "best" one is the false one a third of the time.
+  // false landmark in the frame, the single "best" one is often the false one.
   struct Anchor {
     Eigen::Vector3d b = Eigen::Vector3d::UnitZ();  // unit bearing, camera frame
     Eigen::Vector3d e1 = Eigen::Vector3d::UnitX();

@@ -45,7 +45,7 @@ struct TrackerCounters {
   std::uint64_t resamples = 0;
   std::uint64_t initialisations = 0;          // all particles drawn from a pose estimate
   std::uint64_t reinitialisations = 0;        // a fraction redrawn while tracking
-  std::uint64_t injections = 0;               // frames whose candidates were injected
+  std::uint64_t injections = 0;               // updates followed by an injection
   std::uint64_t confirmations = 0;            // kTentative -> kTracking
   std::uint64_t losses = 0;                   // kTracking -> kLost
   std::uint64_t rejected_motions = 0;         // predict() refused its input
@@ -67,13 +67,14 @@ struct TrackerCounters {
 //
 // Life of a track:
 //   kNoTarget / kLost --landmarks (any pose estimate)--> kTentative (all particles drawn
-//     around the pose estimate: every P3P candidate in case 3; along the bearing and range,
-//     facing the camera at any roll, in cases 1 and 2)
+//     from the pose estimate: around every P3P candidate in case 3; in cases 1 and 2, one
+//     pattern on the bearing of one of up to four landmarks, at the depth its radius gives,
+//     facing the camera at any roll, a quarter of them with a pattern of the other role)
 //   kTentative --confirm_updates supported updates--> kTracking
 //   kTentative --tentative_restart_after_updates unsupported updates with landmarks in a
 //     row--> started again from the last of them
 //   kTracking / kTentative --no support for loss_timeout_s--> kLost (kNoTarget if it never
-//     tracked)
+//     tracked); support here is measured under the prediction (TrackEstimate::num_supported)
 //   kTracking / kTentative, after every frame with landmarks: candidate_injection_fraction
 //     of the particles redrawn around the frame's P3P candidates near the track, or along
 //     the bearing of a landmark whose role the track contradicts; the first P3P candidates
@@ -81,6 +82,9 @@ struct TrackerCounters {
 //   kTracking --pose estimate (case >= reinit_min_case) with two landmarks more than the
 //     support, target predicted in view, reinit_after_updates times in a row-->
 //     reinit_fraction of the particles redrawn.
+//   While no more than one pattern has ever supported the track, each update redraws every
+//   particle's roll about the line of sight to the pattern it explains the landmark with
+//   (nothing has measured it; see update()).
 // Resampling is systematic (one uniform draw, N evenly spaced pointers) when the effective
 // sample size falls below resample_ess_fraction.
 class ParticleFilter {

@@ -17,12 +17,14 @@ struct TrackerConfig {
   // --- Measurement model (per frame; see landmark_likelihood.hpp) -----------------------
   // 1-sigma of a landmark centre about its predicted pixel (px). Larger than the detector's
   // ~0.5 px on purpose: it also absorbs what the motion model gets wrong in one step, and a
-  // likelihood much sharper than the particle spacing starves the filter.
+  // likelihood much sharper than the particle spacing starves the filter (measured, 32 seeds:
+  // at 1.0 px the moved-target sequence lost the target for up to 3 s).
   double pixel_sigma_px = 1.5;
   // 1-sigma of log(measured radius / predicted radius): 7% relative, the detector's typical
   // 5% (geometry/landmark_pose.hpp) with a margin. A lone large pattern's range rests on it:
-  // measured on the search-and-home sequence, 0.10 doubled the worst range error at 8 m
-  // (2.9% -> 5.2%, slower convergence), with no gain elsewhere.
+  // measured on the search-and-home sequence (8 seeds), 0.10 gave a worst position error of
+  // 5.2% of range (at 8 m, where the large pattern's radius is all there is) against 2.9%,
+  // the other sequences within their seed-to-seed noise.
   double radius_log_sigma = 0.07;
   // Probability that a pattern predicted detectable is detected (the rest are misses).
   double detection_probability = 0.8;
@@ -57,8 +59,9 @@ struct TrackerConfig {
   // The rotation walk is kept below the rate at which the view of the target changes while
   // the vehicle moves past it (0.3 m/s at 3 m: 0.56 degrees per frame at 10 Hz): at 0.05
   // rad/sqrt(s) (0.9 degrees per frame) the mirror tilt of the P3P ambiguity could turn with
-  // the view and stay as likely as the truth (measured: 3 of 32 seeds of the P3P sequence
-  // needed 14-26 frames of motion to resolve it, against at most 5 at 0.02).
+  // the view and stay as likely as the truth (measured on 32 seeds of the P3P sequence, with
+  // the injection below at 5% weight: worst 26 frames of motion to resolve it at 0.05, 9 at
+  // 0.02; with the full-weight injection too, 5).
   double target_position_walk_m_per_sqrt_s = 0.03;
   double target_manoeuvre_walk_m_per_sqrt_s = 0.3;
   double target_manoeuvre_fraction = 0.1;
@@ -77,9 +80,9 @@ struct TrackerConfig {
   // landmark_case) do this: one lone landmark is too often a false one, and would pull the
   // track onto clutter after the target has gone. Why "two more": with misses and a false
   // landmark per frame, a triple of two true and one false landmarks against a support of two
-  // is common and means nothing (measured: with "one more", the search-and-home sequence at
-  // 30% misses and one false landmark per frame redrew a good track 10 times, twice onto
-  // clutter).
+  // is common and means nothing (measured: with "one more", 5 of 8 seeds of the search-and-
+  // home sequence at 30% misses and one false landmark per frame went beyond 10% of range,
+  // one redrawing a good track 10 times in 25 s; with "two more", none).
   int reinit_after_updates = 2;
   double reinit_fraction = 0.5;
   int reinit_min_case = 2;
@@ -88,12 +91,12 @@ struct TrackerConfig {
   // range). A particle filter keeps only the hypotheses it has: one that settled on the
   // mirror tilt of the P3P ambiguity (which explains the centres almost as well while the
   // vehicle is still) would otherwise never meet the true one again (measured: 1 seed of 8
-  // stuck at 39 degrees for 3 s of motion without it). After the weighing, so that the
-  // newcomers first meet a frame they were not drawn from (weighed by the frame they came
-  // from, they won on the spot: mirror spikes of 10-30 degrees in the mean); with full
-  // weight, so that they survive resampling and several frames of evidence can build up for
-  // them (entering with 5% of the weight they had to win within one frame, which took up to
-  // 26 frames of motion over 32 seeds). Cost: ~1% of the weight on the wrong tilt.
+  // still 16 degrees off after 3 s of motion without it, having started at 39). After the weighing,
+  // so that the newcomers first meet a frame they were not drawn from (weighed by the frame they
+  // came from, they won on the spot: mirror spikes of 10-30 degrees in the mean); with full weight,
+  // so that they survive resampling and several frames of evidence can build up for them (entering
+  // with 5% of the weight they had to win within one frame: worst 9 frames of motion over 32 seeds
+  // at a 0.02 rotation walk, against 5). Cost: ~1% of the weight on the wrong tilt.
   double candidate_injection_fraction = 0.01;
   // A new track (from kNoTarget or kLost, any landmark_case >= 1) is kTentative until this
   // many later updates have supported it; after tentative_restart_after_updates updates in a

@@ -84,7 +84,10 @@ std::unique_ptr<ParticleFilter> makeFilter(const Setup& s, int particles) {
   return out;
 }
 
-enum class Phase { kStep, kPredict, kUpdate, kEstimate };
+// kStep: what the tracker thread does per frame. kEstimate right after an update reuses the
+// update's projections; kPredictEstimate is the estimate after a predict() (ROI hints for a
+// coming frame), which projects every particle again.
+enum class Phase { kStep, kPredict, kUpdate, kEstimate, kPredictEstimate };
 
 void run(benchmark::State& state, Phase phase) {
   static const Setup setup = makeSetup();
@@ -92,14 +95,14 @@ void run(benchmark::State& state, Phase phase) {
   std::int64_t t_ns = 1'000'000'000;
   ssl::tracking::TrackEstimate e;
   for (auto _ : state) {
-    if (phase == Phase::kStep || phase == Phase::kPredict) {
+    if (phase == Phase::kStep || phase == Phase::kPredict || phase == Phase::kPredictEstimate) {
       benchmark::DoNotOptimize(pf->predict(setup.motion).ok());
     }
     if (phase == Phase::kStep || phase == Phase::kUpdate) {
       benchmark::DoNotOptimize(pf->update(t_ns, setup.landmarks, setup.pose).ok());
       t_ns += 100'000'000;
     }
-    if (phase == Phase::kStep || phase == Phase::kEstimate) {
+    if (phase == Phase::kStep || phase == Phase::kEstimate || phase == Phase::kPredictEstimate) {
       pf->estimate(e);
       benchmark::DoNotOptimize(e);
     }
@@ -113,11 +116,13 @@ void BM_Step(benchmark::State& state) { run(state, Phase::kStep); }
 void BM_Predict(benchmark::State& state) { run(state, Phase::kPredict); }
 void BM_Update(benchmark::State& state) { run(state, Phase::kUpdate); }
 void BM_Estimate(benchmark::State& state) { run(state, Phase::kEstimate); }
+void BM_PredictEstimate(benchmark::State& state) { run(state, Phase::kPredictEstimate); }
 
 BENCHMARK(BM_Step)->Arg(250)->Arg(1000)->Arg(4000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Predict)->Arg(250)->Arg(1000)->Arg(4000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Update)->Arg(250)->Arg(1000)->Arg(4000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Estimate)->Arg(250)->Arg(1000)->Arg(4000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PredictEstimate)->Arg(250)->Arg(1000)->Arg(4000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -100,6 +100,7 @@ void runSearchAndHome(const DetectionModel& det, double max_rel_error, const cha
   double worst = 0.0;
   double mean = 0.0;
   double worst_confirm = 0.0;
+  double worst_rot_standoff = 0.0;
   for (int seed = 1; seed <= seeds; ++seed) {
     Scene scene(configWithSeed(seed), det, static_cast<std::uint64_t>(100 + seed));
     const auto rec = scene.run(25.0, kRateHz, searchAndHome, staticTarget, always);
@@ -109,6 +110,13 @@ void runSearchAndHome(const DetectionModel& det, double max_rel_error, const cha
     const ErrorStats s = errorsBetween(rec, t0 + kConvergenceS, 25.0);
     EXPECT_LT(s.max_rel, max_rel_error) << name << " seed " << seed << " at t = " << s.worst_t_s;
     EXPECT_EQ(s.not_tracking, 0) << name << " seed " << seed;
+    // Not asserted (the issue sets no goal on it): the rotation error at the 2 m stand-off,
+    // where a target turned 15 degrees is seen nearly head-on.
+    double rot_standoff = 0.0;
+    for (const FrameRecord& r : rec) {
+      if (r.t_s >= 20.0) rot_standoff = std::max(rot_standoff, r.rotation_error_rad);
+    }
+    worst_rot_standoff = std::max(worst_rot_standoff, rot_standoff);
     const double confirm = firstTrackingTime(rec, 0.0) - t0;
     worst_confirm = std::max(worst_confirm, confirm);
     worst = std::max(worst, s.max_rel);
@@ -120,8 +128,10 @@ void runSearchAndHome(const DetectionModel& det, double max_rel_error, const cha
   }
   std::printf(
       "[tracker] %s, %d seeds, from %.0f s after the first landmark: worst %.2f%%, "
-      "mean %.2f%% of range; confirmed within %.1f s\n",
-      name, seeds, kConvergenceS, 100 * worst, 100 * mean, worst_confirm);
+      "mean %.2f%% of range; confirmed within %.1f s; rotation error at the 2 m "
+      "stand-off up to %.1f deg (not asserted)\n",
+      name, seeds, kConvergenceS, 100 * worst, 100 * mean, worst_confirm,
+      worst_rot_standoff / kDeg);
 }
 
 TEST(TrackerSequences, SearchAndHomeStaticTarget) {
