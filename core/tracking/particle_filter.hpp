@@ -200,7 +200,9 @@ class ParticleFilter {
   std::vector<std::array<PatternPixel, 3>> pixels_;
   struct RoiSums {
     std::array<double, 3> weight{};
-    std::array<Eigen::Vector2d, 3> centre{};
+    // Eigen's default constructor leaves coefficients uninitialised: {} is not zero here.
+    std::array<Eigen::Vector2d, 3> centre{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                          Eigen::Vector2d::Zero()};
     std::array<double, 3> squared{};
     std::array<double, 3> radius{};
     void add(const std::array<PatternPixel, 3>& px, double w) noexcept;
