@@ -1,0 +1,39 @@
+# auv-homing: the homing service (app/auv_homing). ssl_homing_service holds everything but
+# main() so the integration tests can link it.
+find_package(Threads REQUIRED)
+add_library(ssl_homing_service
+  homing_service.cpp
+  service_runner.cpp
+  sim_params.cpp
+)
+add_library(ssl::homing_service ALIAS ssl_homing_service)
+target_include_directories(ssl_homing_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ssl_homing_service
+  PUBLIC ssl::ssl ssl::geometry ssl::tracking ssl::control ssl::rt ssl::hal ssl::sim_hal ssl::sim
+  PRIVATE ssl::config Threads::Threads ssl::warnings)
+
+add_executable(auv-homing main.cpp)
+target_link_libraries(auv-homing PRIVATE ssl::homing_service ssl::service_config ssl::telemetry
+  ssl::os_support ssl::v4l2 ssl::socketcan ssl::gpiod ssl::hal_mock ssl::sim_io Threads::Threads
+  ssl::warnings)
+# The default configuration: the simulator's, in the source tree (the installed unit passes
+# --config /etc/auv-homing/auv-homing.yaml).
+target_compile_definitions(auv-homing PRIVATE SSL_VERSION="${PROJECT_VERSION}"
+  SSL_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/auv-homing.yaml")
+
+# app/auv_homing: the homing service. Its support libraries:
+#   ssl::telemetry  - TelemetryRecord and its CSV writer (scripts/plot-telemetry.py plots it)
+#   ssl::os_support - Linux process set-up: thread policies, mlockall, systemd notifications
+pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+
+add_library(ssl_telemetry telemetry.cpp)
+add_library(ssl::telemetry ALIAS ssl_telemetry)
+target_include_directories(ssl_telemetry PUBLIC ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(ssl_telemetry PUBLIC ssl::control ssl::rt ssl::base
+  PRIVATE ssl::driver_support ssl::warnings)
+
+add_library(ssl_os_support rt_setup.cpp systemd_notify.cpp)
+add_library(ssl::os_support ALIAS ssl_os_support)
+target_include_directories(ssl_os_support PUBLIC ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(ssl_os_support PUBLIC ssl::base
+  PRIVATE ssl::driver_support PkgConfig::LIBSYSTEMD ssl::warnings)

@@ -1,0 +1,29 @@
+# tests/unit/auv_homing: the homing service's support libraries (telemetry, RT set-up, systemd).
+ssl_add_test(ssl_rt_setup_test
+  SOURCES rt_setup_test.cpp
+  LIBS ssl::os_support
+  LABELS unit)
+
+ssl_add_test(ssl_systemd_notify_test
+  SOURCES systemd_notify_test.cpp
+  LIBS ssl::os_support
+  LABELS unit)
+
+ssl_add_test(ssl_telemetry_test
+  SOURCES telemetry_test.cpp
+  LIBS ssl::telemetry
+  LABELS unit)
+
+# Runs scripts/plot-telemetry.py as a user does (its #!/usr/bin/python3, the Debian interpreter
+# that python3-matplotlib from install-deps.sh installs into) on a generated log.
+ssl_add_test(ssl_plot_telemetry_test
+  SOURCES plot_telemetry_test.cpp
+  LIBS ssl::telemetry ssl::appcommon
+  LABELS unit)
+
+# systemd-analyze (verify, security), systemd-sysusers and cmake --install on the deployment files.
+ssl_add_test(ssl_systemd_unit_test
+  SOURCES systemd_unit_test.cpp
+  LIBS ssl::service_config
+  LABELS unit)
+target_compile_definitions(ssl_systemd_unit_test PRIVATE SSL_CMAKE_COMMAND="${CMAKE_COMMAND}")
