@@ -181,17 +181,61 @@ const AttitudeSample* HomingService::attitudeAt(std::int64_t t_ns) const {
   return best;
 }
 
+bool HomingService::gyroRotationBetween(std::int64_t t0_ns, std::int64_t t1_ns,
+                                        Eigen::Quaterniond& q_prev_curr) const {
+  // The samples in time order: the oldest is attitude_count_ behind the head.
+  const std::size_t size = attitude_history_.size();
+  const std::size_t first = (attitude_head_ + size - attitude_count_) % size;
+  if (attitude_count_ == 0 || attitude_history_[first].t_ns > t0_ns) return false;
+  q_prev_curr = Eigen::Quaterniond::Identity();
+  for (std::size_t n = 0; n < attitude_count_; ++n) {
+    const AttitudeSample& a = attitude_history_[(first + n) % size];
+    const bool last = n + 1 == attitude_count_;
+    const AttitudeSample* next = last ? nullptr : &attitude_history_[(first + n + 1) % size];
+    // [a.t_ns, next's) at the mean of the two rates (trapezoid); after the newest sample,
+    // its rate held.
+    const std::int64_t end_ns = last ? t1_ns : next->t_ns;
+    const std::int64_t from = std::max(a.t_ns, t0_ns);
+    const std::int64_t to = std::min(end_ns, t1_ns);
+    if (to <= from) continue;
+    const Eigen::Vector3d w =
+        last ? a.rate_body_rad_s
+             : Eigen::Vector3d(0.5 * (a.rate_body_rad_s + next->rate_body_rad_s));
+    const Eigen::Vector3d angle = w * (1e-9 * static_cast<double>(to - from));
+    const double theta = angle.norm();
+    if (theta > 0.0) {
+      q_prev_curr = q_prev_curr * Eigen::Quaterniond(Eigen::AngleAxisd(theta, angle / theta));
+    }
+  }
+  q_prev_curr.normalize();
+  return true;
+}
+
 tracking::MotionDelta HomingService::motionBetween(std::int64_t t0_ns, std::int64_t t1_ns) const {
   tracking::MotionDelta m;
   m.dt_s = std::max(0.0, 1e-9 * static_cast<double>(t1_ns - t0_ns));
-  const AttitudeSample* a0 = attitudeAt(t0_ns);
-  const AttitudeSample* a1 = attitudeAt(t1_ns);
-  if (a0 != nullptr && a1 != nullptr) {
-    m.q_prev_curr = (a0->q_world_body.conjugate() * a1->q_world_body).normalized();
+  // The attitude change between the two frames from the gyro, integrated over the samples
+  // between them. The AHRS's attitude solution carries white noise per sample (the simulated
+  // one 0.46 degrees on the heading), so the difference of two solutions is off by ~0.65
+  // degrees, 5-6 px at f = 500 px, every frame; the integrated gyro by ~0.01 degrees over
+  // 50 ms (the simulator's gyro noise and bias). With the difference of solutions, the
+  // predicted landmark fell 5-14 px from where it was detected at 9 m, 2-4 times the rotation
+  // sigma (measured, auv-homing --lockstep), so that the tracker's support, which it measures
+  // under the prediction, came and went with the landmark in view, and the controller read
+  // the estimate as stale (frames with three landmarks in 100 s: 416 instead of 1123).
+  // Without gyro samples back to t0 (at the start), the difference of the two solutions.
+  if (gyroRotationBetween(t0_ns, t1_ns, m.q_prev_curr)) {
+    m.rotation_sigma_rad = 0.002 + 0.02 * m.dt_s;
+  } else {
+    const AttitudeSample* a0 = attitudeAt(t0_ns);
+    const AttitudeSample* a1 = attitudeAt(t1_ns);
+    if (a0 != nullptr && a1 != nullptr) {
+      m.q_prev_curr = (a0->q_world_body.conjugate() * a1->q_world_body).normalized();
+    }
+    m.rotation_sigma_rad = 0.005 + 0.02 * m.dt_s;
   }
-  // The IMU's attitude change is good to a fraction of a degree between frames; the
-  // horizontal motion is not measured, so it is zero with the configured speed uncertainty.
-  m.rotation_sigma_rad = 0.005 + 0.02 * m.dt_s;
+  // The horizontal motion is not measured, so it is zero with the configured speed
+  // uncertainty.
   const double sigma = params_.motion_speed_sigma_m_s * m.dt_s;
   m.translation_sigma_m = Eigen::Vector3d(sigma, sigma, 0.5 * sigma);
   return m;
@@ -325,6 +369,9 @@ void HomingService::canStep(std::int64_t now_ns) {
     AttitudeSample as;
     as.t_ns = is.t_ns;
     as.q_world_body = qwb;
+    as.rate_body_rad_s =
+        Eigen::Vector3d(is.angular_rate_body_rad_s[0], is.angular_rate_body_rad_s[1],
+                        is.angular_rate_body_rad_s[2]);
     if (!attitudes_.tryPush(as)) ++stats_.attitude_dropped;
   }
   if (depth_->hasSample()) {

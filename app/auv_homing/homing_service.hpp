@@ -164,6 +164,10 @@ class HomingService {
   int scheduleRois(const TrackerOutput& hint, int width, int height);
   tracking::MotionDelta motionBetween(std::int64_t t0_ns, std::int64_t t1_ns) const;
   [[nodiscard]] const AttitudeSample* attitudeAt(std::int64_t t_ns) const;
+  // The body's rotation from t0 to t1 (body at t0 -> body at t1) by integrating the gyro
+  // samples of the history; false when the history does not reach back to t0.
+  [[nodiscard]] bool gyroRotationBetween(std::int64_t t0_ns, std::int64_t t1_ns,
+                                         Eigen::Quaterniond& q_prev_curr) const;
 
   ServiceParams params_;
   ServiceIo io_;

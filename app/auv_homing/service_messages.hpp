@@ -31,6 +31,7 @@ struct AttitudeSample {
   AttitudeSample() noexcept = default;
   std::int64_t t_ns = 0;
   Eigen::Quaterniond q_world_body = Eigen::Quaterniond::Identity();  // body -> NED
+  Eigen::Vector3d rate_body_rad_s = Eigen::Vector3d::Zero();         // the gyro, body frame
 };
 
 // CAN thread -> controller (triple buffer): the latest of every sensor, with its time
