@@ -22,6 +22,15 @@ constexpr double kInjectionGateFraction = 0.1;
 constexpr double kRoleConflictShare = 0.9;
 // Share of the particles the first P3P candidates of a track get (see inject).
 constexpr double kFirstPoseFraction = 0.5;
+// A pattern supports the track (loss, TrackEstimate::num_supported) when the posterior
+// explains a landmark with it and the prediction gave that explanation at least this share
+// of its mass. Not "more than half of the predicted mass": that share is the prior mass
+// within a few pixel sigmas of the landmark, and it falls below one half whenever the
+// prediction is wider than that in pixels, which it is near the target (measured in the
+// closed loop, scenario C: below 1.75 m, with the three landmarks detected within 1-4 px of
+// the predicted mean and a prediction 10-14 px wide, the share fell to zero support and the
+// controller lost the target 2 m before contact).
+constexpr double kSupportMinPredictedShare = 0.1;
 
 bool finiteNonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
 
@@ -379,15 +388,18 @@ void ParticleFilter::weigh() noexcept {
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t i = 0; i < 3; ++i) predicted[i] += weights_[k] * detected_[k][i];
   }
-  num_predicted_supported_ = 0;
-  for (const double s : predicted) num_predicted_supported_ += s > 0.5 ? 1 : 0;
   normalise();
   support_ = {};
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t i = 0; i < 3; ++i) support_[i] += weights_[k] * detected_[k][i];
   }
   num_supported_ = 0;
-  for (const double s : support_) num_supported_ += s > 0.5 ? 1 : 0;
+  num_predicted_supported_ = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    num_supported_ += support_[i] > 0.5 ? 1 : 0;
+    num_predicted_supported_ +=
+        support_[i] > 0.5 && predicted[i] >= kSupportMinPredictedShare ? 1 : 0;
+  }
   roi_sums_ = RoiSums{};
   for (std::size_t k = 0; k < n; ++k) roi_sums_.add(pixels_[k], weights_[k]);
   roi_sums_valid_ = true;
