@@ -376,11 +376,12 @@ void ParticleFilter::weigh() noexcept {
     }
   }
   prior_in_view_ = in_view;
-  // Two measures of support. For loss and for the output, the share of the *predicted*
-  // particles (prior weights) that explain a landmark with the pattern: under the posterior,
-  // any landmark that a few stray particles of a spreading cloud happen to explain counts,
-  // and a lost track feeds on clutter (measured: with one false landmark per frame, loss
-  // came 3.6-7 s instead of 3 s after the target was removed, or never). For the track's own
+  // Two measures of support. For loss and for the output, the posterior's, but only where
+  // the *predicted* particles (prior weights) gave the explanation some mass
+  // (kSupportMinPredictedShare): under the posterior alone, any landmark that a few stray
+  // particles of a spreading cloud happen to explain counts, and a lost track feeds on
+  // clutter (measured: with one false landmark per frame, loss came 3.6-7 s instead of 3 s
+  // after the target was removed, or never). For the track's own
   // decisions (confirmation, redraws, roll), the posterior share: what the particles now
   // say, which is what they were tuned on (measured: the prior share there broke the
   // search-and-home sequences, worst 5.4% of range clean and far beyond 10% with clutter).

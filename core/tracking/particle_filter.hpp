@@ -74,7 +74,7 @@ struct TrackerCounters {
 //   kTentative --tentative_restart_after_updates unsupported updates with landmarks in a
 //     row--> started again from the last of them
 //   kTracking / kTentative --no support for loss_timeout_s--> kLost (kNoTarget if it never
-//     tracked); support here is measured under the prediction (TrackEstimate::num_supported)
+//     tracked); support here needs the prediction too (TrackEstimate::num_supported)
 //   kTracking / kTentative, after every frame with landmarks: candidate_injection_fraction
 //     of the particles redrawn around the frame's P3P candidates near the track, or along
 //     the bearing of a landmark whose role the track contradicts; the first P3P candidates
@@ -219,7 +219,7 @@ class ParticleFilter {
   std::int64_t last_update_ns_ = 0;
   std::int64_t last_support_ns_ = 0;
   int num_supported_ = 0;            // patterns the posterior explains with a landmark
-  int num_predicted_supported_ = 0;  // ... the prediction does (loss, output)
+  int num_predicted_supported_ = 0;  // ... and 10% of the prediction did (loss, output)
   int tentative_hits_ = 0;
   int tentative_misses_ = 0;  // consecutive unsupported updates with landmarks
   int role_conflict_ = -1;    // roleConflict() of the last update

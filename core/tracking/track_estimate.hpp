@@ -58,10 +58,10 @@ struct TrackEstimate {
   // (confirm_updates + 1); kLost gives 0.
   double confidence = 0.0;
   // Patterns (0-3) that a landmark of the last update supports: more than half of the
-  // predicted particle mass (the weights before that update) explains a landmark with the
-  // pattern (its probability of having been detected, given the particle, summed over the
-  // associations). Measured under the prediction, so that a landmark that only stray
-  // particles explain (clutter met by a spreading cloud) does not count.
+  // posterior particle mass explains a landmark with the pattern (its probability of having
+  // been detected, given the particle, summed over the associations), and so did at least
+  // 10% of the predicted mass (the weights before that update), so that a landmark that only
+  // stray particles explain (clutter met by a spreading cloud) does not count.
   int num_supported = 0;
   // Time since an update last had num_supported >= 1 (s); 0 without a target.
   double time_since_support_s = 0.0;
