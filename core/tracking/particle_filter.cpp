@@ -31,6 +31,15 @@ constexpr double kFirstPoseFraction = 0.5;
 // the predicted mean and a prediction 10-14 px wide, the share fell to zero support and the
 // controller lost the target 2 m before contact).
 constexpr double kSupportMinPredictedShare = 0.1;
+// ...or when a landmark lies within this fraction of the pattern's predicted radius of its
+// predicted mean (prior weights). Close to the target the prediction's spread in pixels grows
+// as 1 / range (the vehicle's unmeasured motion, 0.3 m/s 1-sigma, is 17 px per frame at
+// 0.45 m) while the likelihood's gate does not, so the prediction's share within the gate
+// falls below 10% with the landmarks detected where predicted (measured, scenario D: three
+// landmarks within 10 px of a 20-30 px wide prediction counted as none from 0.40 m, and the
+// blind docking began 0.1 m early). Half a radius is the detector's own notion of "the same
+// pattern", and far away, where clutter could feed a spreading cloud, it is a few pixels.
+constexpr double kSupportGateRadiusFraction = 0.5;
 
 bool finiteNonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
 
@@ -361,6 +370,7 @@ void ParticleFilter::spreadRoll() noexcept {
 void ParticleFilter::weigh() noexcept {
   ProjectedTarget projected;
   double in_view = 0.0;
+  RoiSums prior{};  // the prediction's pixels (prior weights), for the support gate
   const std::size_t n = particles_.size();
   for (std::size_t k = 0; k < n; ++k) {
     const Particle& p = particles_[k];
@@ -374,6 +384,7 @@ void ParticleFilter::weigh() noexcept {
       pixels_[k][i] =
           PatternPixel{projected[i].centre_px, projected[i].radius_px, projected[i].projects};
     }
+    prior.add(pixels_[k], weights_[k]);
   }
   prior_in_view_ = in_view;
   // Two measures of support. For loss and for the output, the posterior's, but only where
@@ -398,12 +409,24 @@ void ParticleFilter::weigh() noexcept {
   num_predicted_supported_ = 0;
   for (std::size_t i = 0; i < 3; ++i) {
     num_supported_ += support_[i] > 0.5 ? 1 : 0;
-    num_predicted_supported_ +=
-        support_[i] > 0.5 && predicted[i] >= kSupportMinPredictedShare ? 1 : 0;
+    num_predicted_supported_ += support_[i] > 0.5 && (predicted[i] >= kSupportMinPredictedShare ||
+                                                      landmarkNearPrediction(prior, i))
+                                    ? 1
+                                    : 0;
   }
   roi_sums_ = RoiSums{};
   for (std::size_t k = 0; k < n; ++k) roi_sums_.add(pixels_[k], weights_[k]);
   roi_sums_valid_ = true;
+}
+
+bool ParticleFilter::landmarkNearPrediction(const RoiSums& prior, std::size_t i) const noexcept {
+  if (!(prior.weight[i] > 0.0)) return false;
+  const Eigen::Vector2d mean = prior.centre[i] / prior.weight[i];
+  const double gate = kSupportGateRadiusFraction * prior.radius[i] / prior.weight[i];
+  for (int j = 0; j < obs_.count; ++j) {
+    if ((obs_.items[static_cast<std::size_t>(j)].centre_px - mean).norm() <= gate) return true;
+  }
+  return false;
 }
 
 void ParticleFilter::RoiSums::add(const std::array<PatternPixel, 3>& px, double w) noexcept {

@@ -207,6 +207,9 @@ class ParticleFilter {
     std::array<double, 3> radius{};
     void add(const std::array<PatternPixel, 3>& px, double w) noexcept;
   };
+  // Whether a landmark of this frame lies within kSupportGateRadiusFraction of pattern i's
+  // predicted radius of its predicted mean (`prior`: the prediction's sums).
+  [[nodiscard]] bool landmarkNearPrediction(const RoiSums& prior, std::size_t i) const noexcept;
   RoiSums roi_sums_{};
   bool roi_sums_valid_ = false;
   ObservationSet obs_{};
