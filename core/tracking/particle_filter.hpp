@@ -45,6 +45,7 @@ struct TrackerCounters {
   std::uint64_t resamples = 0;
   std::uint64_t initialisations = 0;          // all particles drawn from a pose estimate
   std::uint64_t reinitialisations = 0;        // a fraction redrawn while tracking
+  std::uint64_t injections = 0;               // updates followed by an injection
   std::uint64_t confirmations = 0;            // kTentative -> kTracking
   std::uint64_t losses = 0;                   // kTracking -> kLost
   std::uint64_t rejected_motions = 0;         // predict() refused its input
@@ -66,14 +67,24 @@ struct TrackerCounters {
 //
 // Life of a track:
 //   kNoTarget / kLost --landmarks (any pose estimate)--> kTentative (all particles drawn
-//     around the pose estimate: every P3P candidate in case 3; along the bearing and range,
-//     facing the camera at any roll, in cases 1 and 2)
+//     from the pose estimate: around every P3P candidate in case 3; in cases 1 and 2, one
+//     pattern on the bearing of one of up to four landmarks, at the depth its radius gives,
+//     facing the camera at any roll, a quarter of them with a pattern of the other role)
 //   kTentative --confirm_updates supported updates--> kTracking
-//   kTentative --unsupported update with landmarks--> redrawn from that frame (kTentative)
+//   kTentative --tentative_restart_after_updates unsupported updates with landmarks in a
+//     row--> started again from the last of them
 //   kTracking / kTentative --no support for loss_timeout_s--> kLost (kNoTarget if it never
-//     tracked)
-//   kTracking --pose estimate with more landmarks than the support, target predicted in view,
-//     reinit_after_updates times in a row--> reinit_fraction of the particles redrawn.
+//     tracked); support here needs the prediction too (TrackEstimate::num_supported)
+//   kTracking / kTentative, after every frame with landmarks: candidate_injection_fraction
+//     of the particles redrawn around the frame's P3P candidates near the track, or along
+//     the bearing of a landmark whose role the track contradicts; the first P3P candidates
+//     of a track give their orientation to half of them.
+//   kTracking --pose estimate (case >= reinit_min_case) with two landmarks more than the
+//     support, target predicted in view, reinit_after_updates times in a row-->
+//     reinit_fraction of the particles redrawn.
+//   While no more than one pattern has ever supported the track, each update redraws every
+//   particle's roll about the line of sight to the pattern it explains the landmark with
+//   (nothing has measured it; see update()).
 // Resampling is systematic (one uniform draw, N evenly spaced pointers) when the effective
 // sample size falls below resample_ess_fraction.
 class ParticleFilter {
@@ -137,19 +148,30 @@ class ParticleFilter {
   [[nodiscard]] bool poseUsable(const geometry::PoseEstimate& pose) const noexcept;
   // Redraws the particles selected by `fraction` (1: all) around the pose estimate; all
   // weights become uniform.
-  void drawFromPose(const geometry::PoseEstimate& pose, const LandmarkList& landmarks,
-                    double fraction) noexcept;
-  void drawAroundCandidates(const geometry::PoseEstimate& pose, double fraction) noexcept;
-  void drawAlongBearing(const geometry::PoseEstimate& pose, const LandmarkList& landmarks,
-                        double fraction) noexcept;
+  void drawFromPose(const geometry::PoseEstimate& pose, double fraction) noexcept;
+  // Draws around every P3P candidate, or (gated) those within 10% of the range of the
+  // mean position; orientation_only: the particle keeps its large pattern's position. False
+  // when no candidate qualified (nothing drawn).
+  bool drawAroundCandidates(const geometry::PoseEstimate& pose, double fraction, bool gated,
+                            bool orientation_only) noexcept;
+  // After a frame's update: the first P3P candidates of a track give their orientation to
+  // half the particles; later, candidate_injection_fraction of them are redrawn from the
+  // frame's pose estimate (gated candidates, or bearing and range on a role conflict).
+  void inject(const geometry::PoseEstimate& pose) noexcept;
+  // only_anchor >= 0: draws on that observation only.
+  void drawAlongBearing(const geometry::PoseEstimate& pose, double fraction,
+                        int only_anchor = -1) noexcept;
+  // The first landmark (index in obs_, among the first LandmarkLikelihood::kAssociated) with
+  // a known role that the particles explain with patterns of the other role, or -1.
+  [[nodiscard]] int roleConflict() const noexcept;
   [[nodiscard]] bool selected(int k, double fraction) const noexcept;
   // Multiplies the weights by the likelihood of obs_ and normalises them; fills the
   // per-pattern support posterior and the prior probability that the target is in view.
   void weigh() noexcept;
   void normalise() noexcept;
-  // Redraws every particle's roll about the line of sight to `pattern`, uniformly, keeping
-  // that pattern where it is (see update()).
-  void spreadRoll(std::size_t pattern) noexcept;
+  // Redraws each particle's roll about the line of sight to the pattern it explains this
+  // frame's landmark with, uniformly, keeping that pattern where it is (see update()).
+  void spreadRoll() noexcept;
   void resampleSystematic() noexcept;
   // q Exp(omega) with the small-angle map, renormalised.
   static Eigen::Quaterniond perturb(const Eigen::Quaterniond& q, const Eigen::Vector3d& omega);
@@ -164,20 +186,50 @@ class ParticleFilter {
   std::vector<double> log_weights_;              // unnormalised, max 0 after normalise()
   std::vector<double> weights_;                  // normalised
   std::vector<std::array<double, 3>> detected_;  // per particle: P(pattern i was detected)
+  std::vector<LandmarkLikelihood::BestPattern> best_pattern_;  // per particle and landmark
+  // Per particle, the patterns' predicted centres and radii of the last weigh() (what the
+  // ROI hints need), and their weighted sums under the posterior: estimate() uses the sums
+  // while no predict() or roll redraw has moved the particles since (saves a projection of
+  // every particle; resampling keeps the sums, and the few particles injected after the
+  // weighing are left out of the hints on purpose: nothing has vetted them yet).
+  struct PatternPixel {
+    Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();
+    double radius_px = 0.0;
+    bool projects = false;
+  };
+  std::vector<std::array<PatternPixel, 3>> pixels_;
+  struct RoiSums {
+    std::array<double, 3> weight{};
+    // Eigen's default constructor leaves coefficients uninitialised: {} is not zero here.
+    std::array<Eigen::Vector2d, 3> centre{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                          Eigen::Vector2d::Zero()};
+    std::array<double, 3> squared{};
+    std::array<double, 3> radius{};
+    void add(const std::array<PatternPixel, 3>& px, double w) noexcept;
+  };
+  // Whether a landmark of this frame lies within kSupportGateRadiusFraction of pattern i's
+  // predicted radius of its predicted mean (`prior`: the prediction's sums).
+  [[nodiscard]] bool landmarkNearPrediction(const RoiSums& prior, std::size_t i) const noexcept;
+  RoiSums roi_sums_{};
+  bool roi_sums_valid_ = false;
   ObservationSet obs_{};
 
   TrackStatus status_ = TrackStatus::kNoTarget;
   bool ever_tracked_ = false;   // a loss of a tentative track goes back to kLost, not kNoTarget
   bool roll_observed_ = false;  // two patterns have supported the track since it started
+  bool pose_drawn_ = false;     // particles have been drawn around P3P candidates
   bool has_update_ = false;
   std::int64_t last_update_ns_ = 0;
   std::int64_t last_support_ns_ = 0;
-  int num_supported_ = 0;
+  int num_supported_ = 0;            // patterns the posterior explains with a landmark
+  int num_predicted_supported_ = 0;  // ... and 10% of the prediction did (loss, output)
   int tentative_hits_ = 0;
+  int tentative_misses_ = 0;  // consecutive unsupported updates with landmarks
+  int role_conflict_ = -1;    // roleConflict() of the last update
   int reinit_streak_ = 0;
   double ess_fraction_ = 0.0;
   double prior_in_view_ = 0.0;       // weighted fraction of particles expecting a pattern
-  std::array<double, 3> support_{};  // posterior probability each pattern was detected
+  std::array<double, 3> support_{};  // posterior share explaining a landmark, per pattern
   TrackerCounters counters_{};
 };
 

@@ -34,6 +34,10 @@ add_executable(service-support-bench service_support_bench.cpp)
 target_link_libraries(service-support-bench PRIVATE ssl::telemetry ssl::os_support
   ssl::service_config benchmark::benchmark ssl::warnings)
 target_compile_definitions(service-support-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# tracker-bench: the particle filter's step time (predict + update + estimate) per particle count.
+add_executable(tracker-bench tracker_bench.cpp)
+target_link_libraries(tracker-bench PRIVATE ssl::tracking benchmark::benchmark ssl::warnings)
 # service-bench: the homing service on the simulator in real time for a fixed number of
 # frames: latency p50/p99 (full and ROI frames), CPU per frame, peak RSS, against the goals.
 add_executable(service-bench service_bench.cpp)
