@@ -35,6 +35,7 @@ add_subdirectory(drivers)
 add_subdirectory(sim)
 add_subdirectory(app)
 add_subdirectory(systemd)
+add_subdirectory(packaging)
 
 if(SSL_BUILD_TESTS)
   enable_testing()

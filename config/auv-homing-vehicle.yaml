@@ -2,7 +2,7 @@
 # SCHED_FIFO threads. Installed as /etc/auv-homing/auv-homing.yaml, its sample paths then
 # pointing into /usr/share/auv-homing/. Loaded by ssl::config::loadServiceConfig
 # (app/config/service_config.hpp); relative paths are relative to this file's folder.
-# Check it with `auv-homing --check-config FILE`.
+# Check it with `auv-homing --config FILE --check-config`.
 hal: linux
 
 camera:

@@ -18,19 +18,20 @@ install(FILES
   DESTINATION ${CMAKE_INSTALL_DATADIR}/auv-homing/targets COMPONENT config)
 
 # The configuration: config/auv-homing-vehicle.yaml with its ../data/ paths pointed at the
-# installed samples. Rewritten at install time, so the paths follow `cmake --install --prefix`.
-# /etc for the /usr prefix (GNUInstallDirs' special case), else PREFIX/etc.
-if(CMAKE_INSTALL_FULL_SYSCONFDIR STREQUAL "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_SYSCONFDIR}")
-  set(ssl_config_destination ${CMAKE_INSTALL_SYSCONFDIR}/auv-homing)
-else()
-  set(ssl_config_destination ${CMAKE_INSTALL_FULL_SYSCONFDIR}/auv-homing)
-endif()
+# installed samples. Rewritten and placed at install time, so its folder and its paths follow
+# `cmake --install --prefix` and CPack's /usr: /etc/auv-homing for the /usr prefix (as
+# GNUInstallDirs does), else PREFIX/etc/auv-homing. file(INSTALL) adds DESTDIR itself.
 set(ssl_installed_config ${CMAKE_CURRENT_BINARY_DIR}/auv-homing.installed.yaml)
 install(CODE "
   file(READ \"${PROJECT_SOURCE_DIR}/config/auv-homing-vehicle.yaml\" text)
   set(share \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/auv-homing\")
   string(REPLACE \"../data/\" \"\${share}/\" text \"\${text}\")
   file(WRITE \"${ssl_installed_config}\" \"\${text}\")
+  if(CMAKE_INSTALL_PREFIX STREQUAL \"/usr\")
+    set(etc /etc)
+  else()
+    set(etc \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_SYSCONFDIR}\")
+  endif()
+  file(INSTALL DESTINATION \"\${etc}/auv-homing\" TYPE FILE RENAME auv-homing.yaml
+    FILES \"${ssl_installed_config}\")
 " COMPONENT config)
-install(FILES ${ssl_installed_config} DESTINATION ${ssl_config_destination}
-  RENAME auv-homing.yaml COMPONENT config)

@@ -9,6 +9,12 @@ function(ssl_add_test name)
   target_compile_definitions(${name} PRIVATE
     SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SSL_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  # ssl_tests_<label> builds the tests of one label only (scripts/ci-cross.sh: the unit tests
+  # of the cross build, not the whole tree). Not part of `all`: nothing changes for a full build.
+  if(NOT TARGET ssl_tests_${T_LABELS})
+    add_custom_target(ssl_tests_${T_LABELS})
+  endif()
+  add_dependencies(ssl_tests_${T_LABELS} ${name})
 endfunction()
 
 add_subdirectory(unit/ssl)
@@ -25,6 +31,7 @@ add_subdirectory(unit/sim)
 add_subdirectory(integration)
 add_subdirectory(unit/auv_homing)
 add_subdirectory(quality)
+add_subdirectory(package)
 if(SSL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

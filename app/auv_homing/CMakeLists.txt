@@ -20,6 +20,8 @@ target_link_libraries(auv-homing PRIVATE ssl::homing_service ssl::service_config
 # --config /etc/auv-homing/auv-homing.yaml).
 target_compile_definitions(auv-homing PRIVATE SSL_VERSION="${PROJECT_VERSION}"
   SSL_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/auv-homing.yaml")
+# /usr/bin/auv-homing in the .deb (the unit's ExecStart); component runtime (packaging/).
+install(TARGETS auv-homing RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 # app/auv_homing: the homing service. Its support libraries:
 #   ssl::telemetry  - TelemetryRecord and its CSV writer (scripts/plot-telemetry.py plots it)

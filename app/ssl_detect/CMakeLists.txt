@@ -15,3 +15,4 @@ add_executable(ssl-detect
 target_link_libraries(ssl-detect PRIVATE ssl::detectapp ssl::ssl ssl::render ssl::config
   ssl::appcommon ssl::warnings)
 target_compile_definitions(ssl-detect PRIVATE SSL_VERSION="${PROJECT_VERSION}")
+install(TARGETS ssl-detect RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

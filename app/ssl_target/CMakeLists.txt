@@ -12,3 +12,4 @@ add_executable(ssl-target
 target_link_libraries(ssl-target PRIVATE ssl::targetsvg ssl::render ssl::config ssl::appcommon
   ssl::warnings)
 target_compile_definitions(ssl-target PRIVATE SSL_VERSION="${PROJECT_VERSION}")
+install(TARGETS ssl-target RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
