@@ -22,12 +22,20 @@ packages=(
   # The homing service: sd_notify (libsystemd), systemd-analyze for the unit's tests, and
   # matplotlib for scripts/plot-telemetry.py (run by a test: it must be there).
   libsystemd-dev systemd python3-matplotlib
+  # The package test (tests/package): dpkg-shlibdeps for the .deb's dependencies, and
+  # qemu-user to run the unpacked package with its folder as root (qemu -L).
+  dpkg-dev qemu-user
 )
 
 missing=()
+native=$(dpkg --print-architecture)
 for p in "${packages[@]}"; do
-  # dpkg -s also succeeds for removed-but-configured packages: check the status line.
-  if ! dpkg -s "$p" 2>/dev/null | grep -q '^Status: install ok installed'; then
+  # The build machine's instance (or the architecture-independent one) must be installed:
+  # with a foreign architecture added (install-cross-deps.sh) a name can have two instances,
+  # and dpkg -s refuses an ambiguous name; dpkg -s also succeeds for removed-but-configured
+  # packages, hence the status check.
+  if ! dpkg-query -W -f='${Architecture} ${Status}\n' "$p" 2>/dev/null |
+       grep -Eq "^($native|all) install ok installed$"; then
     missing+=("$p")
   fi
 done
