@@ -28,6 +28,6 @@ set_tests_properties(package.build PROPERTIES LABELS package FIXTURES_SETUP ssl_
   TIMEOUT 600)
 add_test(NAME package.install
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${ssl_deb} ${ssl_deb_arch}
-    ${ssl_package_qemu} ${SSL_READELF} ${PROJECT_VERSION} ${CMAKE_CURRENT_BINARY_DIR}/root)
+    ${ssl_package_qemu} ${SSL_READELF} ${PROJECT_VERSION} ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(package.install PROPERTIES LABELS package FIXTURES_REQUIRED ssl_deb
   TIMEOUT 600)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The auv-homing .deb: its control data, its files, and its programs run from a folder it is
 # unpacked into (dpkg -x), under qemu-user with that folder as root (see CMakeLists.txt).
-# usage: package_test.sh DEB ARCH QEMU READELF VERSION WORKDIR
+# usage: package_test.sh DEB ARCH QEMU READELF VERSION WORKDIR (emptied; the root is WORKDIR/root)
 set -euo pipefail
 deb=$1 arch=$2 qemu=$3 readelf=$4 version=$5 work=$6
 
@@ -45,7 +45,7 @@ for f in usr/bin/auv-homing usr/bin/ssl-detect usr/bin/ssl-target \
   check "installs /$f" test -f "$root/$f"
 done
 case $arch in
-  amd64) machine='X86-64' ;;
+  amd64) machine='Advanced Micro Devices X86-64' ;;
   arm64) machine='AArch64' ;;
   armhf) machine='ARM' ;;
   *) machine='?' ;;

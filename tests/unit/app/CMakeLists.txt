@@ -34,6 +34,13 @@ ssl_add_test(ssl_detect_tool_test
 # The test runs the built binary.
 target_compile_definitions(ssl_detect_tool_test PRIVATE SSL_DETECT_EXE="$<TARGET_FILE:ssl-detect>")
 add_dependencies(ssl_detect_tool_test ssl-detect)
+# A cross build runs the tools through its emulator (tool_run.hpp).
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(GET CMAKE_CROSSCOMPILING_EMULATOR 0 ssl_tool_emulator)
+  foreach(t ssl_target_tool_test ssl_detect_tool_test)
+    target_compile_definitions(${t} PRIVATE SSL_TOOL_EMULATOR="${ssl_tool_emulator}")
+  endforeach()
+endif()
 
 ssl_add_test(ssl_camera_model_from_info_test
   SOURCES camera_model_from_info_test.cpp

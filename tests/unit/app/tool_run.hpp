@@ -32,11 +32,18 @@ struct ToolRun {
 };
 
 // Runs `exe args` through the shell (args are shell words: quote them), capturing stdout and
-// stderr in files named after the running test.
+// stderr in files named after the running test. In a cross build the tool goes through the
+// build's emulator (SSL_TOOL_EMULATOR: qemu-user, CMAKE_CROSSCOMPILING_EMULATOR): a test
+// that itself runs under qemu-user cannot exec a foreign binary where binfmt_misc is absent.
 inline ToolRun runTool(const std::string& exe, const std::string& prefix, const std::string& args) {
   const std::string out = tempPath(prefix, ".stdout");
   const std::string err = tempPath(prefix, ".stderr");
-  const std::string cmd = "'" + exe + "' " + args + " >'" + out + "' 2>'" + err + "'";
+#ifdef SSL_TOOL_EMULATOR
+  const std::string emulator = std::string("'") + SSL_TOOL_EMULATOR + "' ";
+#else
+  const std::string emulator;
+#endif
+  const std::string cmd = emulator + "'" + exe + "' " + args + " >'" + out + "' 2>'" + err + "'";
   const int raw = std::system(cmd.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readText(out), readText(err)};
 }
