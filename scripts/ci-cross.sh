@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
-# CI's cross-compiled part (.ci/run calls it last): the aarch64 preset (Release, Debian's
-# g++-aarch64-linux-gnu, arm64 multiarch libraries) builds the programs, the unit and
-# integration tests, and the arm64 .deb; ctest runs them under qemu-aarch64, including the
-# detector's kernel equivalence tests (NEON against the scalar reference) and the package
-# test (dpkg -x, then auv-homing --version and the unit's --check-config line under qemu).
+# CI's cross-compiled part (.ci/run calls it last): the aarch64 preset (Release at -O2,
+# Debian's g++-aarch64-linux-gnu, arm64 multiarch libraries) builds the programs, the unit
+# tests and the arm64 .deb; ctest runs them under qemu-aarch64, including the detector's
+# kernel equivalence tests (NEON against the scalar reference) and the package test (dpkg -x,
+# then auv-homing --version and the unit's --check-config line under qemu-user).
 # The amd64 .deb is built and tested by scripts/test.sh (label package of the default preset).
 #
-# Bounded for CI's budget: only these targets (no quality, ablation or benchmark builds), and
-# not the driver tests on an arm64 guest (qemu-system-aarch64): see toolchain/README.md.
+# Bounded for CI's budget: only these targets (no quality, ablation or benchmark builds).
+# Left out, measured too slow under qemu for CI: the integration tests (the service
+# closed-loop on the simulator: more than 8 minutes for one of them under qemu-aarch64), and
+# the driver tests on an arm64 guest (qemu-system-aarch64; toolchain/README.md). Run them by
+# hand: cmake --build --preset aarch64 --target ssl_tests_integration &&
+# ctest --preset aarch64 -L integration
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -15,7 +19,6 @@ start_s=$(date +%s)
 scripts/install-deps.sh            # Eigen and yaml-cpp headers, dpkg-dev (no-op after test.sh)
 scripts/install-cross-deps.sh arm64
 cmake --preset aarch64
-cmake --build --preset aarch64 -j2 --target auv-homing ssl-detect ssl-target ssl_tests_unit \
-  ssl_tests_integration
-ctest --preset aarch64 -L 'unit|integration|package'
+cmake --build --preset aarch64 -j2 --target auv-homing ssl-detect ssl-target ssl_tests_unit
+ctest --preset aarch64 -L 'unit|package'
 echo "ci-cross: aarch64 build and tests under qemu in $(($(date +%s) - start_s)) s"
