@@ -128,6 +128,7 @@ Result<CandumpRecord> parseCandumpLine(std::string_view line, int line_number) {
   if ((!direction.empty() && direction != "R" && direction != "T") || !nextToken(rest).empty()) {
     return lineError(line_number, "unexpected text after the frame");
   }
+  rec.direction = direction.empty() ? '\0' : direction.front();
 
   // Timestamp.
   const std::size_t dot = ts.find('.');
@@ -151,6 +152,15 @@ Result<CandumpRecord> parseCandumpLine(std::string_view line, int line_number) {
   if (iface.size() > 15) {
     return lineError(line_number,
                      "interface name \"" + std::string(iface) + "\" is longer than 15");
+  }
+  // What Linux accepts as a name (dev_valid_name: no '/' or ':'), and no control character:
+  // a NUL would cut the name short (ifaceView) and the record could not be written back.
+  const auto bad = std::find_if(iface.begin(), iface.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u < 0x20 || u == 0x7f || c == '/' || c == ':';
+  });
+  if (bad != iface.end()) {
+    return lineError(line_number, "interface name has a control character, '/' or ':'");
   }
   std::copy(iface.begin(), iface.end(), rec.iface.begin());
 
@@ -253,6 +263,10 @@ void writeCandumpLog(std::ostream& out, std::span<const CandumpRecord> records) 
     f.timestamp_ns = r.t_ns;
     const std::size_t n = formatCandump(f, r.ifaceView(), buf);
     out.write(buf.data(), static_cast<std::streamsize>(n));
+    if (r.direction == 'R' || r.direction == 'T') {
+      out.put(' ');
+      out.put(r.direction);
+    }
     out.put('\n');
   }
 }

@@ -209,6 +209,30 @@ TEST(HomingController, LostGoesBackToSearchAfterTheTimeout) {
   EXPECT_EQ(sim.history.back().state, HomingState::kSearch);
 }
 
+// Docking: once the approach has been inside the blind range, a last estimate farther out
+// (a lone pattern half out of the view near the board: scenario D) does not cancel the
+// blind approach when the target is then lost; without having been inside, it is LOST.
+TEST(HomingController, DockBlindRangeOnceReachedStaysEligible) {
+  for (const bool reached : {true, false}) {
+    ControllerConfig c = testConfig();
+    c.home.standoff_m = 0.0;
+    c.home.dock_blind_range_m = 1.1;
+    c.home.dock_blind_timeout_s = 2.0;
+    Sim sim(c);
+    placeTarget(sim, 0.0, 3.0);
+    ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
+    const auto at = [](double x) {
+      return [x](ControllerInputs& in) { in.target.p_vehicle_target_m = Eigen::Vector3d(x, 0, 0); };
+    };
+    if (reached) {
+      EXPECT_EQ(sim.step(at(1.0)).state, HomingState::kHome);
+    }
+    EXPECT_EQ(sim.step(at(1.25)).state, HomingState::kHome);
+    sim.world.target_present = false;
+    EXPECT_EQ(sim.step().state, reached ? HomingState::kHome : HomingState::kLost) << reached;
+  }
+}
+
 // The collision sensor must exceed the threshold (300): 300 itself is not contact.
 TEST(HomingController, HomeGoesToDockedWhenTheCollisionAdcExceedsTheThreshold) {
   Sim sim(testConfig());
@@ -274,6 +298,27 @@ TEST(HomingController, KillSwitchZeroesThrustersAtOnceAndLatches) {
   sim.controller().clearFailsafeLatches();
   EXPECT_EQ(sim.step().state, HomingState::kSearch);  // a fresh start, one step of it
   EXPECT_EQ(sim.step().state, HomingState::kAlign);   // the target is in view
+}
+
+// Before the first depth sample there is no depth (the inputs say 0 m): no heave, and the
+// first sample does not kick the PID's derivative into its integral. The vehicle is at its
+// demanded depth, so the heave stays near 0 (found in scenario D: ~10 N wound in, the vehicle
+// held 0.15 m too deep).
+TEST(HomingController, NoDepthNoHeaveAndNoKickOnTheFirstSample) {
+  Sim sim(testConfig());
+  sim.world.target_present = false;
+  sim.plant.depth_m = 1.0;  // the first search depth
+  for (int i = 0; i < 3; ++i) {
+    const auto& rec = sim.step([](ControllerInputs& in) {
+      in.depth_m = 0.0;
+      in.depth_t_ns = kNeverNs;
+    });
+    EXPECT_EQ(rec.out.wrench[kHeave], 0.0);
+  }
+  double worst = 0.0;
+  for (int i = 0; i < 100; ++i) worst = std::max(worst, std::abs(sim.step().out.wrench[kHeave]));
+  EXPECT_LT(worst, 1.0);
+  EXPECT_NEAR(sim.plant.depth_m, 1.0, 0.01);
 }
 
 TEST(HomingController, LeakSurfacesWithUpThrustOnly) {

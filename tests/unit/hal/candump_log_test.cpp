@@ -106,6 +106,21 @@ TEST(Candump, ErrorsNameTheLineAndTheProblem) {
   EXPECT_EQ(log.error().message.rfind("dive.log:3: ", 0), 0u) << log.error().message;
 }
 
+// Found by candump_log_fuzzer: an interface name starting with NUL bytes was accepted, read
+// back as "" (ifaceView stops at the NUL) and formatCandump refused to write the record.
+TEST(Candump, RefusesInterfaceNamesItCouldNotWriteBack) {
+  const std::string fuzz_input("(169.123456)\t\0\0\0$0 123#", 23);
+  std::istringstream in(fuzz_input);
+  const auto log = readCandumpLog(in, "fuzz.log");
+  ASSERT_FALSE(log.ok());
+  EXPECT_EQ(log.error().message, "fuzz.log:1: interface name has a control character, '/' or ':'");
+  for (const char* line :
+       {"(1.000000) ca\x01n0 123#00", "(1.000000) can/0 123#00", "(1.000000) can0:1 123#00"}) {
+    EXPECT_FALSE(parseCandumpLine(line, 1).ok()) << line;
+  }
+  EXPECT_TRUE(parseCandumpLine("(1.000000) vcan-0_a.b 123#00", 1).ok());
+}
+
 TEST(Candump, RoundTripsRandomFrames) {
   std::mt19937 rng(5);
   std::vector<CandumpRecord> records;
@@ -146,6 +161,19 @@ TEST(Candump, AcceptsTheDirectionTokenOfAsc2log) {
   EXPECT_TRUE(parseCandumpLine("(1.000000) can0 123#00 R", 1).ok());
   EXPECT_TRUE(parseCandumpLine("(1.000000) can0 123#00 T", 1).ok());
   EXPECT_FALSE(parseCandumpLine("(1.000000) can0 123#00 X", 1).ok());
+}
+
+// The direction is kept (recordings tell received from sent frames by it) and written back.
+TEST(Candump, KeepsAndWritesTheDirection) {
+  EXPECT_EQ(parseCandumpLine("(1.000000) can0 123#00 R", 1)->direction, 'R');
+  EXPECT_EQ(parseCandumpLine("(1.000000) can0 123#00 T", 1)->direction, 'T');
+  EXPECT_EQ(parseCandumpLine("(1.000000) can0 123#00", 1)->direction, '\0');
+  std::istringstream in("(1.000000) can0 123#00 T\n(2.000000) can0 456#01\n");
+  const auto records = readCandumpLog(in, "x.log");
+  ASSERT_TRUE(records.ok()) << records.error().message;
+  std::ostringstream out;
+  writeCandumpLog(out, *records);
+  EXPECT_EQ(out.str(), "(0000000001.000000) can0 123#00 T\n(0000000002.000000) can0 456#01\n");
 }
 
 // Our log through can-utils and back: log2asc must read what we write, and we must read
