@@ -7,6 +7,13 @@
 # vmrun) holds cmd.sh (what to run) and mounts (writable shares: "TAG PATH" lines, mounted at
 # the same absolute path as on the host); the exit code goes back in vmrun/rc and on the
 # console as the line "ssl-vm: result rc=N".
+#
+# A guest of another architecture than the host (arm64 on amd64: scripts/vm/setup.sh --arch
+# arm64) cannot run the host's bash, sh, ip, tc or candump; the test binaries themselves are
+# the guest's (cross-compiled) and find their libraries in the host's multiarch folders. The
+# initramfs then holds the guest's own /tools (dash, ip, tc, candump, cansend): they are copied
+# to /run/ssl-vm-tools in the chroot, first in PATH, and dash is bound over the host's /bin/sh
+# (which runs cmd.sh; system() and popen() run /bin/sh by absolute path).
 /bin/busybox --install -s /bin
 export PATH=/bin
 mount -t proc proc /proc
@@ -82,7 +89,18 @@ export SSL_VM_GPIO_SIM_SYSFS="/sys/devices/platform/$dev_name/$chip"
 for v in /dev/video0 /dev/video10 /dev/video11; do [ -c "$v" ] || fail "$v missing"; done
 echo "ssl-vm: ready: kernel $kv, /dev/video0 (vivid), /dev/video10-11 (loopback), vcan0, $chip ($dev_name)"
 
-chroot /host /bin/bash /run/ssl-vm/cmd.sh
+if ! chroot /host /bin/sh -c : 2>/dev/null; then
+  [ -x /tools/dash ] || fail "the host's /bin/sh does not run here and the initramfs has no /tools"
+  t=/host/run/ssl-vm-tools
+  mkdir -p "$t" && cp /tools/* "$t/" || fail "cannot copy the guest's tools"
+  ln -s dash "$t/sh"
+  mount -o bind "$t/dash" /host/bin/sh || fail "cannot bind dash over /bin/sh"
+  chroot /host /bin/sh -c : || fail "the guest's dash does not run in the chroot"
+  export SSL_VM_PATH=/run/ssl-vm-tools
+  echo "ssl-vm: guest tools first in PATH, dash as /bin/sh: $(ls /tools | tr '\n' ' ')"
+fi
+
+chroot /host /bin/sh /run/ssl-vm/cmd.sh
 rc=$?
 echo "$rc" >/host/run/ssl-vm/rc
 sync

@@ -4,13 +4,29 @@
 # (scripts/vm/run-in-vm.sh) and runs the binary there. Without qemu or the Debian kernel the
 # test is reported as skipped (exit 77), never passed; SSL_VM_REQUIRED=1 (CI) makes it fail.
 # The binaries refuse to run outside the VM (kernel_test_main.cpp).
+#
+# The guest is the architecture the tests are built for: amd64 (qemu-system-x86_64) for the
+# native build, arm64 (qemu-system-aarch64 -M virt, Debian's arm64 kernel) for the aarch64
+# cross build (preset aarch64, test preset kernel-aarch64): qemu-user, the cross presets'
+# emulator, does not translate the V4L2 and GPIO ioctls. Other targets (armhf) have no guest:
+# their kernel tests report skipped (or fail with SSL_VM_REQUIRED=1).
 set(SSL_VM_DIR ${PROJECT_SOURCE_DIR}/scripts/vm)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(SSL_VM_ARCH amd64)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
+  set(SSL_VM_ARCH arm64)
+else()
+  set(SSL_VM_ARCH ${CMAKE_SYSTEM_PROCESSOR})
+endif()
 
 # The one-time set-up (kernel download, gpio-sim build, initramfs) as its own test, so its
 # time is not charged to the first driver test; it is a no-op when the cache is ready.
-add_test(NAME kernel.vm_setup COMMAND ${SSL_VM_DIR}/setup.sh)
+add_test(NAME kernel.vm_setup COMMAND ${SSL_VM_DIR}/setup.sh --arch ${SSL_VM_ARCH})
 set_tests_properties(kernel.vm_setup PROPERTIES
   LABELS kernel FIXTURES_SETUP ssl_vm SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# ssl_tests_kernel builds them all (scripts/ci-cross.sh), like ssl_tests_<label> elsewhere.
+add_custom_target(ssl_tests_kernel)
 
 add_library(ssl_kernel_test_main STATIC kernel_test_main.cpp)
 target_link_libraries(ssl_kernel_test_main PUBLIC GTest::gtest PRIVATE ssl::warnings)
@@ -19,10 +35,11 @@ target_link_libraries(ssl_kernel_test_main PUBLIC GTest::gtest PRIVATE ssl::warn
 function(ssl_add_kernel_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  add_dependencies(ssl_tests_kernel ${name})
   target_link_libraries(${name} PRIVATE ${T_LIBS} ssl_kernel_test_main ssl::warnings)
   target_compile_definitions(${name} PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME kernel.${name}
-    COMMAND ${SSL_VM_DIR}/run-in-vm.sh --share ${PROJECT_BINARY_DIR} --
+    COMMAND ${SSL_VM_DIR}/run-in-vm.sh --arch ${SSL_VM_ARCH} --share ${PROJECT_BINARY_DIR} --
       $<TARGET_FILE:${name}> --gtest_output=xml:${CMAKE_CURRENT_BINARY_DIR}/${name}.xml)
   set_tests_properties(kernel.${name} PROPERTIES
     LABELS kernel SKIP_RETURN_CODE 77 FIXTURES_REQUIRED ssl_vm TIMEOUT 600)
