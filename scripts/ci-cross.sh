@@ -5,12 +5,14 @@
 # kernel equivalence tests (NEON against the scalar reference) and the package test (dpkg -x,
 # then auv-homing --version and the unit's --check-config line under qemu-user).
 # The amd64 .deb is built and tested by scripts/test.sh (label package of the default preset).
+# Then the driver tests (label kernel) built for aarch64 on an arm64 guest: qemu-system-aarch64
+# -M virt with Debian's arm64 kernel (scripts/vm/, run-in-vm.sh --arch arm64; qemu-user does
+# not translate the V4L2 and GPIO ioctls), required to run (SSL_VM_REQUIRED=1: a skip fails).
 #
 # Bounded for CI's budget: only these targets (no quality, ablation or benchmark builds).
 # Left out, measured too slow under qemu for CI: the integration tests (the service
-# closed-loop on the simulator: more than 8 minutes for one of them under qemu-aarch64), and
-# the driver tests on an arm64 guest (qemu-system-aarch64; toolchain/README.md). Run them by
-# hand: cmake --build --preset aarch64 --target ssl_tests_integration &&
+# closed-loop on the simulator: more than 8 minutes for one of them under qemu-aarch64). Run
+# them by hand: cmake --build --preset aarch64 --target ssl_tests_integration &&
 # ctest --preset aarch64 -L integration
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,3 +24,8 @@ cmake --preset aarch64
 cmake --build --preset aarch64 -j2 --target auv-homing ssl-detect ssl-target ssl_tests_unit
 ctest --preset aarch64 -L 'unit|package'
 echo "ci-cross: aarch64 build and tests under qemu in $(($(date +%s) - start_s)) s"
+
+kernel_start_s=$(date +%s)
+cmake --build --preset aarch64 -j2 --target ssl_tests_kernel
+SSL_VM_REQUIRED=1 ctest --preset kernel-aarch64
+echo "ci-cross: aarch64 driver tests on the arm64 guest in $(($(date +%s) - kernel_start_s)) s"

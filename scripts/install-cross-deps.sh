@@ -9,6 +9,12 @@
 # runtime library, libyaml-cpp0.7:<arch> (toolchain/yaml-cpp-multiarch/ uses it with the
 # build machine's headers). Eigen is header-only: the build machine's libeigen3-dev
 # (scripts/install-deps.sh) serves every architecture.
+#
+# arm64 also gets the kernel tests' guest (scripts/vm/, run-in-vm.sh --arch arm64):
+# qemu-system-arm (qemu-system-aarch64), and the arm64 runtime libraries of the guest's ip and
+# tc (iproute2:arm64, which scripts/vm/setup.sh extracts with dpkg-deb: the package itself
+# cannot be installed next to the build machine's iproute2). The kernel and the guest's
+# busybox, dash and can-utils are downloaded by setup.sh, not installed.
 set -euo pipefail
 
 archs=("$@")
@@ -22,7 +28,13 @@ packages=("${host_packages[@]}")
 new_archs=()
 for arch in "${archs[@]}"; do
   case $arch in
-    arm64) packages+=(g++-aarch64-linux-gnu) ;;
+    arm64)
+      packages+=(g++-aarch64-linux-gnu qemu-system-arm)
+      for p in libbpf1 libbsd0 libcap2 libdb5.3 libelf1 libmnl0 libselinux1 libtirpc3 \
+        libxtables12; do
+        packages+=("$p:arm64")
+      done
+      ;;
     armhf) packages+=(g++-arm-linux-gnueabihf) ;;
     *) echo "install-cross-deps: unknown architecture '$arch' (arm64, armhf)" >&2; exit 2 ;;
   esac
