@@ -122,8 +122,17 @@ if [ -z "$image_pkg" ] && [ "$(id -u)" -eq 0 ]; then
 fi
 [ -n "$image_pkg" ] || use_previous "cannot resolve linux-image-$flavour with apt-cache"
 kv="${image_pkg#linux-image-}" # e.g. 6.1.0-58-amd64
-version="$(apt-cache show --no-all-versions "$image_pkg$sfx" 2>/dev/null |
-  sed -n 's/^Version: //p' | head -n1 || true)"
+# The other packages built or unpacked into the set-up. v4l2loopback (Debian's DKMS source
+# package, built here without DKMS): a V4L2 device fed by the test itself, for what vivid
+# cannot send (MJPEG, short frames). arm64: the guest's own programs (see the top).
+aux=(v4l2loopback-dkms)
+[ "$arch" = arm64 ] && aux+=(busybox-static:arm64 dash:arm64 iproute2:arm64 can-utils:arm64)
+# Candidate versions in one apt-cache call (each call takes 1-3 s here).
+declare -A candidate
+while read -r name v; do candidate[$name]="$v"; done < <(
+  apt-cache show --no-all-versions "$image_pkg$sfx" "${aux[@]}" 2>/dev/null |
+    awk '/^Package: / { p = $2 } /^Version: / { print p, $2 }' || true)
+version="${candidate[$image_pkg]:-}"
 [ -n "$version" ] || use_previous "no version for $image_pkg"
 series="$(echo "$kv" | cut -d. -f1-2)" # 6.1
 abi="${kv%-"$flavour"}"                # 6.1.0-58
@@ -154,21 +163,13 @@ deb() { # the downloaded .deb of NAME
   for f in "${deb_prefix[$1]}"*.deb; do [ -f "$f" ] && echo "$f" && return 0; done
   return 1
 }
-latest() { # the candidate version of NAME[:ARCH], empty if apt does not know it
-  apt-cache show --no-all-versions "$1" 2>/dev/null | sed -n 's/^Version: //p' | head -n1 || true
-}
 want "$image_pkg$sfx" "$version"
 want "linux-headers-$kv$sfx" "$version"
 want "linux-headers-$abi-common" "$version"
 want "linux-kbuild-$series" "$version" # the build machine's: its tools run here
 want "linux-source-$series" "$version"
-# v4l2loopback (Debian's DKMS source package, built here without DKMS): a V4L2 device fed by
-# the test itself, for what vivid cannot send (MJPEG, short frames).
-aux=(v4l2loopback-dkms)
-# arm64: the guest's own busybox and the tools the tests run (see the top of this file).
-[ "$arch" = arm64 ] && aux+=(busybox-static:arm64 dash:arm64 iproute2:arm64 can-utils:arm64)
 for p in "${aux[@]}"; do
-  v="$(latest "$p")"
+  v="${candidate[${p%%:*}]:-}"
   [ -n "$v" ] || use_previous "no version for $p"
   want "$p" "$v"
 done
