@@ -92,7 +92,8 @@ echo "ssl-vm: ready: kernel $kv, /dev/video0 (vivid), /dev/video10-11 (loopback)
 if ! chroot /host /bin/sh -c : 2>/dev/null; then
   [ -x /tools/dash ] || fail "the host's /bin/sh does not run here and the initramfs has no /tools"
   t=/host/run/ssl-vm-tools
-  mkdir -p "$t" && cp /tools/* "$t/" || fail "cannot copy the guest's tools"
+  mkdir -p "$t" || fail "mkdir $t"
+  cp /tools/* "$t/" || fail "cannot copy the guest's tools"
   ln -s dash "$t/sh"
   mount -o bind "$t/dash" /host/bin/sh || fail "cannot bind dash over /bin/sh"
   chroot /host /bin/sh -c : || fail "the guest's dash does not run in the chroot"

@@ -55,9 +55,14 @@ unavailable() {
 }
 
 case "$arch" in
-  amd64) qemu_default=qemu-system-x86_64 qemu_pkg="qemu-system-x86 (scripts/install-deps.sh)" ;;
-  arm64) qemu_default=qemu-system-aarch64
-    qemu_pkg="qemu-system-arm (scripts/install-cross-deps.sh arm64)" ;;
+  amd64)
+    qemu_default="qemu-system-x86_64"
+    qemu_pkg="qemu-system-x86 (scripts/install-deps.sh)"
+    ;;
+  arm64)
+    qemu_default="qemu-system-aarch64"
+    qemu_pkg="qemu-system-arm (scripts/install-cross-deps.sh arm64)"
+    ;;
   *) unavailable "no kernel-test VM for architecture '$arch' (amd64, arm64)" ;;
 esac
 qemu="${SSL_VM_QEMU:-$qemu_default}"
@@ -91,6 +96,7 @@ q() { printf "'%s'" "$(printf '%s' "$1" | sed "s/'/'\\\\''/g")"; }
 {
   echo "#!/bin/sh"
   # SSL_VM_PATH: the guest's own tools, set by init.sh when the host's do not run there.
+  # shellcheck disable=SC2016 # expanded by cmd.sh in the guest
   echo 'export PATH=${SSL_VM_PATH:+$SSL_VM_PATH:}/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin'
   echo "export HOME=/tmp LANG=C.UTF-8"
   for name in $(compgen -e); do
