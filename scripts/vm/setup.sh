@@ -10,10 +10,12 @@
 #                without asking apt (run-in-vm.sh: ctest's kernel.vm_setup did the check)
 #
 # Everything is cached under $SSL_VM_CACHE (default ~/.cache/ssl-homing/vm), never in git:
-#   debs/                       the downloaded .deb files (image, headers, kbuild, source)
+#   debs/                       the downloaded .deb files (image, headers, kbuild, source,
+#                               v4l2loopback-dkms; for arm64 also busybox-static, dash,
+#                               iproute2, can-utils), shared by both guest architectures
 #   <KV>/root/, <KV>/gpio-sim/  during set-up only: the extracted image and headers packages,
 #                               and gpio-sim, gpio-mockup, irq_sim and v4l2loopback built
-#                               out of tree
+#                               out of tree (<KV>/arm64-packages/: the unpacked arm64 tools)
 #   <KV>/vmlinuz, initrd.img    what qemu boots (all that is kept of a set-up)
 #   <KV>/ready                  stamp: written last, holds a hash of this script and init.sh
 #   current, current-arm64      symlink to the <KV> that run-in-vm.sh boots (per guest arch)
