@@ -41,6 +41,7 @@ add_subdirectory(drivers)
 add_subdirectory(sim)
 add_subdirectory(app)
 add_subdirectory(systemd)
+add_subdirectory(packaging)
 
 if(SSL_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
