@@ -61,6 +61,8 @@ struct Options {
   ssl::recording::FrameFormat record_format = ssl::recording::FrameFormat::kPng;
   std::string replay_dir;
   bool as_fast_as_possible = false;
+  // Development on the simulator only: files writable by others warn instead of refusing.
+  bool insecure_files = false;
 };
 
 // The lock-step tick (runLockstep's default; a recording keeps the one it was made with).
@@ -70,7 +72,8 @@ constexpr const char* kUsage =
     "usage: auv-homing [--config FILE] [--check-config] [--world FILE] [--vehicle FILE]\n"
     "                  [--lockstep | --realtime] [--duration S] [--seed N] [--telemetry CSV]\n"
     "                  [--record DIR [--record-every N] [--record-format png|raw]]\n"
-    "                  [--replay DIR [--as-fast-as-possible]] [--quiet] [--help] [--version]\n"
+    "                  [--replay DIR [--as-fast-as-possible]] [--insecure-files] [--quiet]\n"
+    "                  [--help] [--version]\n"
     "\n"
     "The homing service: search, align, home, dock. On the vehicle (hal: linux) or against\n"
     "the built-in simulator (hal: sim), as the configuration file says.\n"
@@ -90,6 +93,9 @@ constexpr const char* kUsage =
     "  --replay DIR     play a recording back instead of the HAL (with its recorded config\n"
     "                   unless --config is given), at the recorded pace\n"
     "  --as-fast-as-possible  replay: lock-step, deterministic, as fast as the CPU allows\n"
+    "  --insecure-files development, hal: sim only: run although a configuration file (or one\n"
+    "                   it names) is writable by another user or owned by one (a warning);\n"
+    "                   without it, and always with hal: linux, such a file stops the start\n"
     "  --quiet          no state-change lines\n";
 
 int parse(const std::vector<std::string_view>& args, Options& o) {
@@ -136,6 +142,8 @@ int parse(const std::vector<std::string_view>& args, Options& o) {
         return 2;
       }
       o.record_every = static_cast<int>(n);
+    } else if (a == "--insecure-files") {
+      o.insecure_files = true;
     } else if (a == "--check-config") {
       o.check_config = true;
     } else if (a == "--telemetry") {
@@ -353,6 +361,23 @@ int run(const Options& o) {
       replaying && !o.config_given && !manifest->header.config_path.empty()
           ? manifest->header.config_path
           : o.config;
+  // The files that say what the service does must be writable by root or its own user only
+  // (sshd's StrictModes): the configuration before it is parsed, then the files it names.
+  const ssl::config::FileTrust trust = ssl::config::processFileTrust();
+  std::vector<std::string> untrusted;  // what --insecure-files let through
+  auto trusted = [&](const std::vector<ssl::config::InputFile>& files) {
+    for (const ssl::config::InputFile& f : files) {
+      if (ssl::Status s = ssl::config::checkTrustedFiles({f}, trust); !s) {
+        if (!o.insecure_files) {
+          std::cerr << "auv-homing: refusing to start: " << s.error().message << "\n";
+          return false;
+        }
+        untrusted.push_back(s.error().message);
+      }
+    }
+    return true;
+  };
+  if (!trusted({{"", config_path}})) return 1;
   ssl::Result<ssl::config::ServiceConfig> loaded = ssl::config::loadServiceConfig(config_path);
   if (!loaded) {
     std::cerr << "auv-homing: " << loaded.error().message << "\n";
@@ -360,6 +385,12 @@ int run(const Options& o) {
   }
   ssl::config::ServiceConfig& cfg = *loaded;
   const bool sim = cfg.hal == ssl::config::HalKind::kSim;
+  if (o.insecure_files && !sim) {
+    std::cerr << "auv-homing: --insecure-files is for development on the simulator; refused "
+                 "with hal: linux ("
+              << cfg.path << ")\n";
+    return 1;
+  }
   std::string vehicle_file = o.vehicle;
   std::string world_file = o.world;
   if (replaying && sim) {
@@ -378,6 +409,14 @@ int run(const Options& o) {
     cfg.sim.config = *s;
     if (!world_file.empty()) cfg.sim.world_path = world_file;
     if (!vehicle_file.empty()) cfg.sim.vehicle_path = vehicle_file;
+  }
+  {
+    std::vector<ssl::config::InputFile> named = ssl::config::inputFiles(cfg);
+    if (!named.empty() && named.front().field.empty()) named.erase(named.begin());  // checked
+    if (!trusted(named)) return 1;
+    for (const std::string& m : untrusted) {
+      std::cerr << "auv-homing: warning (--insecure-files): " << m << "\n";
+    }
   }
   if (replaying) {
     const ssl::Result<std::uint64_t> h = ssl::recording::hashFile(cfg.path);

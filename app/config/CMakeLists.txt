@@ -1,5 +1,5 @@
 # ssl::config: YAML configuration loaders (target description, camera calibration and model,
-# extrinsics, controller).
+# extrinsics, controller) and the start-up check of their files' ownership and permissions.
 add_library(ssl_config
   target_yaml.cpp
   camera_info_yaml.cpp
@@ -7,6 +7,7 @@ add_library(ssl_config
   extrinsics_yaml.cpp
   yaml_support.cpp
   controller_yaml.cpp
+  file_security.cpp
 )
 add_library(ssl::config ALIAS ssl_config)
 target_include_directories(ssl_config PUBLIC ${PROJECT_SOURCE_DIR}/app)

@@ -26,6 +26,21 @@ namespace ssl::config {
 
 const char* halName(HalKind hal) { return hal == HalKind::kLinux ? "linux" : "sim"; }
 
+std::vector<InputFile> inputFiles(const ServiceConfig& c) {
+  std::vector<InputFile> files;
+  if (!c.path.empty()) files.push_back({"", c.path});
+  if (!c.camera.calibration_path.empty()) {
+    files.push_back({"camera.calibration", c.camera.calibration_path});
+  }
+  if (!c.target_path.empty()) files.push_back({"target", c.target_path});
+  if (c.hal == HalKind::kSim && c.sim.config) {
+    files.push_back({"sim.vehicle", c.sim.vehicle_path});
+    files.push_back({"sim.world", c.sim.world_path});
+    for (const std::string& f : c.sim.config->world.files) files.push_back({"sim.world", f});
+  }
+  return files;
+}
+
 namespace {
 
 using detail::describe;

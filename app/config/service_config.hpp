@@ -5,9 +5,11 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "auv_homing/thread_policy.hpp"
 #include "base/result.hpp"
+#include "config/file_security.hpp"
 #include "control/controller_config.hpp"
 #include "drivers/gpiod_line.hpp"
 #include "drivers/socketcan_bus.hpp"
@@ -173,6 +175,11 @@ Result<ServiceConfig> loadServiceConfig(const std::string& path);
 // The same from text; `name` is used in messages and `base_dir` resolves relative paths.
 Result<ServiceConfig> parseServiceConfig(const std::string& text, const std::string& name,
                                          const std::string& base_dir);
+
+// Every file `c` was read from: the configuration itself (field ""), camera.calibration,
+// target, and with hal: sim sim.vehicle, sim.world and the files the world names (field
+// "sim.world"). What auv-homing checks with checkTrustedFiles() before it starts.
+std::vector<InputFile> inputFiles(const ServiceConfig& c);
 
 // "sim" / "linux".
 const char* halName(HalKind hal);

@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <optional>
@@ -63,7 +64,14 @@ std::optional<Error> parseDocument(
     const std::string& text, const std::string& name,
     const std::function<std::optional<Failure>(const YAML::Node& root)>& read);
 
-// The whole content of the file at `path`, or "path: cannot open" / "path: read error".
-Result<std::string> readFile(const std::string& path);
+// The most a configuration file (YAML) may hold: the largest shipped is a few kB; anything
+// near this is not a configuration (a log, an image, /dev/zero behind a symbolic link).
+inline constexpr std::size_t kMaxConfigFileBytes = std::size_t{1} << 20;  // 1 MiB
+
+// The whole content of the regular file at `path`. Refuses, naming the file, what cannot be
+// opened ("path: cannot open"), what is not a regular file ("path:
+// not a regular file (a directory)": a FIFO or a device would block or never end) and what is
+// larger than `max_bytes` ("path: larger than 1048576 bytes: not a configuration file").
+Result<std::string> readFile(const std::string& path, std::size_t max_bytes = kMaxConfigFileBytes);
 
 }  // namespace ssl::config::detail

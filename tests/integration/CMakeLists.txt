@@ -37,3 +37,12 @@ ssl_add_test(ssl_record_replay_cli_test
 add_dependencies(ssl_record_replay_cli_test auv-homing)
 target_compile_definitions(ssl_record_replay_cli_test PRIVATE
   SSL_AUV_HOMING="$<TARGET_FILE:auv-homing>")
+
+# auv-homing refuses configuration files writable by others (and the --insecure-files escape).
+ssl_add_test(ssl_config_security_cli_test
+  SOURCES config_security_cli_test.cpp
+  LIBS
+  LABELS integration)
+add_dependencies(ssl_config_security_cli_test auv-homing)
+target_compile_definitions(ssl_config_security_cli_test PRIVATE
+  SSL_AUV_HOMING="$<TARGET_FILE:auv-homing>")

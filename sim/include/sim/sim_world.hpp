@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "base/image.hpp"
@@ -53,6 +54,9 @@ struct WorldConfig {
   // Fixed integration step (ns), 1-5 ms sensible; sensor periods must be >= it. Sample
   // times fall on this grid: a sensor is sampled at the first step at or after it is due.
   std::int64_t step_ns = 2'000'000;
+  // The files the world file named and read (target.geometry_file, background_image), as
+  // resolved: what a start-up check of the files' permissions must look at besides it.
+  std::vector<std::string> files;
 };
 
 struct SimConfig {

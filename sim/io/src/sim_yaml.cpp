@@ -386,7 +386,8 @@ void readTarget(Reader& r, const Entries& top, const std::string& base_dir, Worl
     std::string file;
     r.text(e, "geometry_file", "target", &file);
     if (r.failure) return;
-    Result<TargetGeometry> t = config::loadTargetYaml(resolve(base_dir, file));
+    w->files.push_back(resolve(base_dir, file));
+    Result<TargetGeometry> t = config::loadTargetYaml(w->files.back());
     if (!t)
       return r.fail(r.lineAt("target.geometry_file"), "target.geometry_file: " + t.error().message);
     w->target = std::move(t).value();
@@ -550,7 +551,8 @@ std::optional<Failure> readWorld(Reader& r, const YAML::Node& root, const std::s
     std::string file;
     r.text(top, "background_image", "", &file);
     if (!r.failure) {
-      Result<Image<std::uint8_t>> img = ssl::io::readImage(resolve(base_dir, file));
+      w->files.push_back(resolve(base_dir, file));
+      Result<Image<std::uint8_t>> img = ssl::io::readImage(w->files.back());
       if (!img) {
         r.fail(r.lineAt("background_image"), "background_image: " + img.error().message);
       } else {

@@ -55,3 +55,11 @@ ssl_add_test(ssl_service_config_test
   SOURCES service_config_test.cpp
   LIBS ssl::service_config
   LABELS unit)
+
+# The start-up checks on configuration files: owner and write bits (sshd's StrictModes rule),
+# regular files of at most 1 MiB.
+ssl_add_test(ssl_config_files_test
+  SOURCES config_files_test.cpp
+  LIBS ssl::service_config ssl::config
+  LABELS unit)
+target_link_libraries(ssl_config_files_test PRIVATE yaml-cpp)

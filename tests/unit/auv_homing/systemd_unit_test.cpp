@@ -177,6 +177,13 @@ TEST(SystemdUnit, InstallPlacesEverythingAndTheConfigurationLoads) {
   EXPECT_EQ(c->camera.calibration_path,
             (p / "share/auv-homing/cameras/default-640x480.yaml").string());
   EXPECT_EQ(c->target_path, (p / "share/auv-homing/targets/a3-default.yaml").string());
+  // Installed 0644 (by root on the vehicle): auv-homing's start-up check lets them through.
+  EXPECT_EQ(fs::status(p / "etc/auv-homing/auv-homing.yaml").permissions(),
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+                fs::perms::others_read);
+  const Status trusted =
+      config::checkTrustedFiles(config::inputFiles(*c), config::processFileTrust());
+  EXPECT_TRUE(trusted.ok()) << trusted.error().message;
 }
 
 }  // namespace
