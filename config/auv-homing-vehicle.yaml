@@ -113,6 +113,13 @@ controller:                # app/config/controller_yaml.hpp (data/config/control
     mission_time_limit_s: 1800.0
     mission_time_action: surface
     sensor_silent_action: stop
+    # A stuck depth sensor: the reading within depth_stuck_epsilon_m for depth_stuck_s while
+    # the heave demand stays above depth_stuck_min_demand x the depth_pid limit, one way
+    # (still water at the set-point repeats values with a small demand: no trip). SAFE with
+    # sensor_silent_action, latched. 0 s: not watched.
+    depth_stuck_s: 3.0
+    depth_stuck_epsilon_m: 0.02
+    depth_stuck_min_demand: 0.5
 
 telemetry:
   path: /var/log/auv-homing/telemetry-%Y%m%d-%H%M%S.csv   # UTC start time: a restart keeps the last log

@@ -53,7 +53,13 @@ controller:               # app/config/controller_yaml.hpp; the allocation comes
   surge_pid: {output_min: -8.0, output_max: 8.0}   # ~0.47 m/s: faster pitches it nose-up
   yaw_pid: {kp: 20.0, ki: 2.0, kd: 12.0}           # stiff against current and Munk yaw moment
   docked: {collision_threshold_adc: 300}
-  failsafe: {esc_timeout_s: 1.0}   # the simulated ESCs report esc.Status at 10 Hz
+  failsafe:
+    esc_timeout_s: 1.0     # the simulated ESCs report esc.Status at 10 Hz
+    # Stuck depth sensor: reading within 2 cm for 3 s while the heave demand stays above half
+    # its limit one way -> SAFE (depth_stuck, latched); 0 s: not watched.
+    depth_stuck_s: 3.0
+    depth_stuck_epsilon_m: 0.02
+    depth_stuck_min_demand: 0.5
 
 telemetry:
   path: ../build/auv-homing-telemetry.csv   # plot: scripts/plot-telemetry.py FILE OUTDIR

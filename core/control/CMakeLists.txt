@@ -4,6 +4,7 @@ add_library(ssl_control
   pid.cpp
   thruster_allocator.cpp
   failsafe.cpp
+  depth_stuck_monitor.cpp
   controller_config.cpp
   homing_controller.cpp
 )

@@ -42,6 +42,8 @@ const char* reasonName(std::uint32_t reason) {
       return "depth_limit";
     case kReasonEscSilent:
       return "esc_silent";
+    case kReasonDepthStuck:
+      return "depth_stuck";
     default:
       return "?";
   }
@@ -61,9 +63,20 @@ Status validateFailsafe(const FailsafeConfig& c) {
       {c.mission_time_limit_s, "mission_time_limit_s"},
       {c.can_recovery_s, "can_recovery_s"},
       {c.esc_timeout_s, "esc_timeout_s"},
+      {c.depth_stuck_s, "depth_stuck_s"},
   };
   for (const auto& [v, name] : non_negative) {
     if (Status s = detail::requireNonNegative(v, std::string("failsafe.") + name); !s) return s;
+  }
+  if (Status s = detail::requirePositive(c.depth_stuck_epsilon_m, "failsafe.depth_stuck_epsilon_m");
+      !s) {
+    return s;
+  }
+  if (!(c.depth_stuck_min_demand > 0.0 && c.depth_stuck_min_demand <= 1.0)) {
+    return Error{
+        "failsafe.depth_stuck_min_demand: must be in (0, 1] (a fraction of the heave "
+        "limit), got " +
+        detail::formatNumber(c.depth_stuck_min_demand)};
   }
   if (c.depth_hysteresis_m >= c.max_depth_m) {
     return Error{"failsafe.depth_hysteresis_m: must be < max_depth_m (" +
@@ -105,6 +118,11 @@ FailsafeStatus Failsafe::update(std::int64_t now_ns, const FailsafeInputs& in) {
     sensors |= kReasonEscSilent;
   }
   if (c.latch_sensor_silence) latched_ |= sensors;
+  // Stuck: judged on a reading that is still arriving (a silent one is the case above).
+  const bool has_depth = in.depth_t_ns != kNeverNs && (sensors & kReasonDepthSilent) == 0;
+  if (depth_stuck_.update(now_ns, has_depth, in.depth_m, in.heave_demand_fraction)) {
+    latched_ |= kReasonDepthStuck;
+  }
   active |= latched_ | sensors;
 
   // CAN bus-off: clears once the bus has been back for can_recovery_s.
@@ -141,7 +159,8 @@ FailsafeStatus Failsafe::update(std::int64_t now_ns, const FailsafeInputs& in) {
   decide(kReasonCanBusOff, FailsafeAction::kSafeStop);
   decide(kReasonLeak | kReasonLeakSilent, FailsafeAction::kSafeSurface);
   decide(kReasonAbort, safe(c.abort_action));
-  decide(kReasonImuSilent | kReasonDepthSilent | kReasonCameraSilent | kReasonEscSilent,
+  decide(kReasonImuSilent | kReasonDepthSilent | kReasonCameraSilent | kReasonEscSilent |
+             kReasonDepthStuck,
          safe(c.sensor_silent_action));
   decide(kReasonMissionTime, safe(c.mission_time_action));
   decide(kReasonDepthLimit, FailsafeAction::kAscend);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "base/result.hpp"
+#include "control/depth_stuck_monitor.hpp"
 
 namespace ssl::control {
 
@@ -28,6 +29,7 @@ enum FailsafeReason : std::uint32_t {
   kReasonAbort = 1U << 9,        // abort() was called (operator or mission logic)
   kReasonDepthLimit = 1U << 10,  // deeper than the depth limit (until back above, hysteresis)
   kReasonEscSilent = 1U << 11,   // an ESC has not reported (esc.Status) for too long
+  kReasonDepthStuck = 1U << 12,  // the depth reading does not move while the thrusters push
 };
 
 // Short name of one reason ("kill_switch", "leak"...), for logs and telemetry.
@@ -65,6 +67,13 @@ struct FailsafeConfig {
   SafeAction abort_action = SafeAction::kSurface;
   // The CAN bus must be back (not bus-off) this long (s) before the condition clears.
   double can_recovery_s = 1.0;
+  // A stuck depth sensor (DepthStuckMonitor): the reading within depth_stuck_epsilon_m for
+  // depth_stuck_s while the heave demand stayed above depth_stuck_min_demand of its limit,
+  // one way. 0 s: not watched. Leads to sensor_silent_action, always latched: SAFE takes the
+  // demand away, and with it the evidence, so an unlatched trip would re-arm and repeat.
+  double depth_stuck_s = 3.0;
+  double depth_stuck_epsilon_m = 0.02;
+  double depth_stuck_min_demand = 0.5;
 };
 
 // Checks every field; messages are "failsafe.field: ...".
@@ -85,6 +94,9 @@ struct FailsafeInputs {
   double depth_m = 0.0;
   std::int64_t camera_t_ns = kNeverNs;  // last frame received (detection or not)
   std::int64_t esc_t_ns = kNeverNs;     // the oldest of the ESCs' last esc.Status
+  // The controller's heave demand of its previous step over the depth controller's limit,
+  // signed (+ down), 0 when it demanded none (SAFE): the depth_stuck evidence.
+  double heave_demand_fraction = 0.0;
 };
 
 struct FailsafeStatus {
@@ -102,7 +114,8 @@ struct FailsafeStatus {
 //                                          zero is what they must get when it returns
 //   3. leak, or leak sensor silent      -> kSafeSurface (latched): water does not go away
 //   4. abort()                          -> abort_action (latched)
-//   5. IMU, depth, camera or an ESC silent -> sensor_silent_action (latched if configured)
+//   5. IMU, depth, camera or an ESC silent -> sensor_silent_action (latched if configured);
+//      depth stuck                     -> sensor_silent_action (always latched)
 //   6. mission time limit               -> mission_time_action (latched)
 //   7. depth limit                      -> kAscend (clears with hysteresis)
 // Pure: time is passed in; no allocation.
@@ -131,6 +144,9 @@ class Failsafe {
   [[nodiscard]] bool silent(std::int64_t now_ns, std::int64_t t_ns, double timeout_s) const;
 
   FailsafeConfig config_;
+  // Built from config_ (declared before it).
+  DepthStuckMonitor depth_stuck_{DepthStuckConfig{
+      config_.depth_stuck_s, config_.depth_stuck_epsilon_m, config_.depth_stuck_min_demand}};
   bool started_ = false;
   std::int64_t start_ns_ = 0;
   std::uint32_t latched_ = kReasonNone;

@@ -61,6 +61,7 @@ void HomingController::reset() {
   state_ = HomingState::kSearch;
   started_ = false;
   depth_index_ = 0;
+  heave_demand_fraction_ = 0.0;
   resetPids();
 }
 
@@ -136,6 +137,7 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
   fi.depth_m = in.depth_m;
   fi.camera_t_ns = in.camera_t_ns;
   fi.esc_t_ns = in.esc_t_ns;
+  fi.heave_demand_fraction = heave_demand_fraction_;
   const FailsafeStatus fs = failsafe_.update(now, fi);
 
   ControllerOutput out;
@@ -351,6 +353,7 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
   out.search_depth_index = depth_index_;
   out.time_in_state_s = time_in_state;
 
+  heave_demand_fraction_ = 0.0;
   if (thrusters_off) {
     // Kill, SAFE stop, DOCKED stop: exactly zero, no rate limit, no allocation rounding.
     resetPids();
@@ -379,6 +382,9 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
     }
     w[kSurge] = surge;
     w[kSway] = sway;
+    const double limit =
+        std::max(std::abs(c.depth_pid.output_min), std::abs(c.depth_pid.output_max));
+    heave_demand_fraction_ = limit > 0.0 ? w[kHeave] / limit : 0.0;
   }
   const Allocation a = allocator_.allocate(w);
   out.wrench = w;

@@ -136,6 +136,9 @@ class HomingController {
   std::int64_t state_since_ns_ = 0;
   double yaw_demand_rad_ = 0.0;
   double depth_demand_m_ = 0.0;
+  // The last step's heave demand over the depth PID's limit (+ down), 0 when the thrusters
+  // were off or surfacing: the failsafe's depth_stuck evidence.
+  double heave_demand_fraction_ = 0.0;
   // SEARCH
   std::uint32_t depth_index_ = 0;
   double turned_rad_ = 0.0;  // measured yaw turned since the last depth step

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -42,12 +43,15 @@ struct Rec {
 
 class FailsafeSim : public ::testing::Test {
  protected:
-  // `tune` changes the parameters before the service is built.
-  void build(double standoff_m = 2.0, const std::function<void(ServiceParams&)>& tune = {}) {
+  // `tune` changes the parameters before the service is built, `tune_sim` the simulated
+  // vehicle and world before they are.
+  void build(double standoff_m = 2.0, const std::function<void(ServiceParams&)>& tune = {},
+             const std::function<void(sim::SimConfig&)>& tune_sim = {}) {
     auto cfg = sim::io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
                                       SSL_SOURCE_DIR "/tests/integration/worlds/facing.yaml");
     ASSERT_TRUE(cfg) << cfg.error().message;
     sim_config_ = *cfg;
+    if (tune_sim) tune_sim(sim_config_);
     auto w = sim::SimWorld::create(sim_config_, 1);
     ASSERT_TRUE(w) << w.error().message;
     world_ = std::make_unique<sim::SimWorld>(std::move(w).value());
@@ -324,6 +328,49 @@ TEST_F(FailsafeSim, CanBusOffStopsAndRecovers) {
   EXPECT_LE(*left, back + 0.15);
   EXPECT_TRUE(everIn(HomingState::kHome, *left, 25.0)) << "did not home again";
   EXPECT_GT(escMax(*left, 25.0), 0.01);
+}
+
+// Depth sensor stuck (it repeats its last reading): in still water at the set-point nothing
+// can tell, so the fault is injected while the vehicle holds 1 m in SEARCH (no target in the
+// world), and the search then steps its depth to 2 m at 10 s. The depth PID pushes down at
+// its limit (40 N) and the reading does not move: SAFE with depth_stuck once the push has
+// lasted depth_stuck_s (3 s), i.e. at ~10.2 + 3 s (the PID's rate limit takes ~0.2 s to pass
+// half the limit), thrusters off from then on, latched to the end. The same run without the
+// fault is the control: the vehicle reaches 2 m and nothing trips.
+void stuckDepthWorld(ServiceParams& p) {
+  p.controller.search.depths_m = {1.0, 2.0};
+  p.controller.search.depth_step = control::DepthStep::kTimer;
+  p.controller.search.step_period_s = 10.0;
+}
+void noTarget(sim::SimConfig& c) { c.world.placement.present_at_start = false; }
+
+TEST_F(FailsafeSim, DepthStuckWhilePushingStopsAndLatches) {
+  build(2.0, stuckDepthWorld, noTarget);
+  sim::SimNodeFaults f;
+  run(20.0, [&](double t) {
+    f.depth_stuck = t >= kFaultS;
+    hal_->nodes().setFaults(f);
+  });
+  EXPECT_FALSE(everIn(HomingState::kSafe, 0.0, 10.0)) << "SAFE before the depth step";
+  EXPECT_GT(at(11.0).heave_n, 20.0) << "the depth step did not push down";
+  const std::optional<Rec> safe = firstSafe(kFaultS, control::kReasonDepthStuck);
+  ASSERT_TRUE(safe) << "never SAFE on the stuck depth sensor";
+  std::printf("[depth_stuck] fault at %.1f s, depth step at 10 s, SAFE at %.2f s\n", kFaultS,
+              safe->t_s);
+  EXPECT_GE(safe->t_s, 10.0 + params_.controller.failsafe.depth_stuck_s);
+  EXPECT_LE(safe->t_s, 10.0 + params_.controller.failsafe.depth_stuck_s + 0.5);
+  EXPECT_EQ(escMax(safe->t_s + kAtOnceS, 20.0), 0.0) << "thrusters running in SAFE";
+  EXPECT_EQ(recs_.back().state, HomingState::kSafe) << "depth_stuck did not latch";
+  EXPECT_NE(recs_.back().active & control::kReasonDepthStuck, 0U);
+}
+
+TEST_F(FailsafeSim, DepthStepWithAWorkingSensorDoesNotTrip) {
+  build(2.0, stuckDepthWorld, noTarget);
+  run(20.0, [](double) {});
+  EXPECT_FALSE(everIn(HomingState::kSafe, 1.0, 20.0));
+  for (const Rec& r : recs_) ASSERT_EQ(r.active & control::kReasonDepthStuck, 0U) << r.t_s;
+  EXPECT_GT(at(11.0).heave_n, 20.0) << "the depth step did not push down (no test)";
+  EXPECT_NEAR(recs_.back().true_depth_m, 2.0, 0.15);
 }
 
 // Depth limit above the start depth (1 m): the vehicle ascends (not SAFE: the mission goes

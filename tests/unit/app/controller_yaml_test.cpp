@@ -109,6 +109,15 @@ TEST(ControllerYaml, ErrorsNameFileLineAndField) {
             "c.yaml:3: allocation.thrusters[0].direction: missing required field");
   EXPECT_EQ(errorOf(std::string(kMinimal) + "  weights: [1, 1]\n"),
             "c.yaml:7: allocation.weights: expected a list of 4 numbers, got 2 elements");
+  // The stuck-depth watch's fields, each at its line.
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "failsafe:\n  depth_stuck_s: -1\n"),
+            "c.yaml:8: failsafe.depth_stuck_s: must be finite and >= 0, got -1");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "failsafe:\n  depth_stuck_s: 3\n"
+                                            "  depth_stuck_epsilon_m: 0\n"),
+            "c.yaml:9: failsafe.depth_stuck_epsilon_m: must be finite and > 0, got 0");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "failsafe:\n  depth_stuck_min_demand: 1.5\n"),
+            "c.yaml:8: failsafe.depth_stuck_min_demand: must be in (0, 1] (a fraction of the "
+            "heave limit), got 1.5");
   // Thrusters that cannot yaw: refused by validate(), placed at the allocation.
   EXPECT_EQ(errorOf("allocation:\n  thrusters:\n    - {wrench: [25, 0, 0, 0, 0, 0]}\n    - "
                     "{wrench: [0, 0, 25, 0, 0, 0]}\n"),
