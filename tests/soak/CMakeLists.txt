@@ -1,0 +1,18 @@
+# tests/soak: the homing service lock-step on the simulator for a long simulated time
+# (issue 9): heap, handoffs and per-frame cost at the start and at the end.
+
+# soak-run DURATION_S [...]: prints a summary; exit 1 on heap growth over the bound, lost
+# handoff messages, SAFE or a cycle not recovered.
+add_executable(soak-run soak_run.cpp)
+target_link_libraries(soak-run PRIVATE ssl::scenario_runner ssl::homing_service ssl::hal_mock
+  ssl::sim_io ssl::warnings)
+target_compile_definitions(soak-run PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Ten simulated minutes (five occlusion cycles; ~2-3 min wall on an idle 2-core machine):
+# no heap growth after the warm-up, no lost handoffs.
+add_test(NAME ssl_soak_short COMMAND soak-run 600)
+set_tests_properties(ssl_soak_short PROPERTIES LABELS integration TIMEOUT 900)
+
+# Two simulated hours (~40-60 min wall): label soak_long, excluded from the presets' test runs.
+add_test(NAME ssl_soak_2h COMMAND soak-run 7200)
+set_tests_properties(ssl_soak_2h PROPERTIES LABELS soak_long TIMEOUT 10800)
