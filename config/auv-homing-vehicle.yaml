@@ -120,6 +120,11 @@ controller:                # app/config/controller_yaml.hpp (data/config/control
     depth_stuck_s: 3.0
     depth_stuck_epsilon_m: 0.02
     depth_stuck_min_demand: 0.5
+    # The control loop starved of CPU: this many 50 ms periods in a row without a step ->
+    # SAFE (deadline_misses; latched like a silent sensor). Meanwhile the thrusters already
+    # get zero from the CAN thread (can.thrusters.setpoint_timeout_ms, 200 ms) or, if it is
+    # starved too, stop on the ESCs' own command timeout. 0: not watched.
+    max_missed_deadlines: 5
 
 telemetry:
   path: /var/log/auv-homing/telemetry-%Y%m%d-%H%M%S.csv   # UTC start time: a restart keeps the last log

@@ -60,6 +60,8 @@ controller:               # app/config/controller_yaml.hpp; the allocation comes
     depth_stuck_s: 3.0
     depth_stuck_epsilon_m: 0.02
     depth_stuck_min_demand: 0.5
+    # Control loop starved: 5 periods in a row without a step -> SAFE (deadline_misses).
+    max_missed_deadlines: 5
 
 telemetry:
   path: ../build/auv-homing-telemetry.csv   # plot: scripts/plot-telemetry.py FILE OUTDIR

@@ -141,6 +141,11 @@ bool HomingService::visionStep(std::int64_t timeout_ns, std::int64_t /*now_ns*/)
   }
   const std::int64_t t0 = cpuNowNs();
   const std::int64_t cpu0 = threadCpuNs();
+  if (have_sequence_ && frame.sequence > last_sequence_ + 1) {
+    stats_.frames_missed += frame.sequence - last_sequence_ - 1;
+  }
+  last_sequence_ = frame.sequence;
+  have_sequence_ = true;
   if (params_.vision.drop_repeated_frames) {
     const std::uint64_t digest = imageDigest(frame.image);
     const bool repeated = have_digest_ && digest == last_digest_;

@@ -103,6 +103,9 @@ struct ServiceStats {
   std::uint64_t detect_errors = 0;      // frames dropped because detection failed
   std::uint64_t frozen_frames = 0;      // frames dropped as a repeat of the one before
   std::uint64_t camera_errors = 0;      // acquire() failures (camera gone, being reopened)
+  // Frames the camera dropped before the vision thread took them (gaps in the sequence
+  // numbers): the vision thread behind, missing its frame deadlines (CPU starvation).
+  std::uint64_t frames_missed = 0;
   std::uint64_t pose_errors = 0;
   std::uint64_t observations_dropped = 0;  // vision -> tracker ring full
   std::uint64_t attitude_dropped = 0;
@@ -183,6 +186,8 @@ class HomingService {
   std::optional<Detector> detector_;
   std::uint64_t frame_count_ = 0;
   std::uint64_t last_digest_ = 0;
+  std::uint32_t last_sequence_ = 0;
+  bool have_sequence_ = false;
   bool have_digest_ = false;
   std::array<Rect, 3> rois_{};
   Observation obs_scratch_;

@@ -200,7 +200,7 @@ void printSummary(const ssl::service::HomingService& s, const ssl::service::RunS
   std::printf(
       "auv-homing: ran %.1f s: %llu frames (%llu full, %llu ROI, %llu with 3 landmarks), "
       "%llu detect errors, %llu repeated (frozen) frames dropped, %llu camera errors, %llu "
-      "observations dropped\n",
+      "frames missed (vision behind), %llu observations dropped\n",
       1e-9 * static_cast<double>(run.ran_ns), static_cast<unsigned long long>(st.frames),
       static_cast<unsigned long long>(st.full_frames),
       static_cast<unsigned long long>(st.roi_frames),
@@ -208,6 +208,7 @@ void printSummary(const ssl::service::HomingService& s, const ssl::service::RunS
       static_cast<unsigned long long>(st.detect_errors),
       static_cast<unsigned long long>(st.frozen_frames),
       static_cast<unsigned long long>(st.camera_errors),
+      static_cast<unsigned long long>(st.frames_missed),
       static_cast<unsigned long long>(st.observations_dropped));
   std::printf(
       "auv-homing: frame -> thruster command latency: full frames p50 %.2f p99 %.2f "

@@ -121,12 +121,18 @@ RunSummary runLockstep(HomingService& service, const hal::Clock& clock,
          (options.duration_ns <= 0 || clock.nowNs() - t0 < options.duration_ns)) {
     advance(tick_ns);
     const std::int64_t now = clock.nowNs();
-    service.canStep(now);
-    while (service.visionStep(0, now)) {
+    auto runs = [&](ServiceThread t) { return !options.starved || !options.starved(t, now); };
+    const bool can = runs(ServiceThread::kCan);
+    if (can) service.canStep(now);
+    if (runs(ServiceThread::kVision)) {
+      while (service.visionStep(0, now)) {
+      }
     }
-    (void)service.trackerStep();
-    if (schedule.due(now, service.estimatePending(), summary)) service.controlStep(now);
-    service.canStep(now);
+    if (runs(ServiceThread::kTracker)) (void)service.trackerStep();
+    if (runs(ServiceThread::kControl) && schedule.due(now, service.estimatePending(), summary)) {
+      service.controlStep(now);
+    }
+    if (can) service.canStep(now);
     drainRecords(service, options);
   }
   service.stopThrusters(clock.nowNs());

@@ -11,6 +11,9 @@
 
 namespace ssl::service {
 
+// The service's threads, as a starvation hook names them.
+enum class ServiceThread : std::uint8_t { kVision, kTracker, kControl, kCan };
+
 struct RunOptions {
   double control_rate_hz = 20.0;
   std::int64_t duration_ns = 0;  // 0: until stop is set
@@ -19,6 +22,10 @@ struct RunOptions {
   // Called once in each service thread as it starts, with its name ("vision", "tracker",
   // "control", "can"): where the real-time policy (priority, affinity) is applied.
   std::function<void(const char* thread)> on_thread_start;
+  // Lock-step only: CPU starvation, deterministic. Asked before each step of each tick; true
+  // skips that thread's step for the tick, as a thread that gets no CPU while simulated time
+  // passes (the world, the camera and the ESCs carry on). Unset: every thread runs.
+  std::function<bool(ServiceThread thread, std::int64_t now_ns)> starved;
 };
 
 struct RunSummary {
@@ -38,7 +45,8 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
 
 // Lock-step: one thread, deterministic. `advance(dt_ns)` moves the world (the simulator) and
 // `clock` reads its time. Each tick: advance, CAN in, vision (every frame the world made),
-// tracker, control (on its period or a new estimate), CAN out. Ends with thrusters at zero.
+// tracker, control (on its period or a new estimate), CAN out; a step options.starved()
+// names is skipped. Ends with thrusters at zero.
 RunSummary runLockstep(HomingService& service, const hal::Clock& clock,
                        const std::function<void(std::int64_t dt_ns)>& advance,
                        const RunOptions& options, const std::atomic<bool>& stop,

@@ -331,23 +331,26 @@ class Reader {
                has_allocation = true;
                return allocation(n, f, l, &c->allocation);
              }},
-            section("failsafe",
-                    {num("imu_timeout_s", &c->failsafe.imu_timeout_s),
-                     num("depth_timeout_s", &c->failsafe.depth_timeout_s),
-                     num("camera_timeout_s", &c->failsafe.camera_timeout_s),
-                     num("switch_timeout_s", &c->failsafe.switch_timeout_s),
-                     num("esc_timeout_s", &c->failsafe.esc_timeout_s),
-                     num("max_depth_m", &c->failsafe.max_depth_m),
-                     num("depth_hysteresis_m", &c->failsafe.depth_hysteresis_m),
-                     num("mission_time_limit_s", &c->failsafe.mission_time_limit_s),
-                     action("mission_time_action", &c->failsafe.mission_time_action),
-                     action("sensor_silent_action", &c->failsafe.sensor_silent_action),
-                     flag("latch_sensor_silence", &c->failsafe.latch_sensor_silence),
-                     action("abort_action", &c->failsafe.abort_action),
-                     num("can_recovery_s", &c->failsafe.can_recovery_s),
-                     num("depth_stuck_s", &c->failsafe.depth_stuck_s),
-                     num("depth_stuck_epsilon_m", &c->failsafe.depth_stuck_epsilon_m),
-                     num("depth_stuck_min_demand", &c->failsafe.depth_stuck_min_demand)}),
+            section("failsafe", {num("imu_timeout_s", &c->failsafe.imu_timeout_s),
+                                 num("depth_timeout_s", &c->failsafe.depth_timeout_s),
+                                 num("camera_timeout_s", &c->failsafe.camera_timeout_s),
+                                 num("switch_timeout_s", &c->failsafe.switch_timeout_s),
+                                 num("esc_timeout_s", &c->failsafe.esc_timeout_s),
+                                 num("max_depth_m", &c->failsafe.max_depth_m),
+                                 num("depth_hysteresis_m", &c->failsafe.depth_hysteresis_m),
+                                 num("mission_time_limit_s", &c->failsafe.mission_time_limit_s),
+                                 action("mission_time_action", &c->failsafe.mission_time_action),
+                                 action("sensor_silent_action", &c->failsafe.sensor_silent_action),
+                                 flag("latch_sensor_silence", &c->failsafe.latch_sensor_silence),
+                                 action("abort_action", &c->failsafe.abort_action),
+                                 num("can_recovery_s", &c->failsafe.can_recovery_s),
+                                 num("depth_stuck_s", &c->failsafe.depth_stuck_s),
+                                 num("depth_stuck_epsilon_m", &c->failsafe.depth_stuck_epsilon_m),
+                                 num("depth_stuck_min_demand", &c->failsafe.depth_stuck_min_demand),
+                                 {"max_missed_deadlines",
+                                  [this, c](const YAML::Node& n, const std::string& f, int l) {
+                                    return integer(n, f, l, &c->failsafe.max_missed_deadlines);
+                                  }}}),
         };
     if (auto f = map(node, "", line, top)) return f;
     if (!has_allocation && require_allocation) {

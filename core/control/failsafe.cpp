@@ -44,6 +44,8 @@ const char* reasonName(std::uint32_t reason) {
       return "esc_silent";
     case kReasonDepthStuck:
       return "depth_stuck";
+    case kReasonDeadlineMisses:
+      return "deadline_misses";
     default:
       return "?";
   }
@@ -77,6 +79,10 @@ Status validateFailsafe(const FailsafeConfig& c) {
         "failsafe.depth_stuck_min_demand: must be in (0, 1] (a fraction of the heave "
         "limit), got " +
         detail::formatNumber(c.depth_stuck_min_demand)};
+  }
+  if (c.max_missed_deadlines < 0) {
+    return Error{"failsafe.max_missed_deadlines: must be >= 0 (0: not watched), got " +
+                 std::to_string(c.max_missed_deadlines)};
   }
   if (c.depth_hysteresis_m >= c.max_depth_m) {
     return Error{"failsafe.depth_hysteresis_m: must be < max_depth_m (" +
@@ -116,6 +122,9 @@ FailsafeStatus Failsafe::update(std::int64_t now_ns, const FailsafeInputs& in) {
   if (silent(now_ns, in.camera_t_ns, c.camera_timeout_s)) sensors |= kReasonCameraSilent;
   if (c.esc_timeout_s > 0.0 && silent(now_ns, in.esc_t_ns, c.esc_timeout_s)) {
     sensors |= kReasonEscSilent;
+  }
+  if (c.max_missed_deadlines > 0 && in.missed_deadlines >= c.max_missed_deadlines) {
+    sensors |= kReasonDeadlineMisses;
   }
   if (c.latch_sensor_silence) latched_ |= sensors;
   // Stuck: judged on a reading that is still arriving (a silent one is the case above).
@@ -160,7 +169,7 @@ FailsafeStatus Failsafe::update(std::int64_t now_ns, const FailsafeInputs& in) {
   decide(kReasonLeak | kReasonLeakSilent, FailsafeAction::kSafeSurface);
   decide(kReasonAbort, safe(c.abort_action));
   decide(kReasonImuSilent | kReasonDepthSilent | kReasonCameraSilent | kReasonEscSilent |
-             kReasonDepthStuck,
+             kReasonDepthStuck | kReasonDeadlineMisses,
          safe(c.sensor_silent_action));
   decide(kReasonMissionTime, safe(c.mission_time_action));
   decide(kReasonDepthLimit, FailsafeAction::kAscend);

@@ -25,11 +25,12 @@ enum FailsafeReason : std::uint32_t {
   kReasonImuSilent = 1U << 5,
   kReasonDepthSilent = 1U << 6,
   kReasonCameraSilent = 1U << 7,
-  kReasonMissionTime = 1U << 8,  // the mission time limit passed
-  kReasonAbort = 1U << 9,        // abort() was called (operator or mission logic)
-  kReasonDepthLimit = 1U << 10,  // deeper than the depth limit (until back above, hysteresis)
-  kReasonEscSilent = 1U << 11,   // an ESC has not reported (esc.Status) for too long
-  kReasonDepthStuck = 1U << 12,  // the depth reading does not move while the thrusters push
+  kReasonMissionTime = 1U << 8,      // the mission time limit passed
+  kReasonAbort = 1U << 9,            // abort() was called (operator or mission logic)
+  kReasonDepthLimit = 1U << 10,      // deeper than the depth limit (until back above, hysteresis)
+  kReasonEscSilent = 1U << 11,       // an ESC has not reported (esc.Status) for too long
+  kReasonDepthStuck = 1U << 12,      // the depth reading does not move while the thrusters push
+  kReasonDeadlineMisses = 1U << 13,  // the control loop missed max_missed_deadlines in a row
 };
 
 // Short name of one reason ("kill_switch", "leak"...), for logs and telemetry.
@@ -74,6 +75,13 @@ struct FailsafeConfig {
   double depth_stuck_s = 3.0;
   double depth_stuck_epsilon_m = 0.02;
   double depth_stuck_min_demand = 0.5;
+  // The control loop starved of CPU: this many control periods in a row passed without a
+  // step (a gap of (N + 1) periods: 300 ms at 20 Hz for 5). Meanwhile the CAN thread has
+  // sent zero since the thrusters' setpoint timeout (hal ThrustersConfig, 200 ms) and, if it
+  // was starved too, the ESCs stopped on their own command timeout. Leads to
+  // sensor_silent_action, latched like a silent sensor (latch_sensor_silence): a loop that
+  // could not run is as suspect as a sensor that went quiet. 0: not watched.
+  int max_missed_deadlines = 5;
 };
 
 // Checks every field; messages are "failsafe.field: ...".
@@ -97,6 +105,9 @@ struct FailsafeInputs {
   // The controller's heave demand of its previous step over the depth controller's limit,
   // signed (+ down), 0 when it demanded none (SAFE): the depth_stuck evidence.
   double heave_demand_fraction = 0.0;
+  // Control periods that passed without a step before this one (the controller counts them
+  // from its own step times): 0 when on time.
+  int missed_deadlines = 0;
 };
 
 struct FailsafeStatus {
@@ -116,6 +127,7 @@ struct FailsafeStatus {
 //   4. abort()                          -> abort_action (latched)
 //   5. IMU, depth, camera or an ESC silent -> sensor_silent_action (latched if configured);
 //      depth stuck                     -> sensor_silent_action (always latched)
+//      control deadlines missed        -> sensor_silent_action (latched if configured)
 //   6. mission time limit               -> mission_time_action (latched)
 //   7. depth limit                      -> kAscend (clears with hysteresis)
 // Pure: time is passed in; no allocation.

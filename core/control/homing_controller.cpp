@@ -113,6 +113,7 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
   const std::int64_t now = in.now_ns;
   const double yaw = in.attitude.yaw_rad;
   double dt_s = c.period_s;
+  int missed_deadlines = 0;
   if (!started_) {
     started_ = true;
     state_since_ns_ = now;
@@ -123,6 +124,12 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
     turned_rad_ = 0.0;
   } else {
     dt_s = std::clamp(seconds(now - last_ns_), 0.0, c.max_dt_s);
+    // Whole periods that went by without a step, beyond the one this step ends.
+    const auto period_ns = static_cast<std::int64_t>(std::llround(c.period_s * 1e9));
+    if (period_ns > 0 && now - last_ns_ > period_ns) {
+      missed_deadlines =
+          static_cast<int>(std::min<std::int64_t>((now - last_ns_) / period_ns - 1, 1'000'000));
+    }
   }
   last_ns_ = now;
 
@@ -138,6 +145,7 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
   fi.camera_t_ns = in.camera_t_ns;
   fi.esc_t_ns = in.esc_t_ns;
   fi.heave_demand_fraction = heave_demand_fraction_;
+  fi.missed_deadlines = missed_deadlines;
   const FailsafeStatus fs = failsafe_.update(now, fi);
 
   ControllerOutput out;

@@ -12,6 +12,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "control/failsafe.hpp"
@@ -36,6 +37,8 @@ struct Rec {
   HomingState state = HomingState::kSearch;
   std::uint32_t cause = 0;
   std::uint32_t active = 0;
+  double surge_n = 0.0;  // the controller's demand (X), steered by the estimate
+  double sway_n = 0.0;   // (Y)
   double heave_n = 0.0;  // the controller's demand (Z, > 0 down)
   double esc_max = 0.0;  // the largest |command| the ESCs apply
   double true_depth_m = 0.0;
@@ -70,10 +73,17 @@ class FailsafeSim : public ::testing::Test {
 
   [[nodiscard]] double nowS() const { return 1e-9 * static_cast<double>(clock_->nowNs()); }
 
-  // Runs lock-step until `seconds`, calling `schedule(t_s)` before every tick (the faults).
-  void run(double seconds, const std::function<void(double)>& schedule) {
+  // Runs lock-step until `seconds`, calling `schedule(t_s)` before every tick (the faults);
+  // `starved` (RunOptions::starved) skips the named threads' steps.
+  void run(double seconds, const std::function<void(double)>& schedule,
+           const std::function<bool(ServiceThread, double t_s)>& starved = {}) {
     ASSERT_NE(service_, nullptr) << "build() failed";
     RunOptions ro;
+    if (starved) {
+      ro.starved = [&](ServiceThread th, std::int64_t now_ns) {
+        return starved(th, 1e-9 * static_cast<double>(now_ns));
+      };
+    }
     ro.control_rate_hz = 20.0;
     ro.duration_ns = static_cast<std::int64_t>(seconds * 1e9);
     ro.on_record = [&](const ControlRecord& r) {
@@ -82,6 +92,8 @@ class FailsafeSim : public ::testing::Test {
       x.state = r.out.state;
       x.cause = r.out.failsafe.cause;
       x.active = r.out.failsafe.active;
+      x.surge_n = r.out.wrench[0];
+      x.sway_n = r.out.wrench[1];
       x.heave_n = r.out.wrench[2];
       for (double c : hal_->nodes().escCommands()) x.esc_max = std::max(x.esc_max, std::abs(c));
       x.true_depth_m = world_->truth().vehicle.p_world_m.z();
@@ -93,6 +105,10 @@ class FailsafeSim : public ::testing::Test {
         [&](std::int64_t dt) {
           schedule(nowS());
           hal_->advance(dt);
+          // What the ESCs apply, every tick (records stop when the controller is starved).
+          double m = 0.0;
+          for (double c : hal_->nodes().escCommands()) m = std::max(m, std::abs(c));
+          esc_ticks_.emplace_back(nowS(), m);
         },
         ro, stop);
   }
@@ -103,6 +119,31 @@ class FailsafeSim : public ::testing::Test {
       if (r.t_s >= t0_s && r.state == HomingState::kSafe && r.cause == cause) return r;
     }
     return std::nullopt;
+  }
+  // The largest ESC command applied in [t0, t1], sampled every tick.
+  [[nodiscard]] double escMaxTicks(double t0_s, double t1_s) const {
+    double m = 0.0;
+    for (const auto& [t, c] : esc_ticks_) {
+      if (t >= t0_s && t <= t1_s) m = std::max(m, c);
+    }
+    return m;
+  }
+  // The first tick at or after t0 from which the ESCs apply zero until t1 (-1 if none).
+  [[nodiscard]] double escZeroFrom(double t0_s, double t1_s) const {
+    double from = -1.0;
+    for (const auto& [t, c] : esc_ticks_) {
+      if (t < t0_s || t > t1_s) continue;
+      if (c != 0.0) {
+        from = -1.0;
+      } else if (from < 0.0) {
+        from = t;
+      }
+    }
+    return from;
+  }
+  [[nodiscard]] std::size_t recordsIn(double t0_s, double t1_s) const {
+    return static_cast<std::size_t>(std::count_if(
+        recs_.begin(), recs_.end(), [&](const Rec& r) { return r.t_s >= t0_s && r.t_s < t1_s; }));
   }
   // The largest ESC command applied in [t0, t1].
   [[nodiscard]] double escMax(double t0_s, double t1_s) const {
@@ -158,6 +199,7 @@ class FailsafeSim : public ::testing::Test {
   ServiceIo io_;
   std::unique_ptr<HomingService> service_;
   std::vector<Rec> recs_;
+  std::vector<std::pair<double, double>> esc_ticks_;  // (t_s, largest |ESC command|)
 };
 
 std::int64_t ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
@@ -407,6 +449,132 @@ TEST_F(FailsafeSim, MissionTimeLimitSurfaces) {
   ASSERT_TRUE(safe) << "never SAFE on the mission time";
   EXPECT_NEAR(safe->t_s, 6.0, 0.1);
   EXPECT_LT(recs_.back().true_depth_m, at(6.0).true_depth_m - 0.3);
+}
+
+// ---- CPU starvation (issue 9): a thread that gets no CPU for 2 s while the world goes on --
+
+constexpr double kStarveS = 2.0;
+
+// Vision starved 2 s while homing: no frame is processed, the camera drops what its buffers
+// cannot hold (counted: frames_missed), the estimate ages. After target.max_age_s (0.5 s) the
+// controller no longer takes it as the target: LOST, heading and depth held on the IMU and
+// depth sensor, no surge or sway (nothing steers on the stale estimate). After
+// camera_timeout_s (1 s) without a processed frame: SAFE (camera_silent), thrusters off,
+// latched (latch_sensor_silence, the default) after vision is back.
+TEST_F(FailsafeSim, VisionStarvedHoldsThenStopsAndLatches) {
+  build();
+  const double end_s = kFaultS + kStarveS;
+  run(
+      14.0, [](double) {},
+      [&](ServiceThread th, double t) {
+        return th == ServiceThread::kVision && t >= kFaultS && t < end_s;
+      });
+  expectHomingBeforeFault();
+  ASSERT_TRUE(everIn(HomingState::kLost, kFaultS, kFaultS + 1.0)) << "never LOST (hold)";
+  const double max_age = params_.controller.target.max_age_s;
+  EXPECT_EQ(at(kFaultS + max_age + 0.1).state, HomingState::kLost);
+  const double t_safe = expectSafeStop(control::kReasonCameraSilent,
+                                       params_.controller.failsafe.camera_timeout_s, 14.0);
+  for (const Rec& r : recs_) {
+    if (r.t_s < kFaultS + max_age + 0.06 || r.t_s > t_safe) continue;
+    ASSERT_EQ(r.surge_n, 0.0) << "steering on a stale estimate at " << r.t_s;
+    ASSERT_EQ(r.sway_n, 0.0) << "steering on a stale estimate at " << r.t_s;
+  }
+  EXPECT_EQ(recs_.back().state, HomingState::kSafe) << "camera_silent did not latch";
+  EXPECT_GT(service_->stats().frames_missed, 10U) << "the starved frames were not counted";
+  std::printf("[starve vision] SAFE (camera_silent) at %.2f s, %llu frames missed\n", t_safe,
+              static_cast<unsigned long long>(service_->stats().frames_missed));
+}
+
+// Tracker starved 2 s, with latch_sensor_silence: false (the failsafe clears when its input
+// is back): the observations pile up in the vision -> tracker ring (8) and the rest are
+// dropped and counted; the estimate ages as above (LOST at 0.5 s, SAFE camera_silent at 1 s,
+// thrusters off); when the tracker runs again the estimate is fresh, SAFE clears to SEARCH
+// and the target is acquired again: HOME before the end.
+TEST_F(FailsafeSim, TrackerStarvedStopsThenRecoversWhenNotLatched) {
+  build(2.0, [](ServiceParams& p) { p.controller.failsafe.latch_sensor_silence = false; });
+  const double end_s = kFaultS + kStarveS;
+  run(
+      20.0, [](double) {},
+      [&](ServiceThread th, double t) {
+        return th == ServiceThread::kTracker && t >= kFaultS && t < end_s;
+      });
+  expectHomingBeforeFault();
+  EXPECT_TRUE(everIn(HomingState::kLost, kFaultS, kFaultS + 1.0)) << "never LOST (hold)";
+  const std::optional<Rec> safe = firstSafe(kFaultS, control::kReasonCameraSilent);
+  ASSERT_TRUE(safe) << "never SAFE on the stale estimate";
+  EXPECT_NEAR(safe->t_s, kFaultS + params_.controller.failsafe.camera_timeout_s, 0.15);
+  EXPECT_EQ(escMax(safe->t_s + kAtOnceS, end_s), 0.0) << "thrusters running on a stale estimate";
+  EXPECT_GT(service_->stats().observations_dropped, 0U) << "the starved handoff was not counted";
+  EXPECT_FALSE(everIn(HomingState::kSafe, end_s + 0.5, 20.0)) << "did not recover";
+  EXPECT_TRUE(everIn(HomingState::kHome, end_s, 20.0)) << "not homing again after the stall";
+  std::printf("[starve tracker] SAFE at %.2f s, %llu observations dropped, HOME again at %.2f s\n",
+              safe->t_s, static_cast<unsigned long long>(service_->stats().observations_dropped),
+              [&] {
+                for (const Rec& r : recs_) {
+                  if (r.t_s > end_s && r.state == HomingState::kHome) return r.t_s;
+                }
+                return -1.0;
+              }());
+}
+
+// Control starved 2 s (the CAN thread still runs): no controller step, no new demand. The
+// CAN thread's Thrusters send zero once the last demand is older than their setpoint
+// timeout (200 ms; counted in stale_setpoints), so the ESCs stop well before their own
+// command timeout. When the controller runs again, its first step comes 40 periods late:
+// SAFE (deadline_misses), thrusters off, latched.
+TEST_F(FailsafeSim, ControlStarvedZeroesTheThrustersThenStopsAndLatches) {
+  build();
+  const double end_s = kFaultS + kStarveS;
+  run(
+      14.0, [](double) {},
+      [&](ServiceThread th, double t) {
+        return th == ServiceThread::kControl && t >= kFaultS && t < end_s;
+      });
+  expectHomingBeforeFault();
+  EXPECT_EQ(recordsIn(kFaultS + 0.06, end_s), 0U) << "the controller ran while starved";
+  const double timeout_s = 1e-9 * static_cast<double>(params_.thrusters.setpoint_timeout_ns);
+  const double zero_from = escZeroFrom(kFaultS, end_s);
+  ASSERT_GT(zero_from, 0.0) << "the ESCs never stopped while the controller was starved";
+  EXPECT_LE(zero_from, kFaultS + timeout_s + 0.05) << "the ESCs ran on a stale demand";
+  EXPECT_GT(service_->thrusters().counters().stale_setpoints, 0U);
+  const std::optional<Rec> safe = firstSafe(end_s, control::kReasonDeadlineMisses);
+  ASSERT_TRUE(safe) << "no deadline_misses after the stall";
+  EXPECT_LE(safe->t_s, end_s + 0.06);
+  EXPECT_EQ(escMaxTicks(zero_from, 14.0), 0.0) << "thrusters running after the stall";
+  EXPECT_EQ(recs_.back().state, HomingState::kSafe) << "deadline_misses did not latch";
+  std::printf("[starve control] ESCs at zero from %.3f s (%llu stale setpoints), SAFE at %.2f s\n",
+              zero_from,
+              static_cast<unsigned long long>(service_->thrusters().counters().stale_setpoints),
+              safe->t_s);
+}
+
+// Control and CAN starved 2 s (the whole process, say): no RawCommand reaches the bus at
+// all, so nothing on our side can stop the thrusters. The simulated ESCs' own command
+// timeout (500 ms, as a DroneCAN ESC's) does: they stop and count it. When the process runs
+// again the controller's first step is late by 40 periods: SAFE, latched.
+TEST_F(FailsafeSim, ProcessStarvedTheEscsOwnTimeoutStopsThem) {
+  build();
+  const double end_s = kFaultS + kStarveS;
+  run(
+      14.0, [](double) {},
+      [&](ServiceThread th, double t) {
+        return (th == ServiceThread::kControl || th == ServiceThread::kCan) && t >= kFaultS &&
+               t < end_s;
+      });
+  expectHomingBeforeFault();
+  const double esc_timeout_s = 1e-9 * static_cast<double>(nodes_.esc_command_timeout_ns);
+  const double zero_from = escZeroFrom(kFaultS, end_s);
+  ASSERT_GT(zero_from, 0.0) << "the ESCs kept running without commands";
+  EXPECT_GE(zero_from, kFaultS + esc_timeout_s - 0.06) << "stopped before their own timeout?";
+  EXPECT_LE(zero_from, kFaultS + esc_timeout_s + 0.06);
+  EXPECT_GT(hal_->nodes().counters().esc_timeouts, 0U);
+  EXPECT_TRUE(everIn(HomingState::kSafe, end_s, end_s + 0.1)) << "not SAFE after the stall";
+  EXPECT_NE(at(end_s + 0.05).active & control::kReasonDeadlineMisses, 0U);
+  EXPECT_EQ(escMaxTicks(zero_from, 14.0), 0.0) << "thrusters running after the stall";
+  EXPECT_EQ(recs_.back().state, HomingState::kSafe);
+  std::printf("[starve control+can] ESCs at zero from %.3f s (%llu ESC timeouts)\n", zero_from,
+              static_cast<unsigned long long>(hal_->nodes().counters().esc_timeouts));
 }
 
 }  // namespace

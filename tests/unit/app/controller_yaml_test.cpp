@@ -118,6 +118,10 @@ TEST(ControllerYaml, ErrorsNameFileLineAndField) {
   EXPECT_EQ(errorOf(std::string(kMinimal) + "failsafe:\n  depth_stuck_min_demand: 1.5\n"),
             "c.yaml:8: failsafe.depth_stuck_min_demand: must be in (0, 1] (a fraction of the "
             "heave limit), got 1.5");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "failsafe:\n  max_missed_deadlines: 2.5\n"),
+            "c.yaml:8: failsafe.max_missed_deadlines: expected an integer, got '2.5'");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "failsafe:\n  max_missed_deadlines: -3\n"),
+            "c.yaml:8: failsafe.max_missed_deadlines: must be >= 0 (0: not watched), got -3");
   // Thrusters that cannot yaw: refused by validate(), placed at the allocation.
   EXPECT_EQ(errorOf("allocation:\n  thrusters:\n    - {wrench: [25, 0, 0, 0, 0, 0]}\n    - "
                     "{wrench: [0, 0, 25, 0, 0, 0]}\n"),

@@ -2,7 +2,7 @@
 # small plant closing the loop), and a no-allocation check of the controller's step.
 ssl_add_test(ssl_control_test
   SOURCES pid_test.cpp thruster_allocator_test.cpp failsafe_test.cpp homing_controller_test.cpp
-          depth_stuck_monitor_test.cpp
+          depth_stuck_monitor_test.cpp deadline_misses_test.cpp
   LIBS ssl::control
   LABELS unit)
 # Replaces operator new and wraps malloc to count allocations: its own executable.
