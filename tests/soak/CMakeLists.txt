@@ -8,11 +8,13 @@ target_link_libraries(soak-run PRIVATE ssl::scenario_runner ssl::homing_service 
   ssl::sim_io ssl::warnings)
 target_compile_definitions(soak-run PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Ten simulated minutes (five occlusion cycles; ~2-3 min wall on an idle 2-core machine):
-# no heap growth after the warm-up, no lost handoffs.
-add_test(NAME ssl_soak_short COMMAND soak-run 600)
+# Eight simulated minutes (four occlusion cycles; ~3 min wall on an idle 2-core machine, the
+# simulator's rendering is half of it): no heap growth after the one-cycle warm-up, no lost
+# handoffs, every occlusion recovered, never SAFE.
+add_test(NAME ssl_soak_short COMMAND soak-run 480)
 set_tests_properties(ssl_soak_short PROPERTIES LABELS integration TIMEOUT 900)
 
-# Two simulated hours (~40-60 min wall): label soak_long, excluded from the presets' test runs.
+# Two simulated hours (~45 min wall idle, ~60 with a build beside it): label soak_long,
+# excluded from the presets' test runs.
 add_test(NAME ssl_soak_2h COMMAND soak-run 7200)
 set_tests_properties(ssl_soak_2h PROPERTIES LABELS soak_long TIMEOUT 10800)

@@ -2,7 +2,7 @@
 // world that keeps it busy; measures heap, handoffs and per-frame cost, start against end.
 //
 // usage: soak-run DURATION_S [--seed N] [--warmup S] [--window S] [--max-heap-growth-kib K]
-//                 [--world FILE] [--verbose]
+//                 [--world FILE] [--progress S] [--verbose]
 //   DURATION_S simulated seconds (e.g. 7200 for two hours). The world (tests/soak/
 //   soak_world.yaml) gets a 120 s cycle repeated for the whole run: the target drifts 0.4 m
 //   right, is taken out for 15 s (LOST -> SEARCH, reacquired when it is back), drifts back.
@@ -14,7 +14,7 @@
 //   no handoff message lost (every one consumed or counted as dropped), the cycle kept
 //   running (the target reacquired after every occlusion but the last) and the service never
 //   went SAFE. 1 otherwise (the reason printed), 2 on bad arguments. --verbose prints every
-//   state change.
+//   state change; --progress S a line (time, heap, frames) every S simulated s (600).
 #include <malloc.h>
 #include <time.h>
 
@@ -144,7 +144,7 @@ void printWindow(const char* name, const Snapshot& a, const Snapshot& b) {
 int usage() {
   std::fprintf(stderr,
                "usage: soak-run DURATION_S [--seed N] [--warmup S] [--window S] "
-               "[--max-heap-growth-kib K] [--world FILE] [--verbose]\n");
+               "[--max-heap-growth-kib K] [--world FILE] [--progress S] [--verbose]\n");
   return 2;
 }
 
@@ -166,6 +166,7 @@ int main(int argc, char** argv) {
   double window_s = 600.0;
   double max_growth_kib = 256.0;
   bool verbose = false;
+  double progress_s = 600.0;
   std::string world_path = SSL_SOURCE_DIR "/tests/soak/soak_world.yaml";
   if (!number(argv[1], &duration_s) || duration_s < 2.0 * kCycleS) {
     std::fprintf(stderr, "soak-run: DURATION_S: expected a number >= %.0f, got '%s'\n",
@@ -189,6 +190,8 @@ int main(int argc, char** argv) {
       ok = number(v, &window_s) && window_s > 0.0;
     } else if (a == "--max-heap-growth-kib") {
       ok = number(v, &max_growth_kib);
+    } else if (a == "--progress") {
+      ok = number(v, &progress_s) && progress_s > 0.0;
     } else if (a == "--world") {
       world_path = v;
     } else {
@@ -306,7 +309,7 @@ int main(int argc, char** argv) {
               window_s);
   std::fflush(stdout);
   const double wall0 = wallS();
-  double next_progress_s = 600.0;
+  double next_progress_s = progress_s;
   double next_truth_s = 0.0;
   std::atomic<bool> stop{false};
   const ssl::service::RunSummary summary = ssl::service::runLockstep(
@@ -328,7 +331,7 @@ int main(int argc, char** argv) {
                       wallS() - wall0, static_cast<double>(heapInUseBytes()) / 1024.0,
                       static_cast<unsigned long long>(service.stats().frames));
           std::fflush(stdout);
-          next_progress_s += 600.0;
+          next_progress_s += progress_s;
         }
         hal.advance(dt);
       },
