@@ -343,7 +343,14 @@ class Reader {
                                  action("sensor_silent_action", &c->failsafe.sensor_silent_action),
                                  flag("latch_sensor_silence", &c->failsafe.latch_sensor_silence),
                                  action("abort_action", &c->failsafe.abort_action),
-                                 num("can_recovery_s", &c->failsafe.can_recovery_s)}),
+                                 num("can_recovery_s", &c->failsafe.can_recovery_s),
+                                 num("depth_stuck_s", &c->failsafe.depth_stuck_s),
+                                 num("depth_stuck_epsilon_m", &c->failsafe.depth_stuck_epsilon_m),
+                                 num("depth_stuck_min_demand", &c->failsafe.depth_stuck_min_demand),
+                                 {"max_missed_deadlines",
+                                  [this, c](const YAML::Node& n, const std::string& f, int l) {
+                                    return integer(n, f, l, &c->failsafe.max_missed_deadlines);
+                                  }}}),
         };
     if (auto f = map(node, "", line, top)) return f;
     if (!has_allocation && require_allocation) {

@@ -42,6 +42,10 @@ const char* reasonName(std::uint32_t reason) {
       return "depth_limit";
     case kReasonEscSilent:
       return "esc_silent";
+    case kReasonDepthStuck:
+      return "depth_stuck";
+    case kReasonDeadlineMisses:
+      return "deadline_misses";
     default:
       return "?";
   }
@@ -61,9 +65,24 @@ Status validateFailsafe(const FailsafeConfig& c) {
       {c.mission_time_limit_s, "mission_time_limit_s"},
       {c.can_recovery_s, "can_recovery_s"},
       {c.esc_timeout_s, "esc_timeout_s"},
+      {c.depth_stuck_s, "depth_stuck_s"},
   };
   for (const auto& [v, name] : non_negative) {
     if (Status s = detail::requireNonNegative(v, std::string("failsafe.") + name); !s) return s;
+  }
+  if (Status s = detail::requirePositive(c.depth_stuck_epsilon_m, "failsafe.depth_stuck_epsilon_m");
+      !s) {
+    return s;
+  }
+  if (!(c.depth_stuck_min_demand > 0.0 && c.depth_stuck_min_demand <= 1.0)) {
+    return Error{
+        "failsafe.depth_stuck_min_demand: must be in (0, 1] (a fraction of the heave "
+        "limit), got " +
+        detail::formatNumber(c.depth_stuck_min_demand)};
+  }
+  if (c.max_missed_deadlines < 0) {
+    return Error{"failsafe.max_missed_deadlines: must be >= 0 (0: not watched), got " +
+                 std::to_string(c.max_missed_deadlines)};
   }
   if (c.depth_hysteresis_m >= c.max_depth_m) {
     return Error{"failsafe.depth_hysteresis_m: must be < max_depth_m (" +
@@ -104,7 +123,15 @@ FailsafeStatus Failsafe::update(std::int64_t now_ns, const FailsafeInputs& in) {
   if (c.esc_timeout_s > 0.0 && silent(now_ns, in.esc_t_ns, c.esc_timeout_s)) {
     sensors |= kReasonEscSilent;
   }
+  if (c.max_missed_deadlines > 0 && in.missed_deadlines >= c.max_missed_deadlines) {
+    sensors |= kReasonDeadlineMisses;
+  }
   if (c.latch_sensor_silence) latched_ |= sensors;
+  // Stuck: judged on a reading that is still arriving (a silent one is the case above).
+  const bool has_depth = in.depth_t_ns != kNeverNs && (sensors & kReasonDepthSilent) == 0;
+  if (depth_stuck_.update(now_ns, has_depth, in.depth_m, in.heave_demand_fraction)) {
+    latched_ |= kReasonDepthStuck;
+  }
   active |= latched_ | sensors;
 
   // CAN bus-off: clears once the bus has been back for can_recovery_s.
@@ -141,7 +168,8 @@ FailsafeStatus Failsafe::update(std::int64_t now_ns, const FailsafeInputs& in) {
   decide(kReasonCanBusOff, FailsafeAction::kSafeStop);
   decide(kReasonLeak | kReasonLeakSilent, FailsafeAction::kSafeSurface);
   decide(kReasonAbort, safe(c.abort_action));
-  decide(kReasonImuSilent | kReasonDepthSilent | kReasonCameraSilent | kReasonEscSilent,
+  decide(kReasonImuSilent | kReasonDepthSilent | kReasonCameraSilent | kReasonEscSilent |
+             kReasonDepthStuck | kReasonDeadlineMisses,
          safe(c.sensor_silent_action));
   decide(kReasonMissionTime, safe(c.mission_time_action));
   decide(kReasonDepthLimit, FailsafeAction::kAscend);
