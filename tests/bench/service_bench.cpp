@@ -87,6 +87,9 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice) {
     params.node.node_id = 1;
     params.controller.home.standoff_m = 2.0;
     params.tracker.num_particles = 1000;
+    // As config/auv-homing-vehicle.yaml: a new demand goes out at once (off in the simulated
+    // runs' defaults, see hal::ThrustersConfig).
+    params.thrusters.send_on_new_setpoint = true;
     ssl::hal::mock::MockGpioInput kill(0, false);
     ssl::hal::mock::MockGpioInput leak(0, false);
     const ssl::service::ServiceIo io{&hal.camera(), &hal.canBus(), &kill, &leak, nullptr};

@@ -182,7 +182,7 @@ TEST(Thrusters, LatePollSkipsSlotsInsteadOfBursting) {
 
 TEST(Thrusters, NewSetpointGoesOutAtOnceAtMostEveryHalfPeriod) {
   Rig rig;
-  Thrusters th(rig.node, {.count = 4, .rate_hz = 100.0});
+  Thrusters th(rig.node, {.count = 4, .rate_hz = 100.0, .send_on_new_setpoint = true});
   th.arm();
   const std::vector<float> a{0.2f, 0.2f, 0.2f, 0.2f};
   const std::vector<float> b{0.4f, 0.4f, 0.4f, 0.4f};
@@ -227,7 +227,7 @@ TEST(Thrusters, NewSetpointWaitsForItsSlotWhenSendingAtOnceIsOff) {
 
 TEST(Thrusters, DisarmedSetpointsAreNotSentEarly) {
   Rig rig;
-  Thrusters th(rig.node, {.count = 4, .rate_hz = 100.0});
+  Thrusters th(rig.node, {.count = 4, .rate_hz = 100.0, .send_on_new_setpoint = true});
   const std::vector<float> a{0.2f, 0.2f, 0.2f, 0.2f};
   th.poll(0);
   th.setCommand(a, 6 * kMs);
