@@ -27,6 +27,7 @@ vision:
   roi_size_px: 100
   roi_radius_scale: 3.0
   min_confidence_for_roi: 0.3
+  helper_threads: 1        # a full frame's search split with one more thread (threads.vision_helper)
 
 can:
   interface: can0          # bring it up with restart-ms set: ip link set can0 up type can
@@ -82,6 +83,8 @@ threads:
   control: {sched: fifo, priority: 75, cpu: 1}
   tracker: {sched: fifo, priority: 60, cpu: 3}
   vision: {sched: fifo, priority: 50, cpu: 2}
+  # On the tracker's core: the tracker waits for the frame the helper works on.
+  vision_helper: {sched: fifo, priority: 50, cpu: 3}
   telemetry: {sched: other, cpu: -1}
 
 tracker:

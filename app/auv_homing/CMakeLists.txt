@@ -28,7 +28,7 @@ install(TARGETS auv-homing RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT
 # app/auv_homing: the homing service. Its support libraries:
 #   ssl::telemetry  - TelemetryRecord and its CSV writer (scripts/plot-telemetry.py plots it)
 #   ssl::os_support - Linux process set-up: thread policies, mlockall, systemd notifications,
-#                     the threads' futex wake-ups
+#                     the threads' futex wake-ups, the vision thread's helper pool
 pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 
 add_library(ssl_telemetry telemetry.cpp)
@@ -37,8 +37,8 @@ target_include_directories(ssl_telemetry PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ssl_telemetry PUBLIC ssl::control ssl::rt ssl::base
   PRIVATE ssl::driver_support ssl::warnings)
 
-add_library(ssl_os_support rt_setup.cpp systemd_notify.cpp wakeup.cpp)
+add_library(ssl_os_support rt_setup.cpp systemd_notify.cpp wakeup.cpp helper_pool.cpp)
 add_library(ssl::os_support ALIAS ssl_os_support)
 target_include_directories(ssl_os_support PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(ssl_os_support PUBLIC ssl::base
+target_link_libraries(ssl_os_support PUBLIC ssl::base ssl::ssl
   PRIVATE ssl::driver_support PkgConfig::LIBSYSTEMD ssl::warnings)

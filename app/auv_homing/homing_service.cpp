@@ -62,6 +62,10 @@ Result<std::unique_ptr<HomingService>> HomingService::create(const ServiceParams
     return Error{"vision.roi_size_px: must be >= 16, got " +
                  std::to_string(params.vision.roi_size_px)};
   }
+  if (params.vision.helper_threads < 0 || params.vision.helper_threads > 7) {
+    return Error{"vision.helper_threads: must be in [0, 7], got " +
+                 std::to_string(params.vision.helper_threads)};
+  }
   if (Status s = hal::Thrusters::validate(params.thrusters); !s) return s.error();
   if (Status s = hal::DepthSensor::validate(params.depth); !s) return s.error();
   if (Status s = hal::CollisionSensor::validate(params.collision); !s) return s.error();
@@ -81,6 +85,7 @@ Result<std::unique_ptr<HomingService>> HomingService::create(const ServiceParams
   Result<Detector> det = Detector::create(params.detector, params.target, in.width, in.height);
   if (!det) return det.error().withContext("detector");
   s->detector_.emplace(std::move(det).value());
+  if (params.vision.helper_threads > 0) s->detector_->setParallel(&s->helpers_);
   Result<tracking::ParticleFilter> pf = tracking::ParticleFilter::create(
       params.tracker, *params.camera, params.target, params.T_vehicle_cam);
   if (!pf) return pf.error().withContext("tracker");

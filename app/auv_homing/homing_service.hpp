@@ -21,6 +21,7 @@
 #include "hal/vehicle/kill_switch.hpp"
 #include "hal/vehicle/leak_sensor.hpp"
 #include "hal/vehicle/thrusters.hpp"
+#include "helper_pool.hpp"
 #include "rt/latency_histogram.hpp"
 #include "rt/spsc_ring.hpp"
 #include "rt/triple_buffer.hpp"
@@ -46,6 +47,9 @@ struct VisionConfig {
   double roi_radius_scale = 3.0;
   double min_roi_confidence = 0.3;
   bool drop_repeated_frames = true;
+  // Helper threads for a full frame's coarse response (HelperPool; runThreads starts them,
+  // the lock-step runner does not: it computes the same rows itself). 0: none.
+  int helper_threads = 1;
 };
 
 // Target identification (scenario E): a lone landmark is what the target looks like from
@@ -173,6 +177,10 @@ class HomingService {
   [[nodiscard]] Wakeup& trackerWakeup() { return tracker_wake_; }
   [[nodiscard]] Wakeup& controlWakeup() { return control_wake_; }
   [[nodiscard]] Wakeup& canWakeup() { return can_wake_; }
+  // The vision thread's helpers (vision.helper_threads of them, each a thread calling
+  // helperPool().serve()): the real-time runner starts them.
+  [[nodiscard]] int helperThreads() const { return params_.vision.helper_threads; }
+  [[nodiscard]] HelperPool& helperPool() { return helpers_; }
 
   [[nodiscard]] const ServiceStats& stats() const { return stats_; }
   [[nodiscard]] control::HomingState state() const { return state_.load(); }
@@ -195,6 +203,7 @@ class HomingService {
 
   // Vision thread.
   std::optional<Detector> detector_;
+  HelperPool helpers_;  // the detector's ParallelFor when vision.helper_threads > 0
   std::uint64_t frame_count_ = 0;
   std::uint64_t last_digest_ = 0;
   std::uint32_t last_sequence_ = 0;

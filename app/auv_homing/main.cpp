@@ -251,6 +251,7 @@ ssl::service::ServiceParams paramsOf(const ssl::config::ServiceConfig& c) {
   p.vision.roi_radius_scale = c.vision.roi_radius_scale;
   p.vision.min_roi_confidence = c.vision.min_confidence_for_roi;
   p.vision.drop_repeated_frames = c.vision.drop_repeated_frames;
+  p.vision.helper_threads = c.vision.helper_threads;
   p.tracker = c.tracker;
   p.controller = c.controller;
   p.node = c.can.node;
@@ -659,10 +660,11 @@ int run(const Options& o) {
   ro.on_thread_start = [&](const char* name) {
     const ssl::config::ThreadsSection& t = cfg.threads;
     const std::string n(name);
-    const ssl::service::ThreadPolicy& p = n == "vision"    ? t.vision
-                                          : n == "tracker" ? t.tracker
-                                          : n == "control" ? t.control
-                                                           : t.can;
+    const ssl::service::ThreadPolicy& p = n == "vision"          ? t.vision
+                                          : n == "vision_helper" ? t.vision_helper
+                                          : n == "tracker"       ? t.tracker
+                                          : n == "control"       ? t.control
+                                                                 : t.can;
     if (ssl::Status s = ssl::service::applyThreadPolicy(p); !s) {
       std::cerr << "auv-homing: " << s.error().message << "\n";
       if (t.require_rt) {

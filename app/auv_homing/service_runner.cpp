@@ -2,6 +2,7 @@
 #include "service_runner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <thread>
 
@@ -67,6 +68,16 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
       if (!service.visionStep(100'000'000, clock.nowNs())) sleepNs(kIdleSleepNs);
     }
   });
+  // The vision thread's helpers: a full frame's coarse response is split with them
+  // (HelperPool); they sleep between full frames.
+  std::array<std::thread, 7> helpers;
+  const int num_helpers = std::clamp(service.helperThreads(), 0, static_cast<int>(helpers.size()));
+  for (int i = 0; i < num_helpers; ++i) {
+    helpers[static_cast<std::size_t>(i)] = std::thread([&] {
+      started("vision_helper");
+      service.helperPool().serve(stop_pipeline);
+    });
+  }
   std::thread tracker([&] {
     started("tracker");
     Wakeup& wake = service.trackerWakeup();
@@ -111,6 +122,7 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
   }
   stop_pipeline.store(true);
   vision.join();
+  for (int i = 0; i < num_helpers; ++i) helpers[static_cast<std::size_t>(i)].join();
   tracker.join();
   control.join();
   // One more CAN cycle sees the controller's last demand; then the CAN thread stops it.

@@ -519,7 +519,7 @@ class Loader {
     Section s;
     if (auto f = open(r, "vision",
                       {"full_frame_every", "roi_size_px", "roi_radius_scale",
-                       "min_confidence_for_roi", "drop_repeated_frames"},
+                       "min_confidence_for_roi", "drop_repeated_frames", "helper_threads"},
                       &s)) {
       return f;
     }
@@ -530,6 +530,7 @@ class Loader {
     if (auto f = real(s, "min_confidence_for_roi", &v.min_confidence_for_roi, within(0.0, 1.0))) {
       return f;
     }
+    if (auto f = integer(s, "helper_threads", 0, 7, &v.helper_threads)) return f;
     return boolean(s, "drop_repeated_frames", &v.drop_repeated_frames);
   }
 
@@ -806,16 +807,17 @@ class Loader {
   // ---- threads ---------------------------------------------------------------------------
   Fail threadsSection(const Section& r) {
     Section s;
-    if (auto f =
-            open(r, "threads",
-                 {"lock_memory", "require_rt", "vision", "tracker", "control", "can", "telemetry"},
-                 &s)) {
+    if (auto f = open(r, "threads",
+                      {"lock_memory", "require_rt", "vision", "vision_helper", "tracker", "control",
+                       "can", "telemetry"},
+                      &s)) {
       return f;
     }
     ThreadsSection& t = c_->threads;
     if (auto f = boolean(s, "lock_memory", &t.lock_memory)) return f;
     if (auto f = boolean(s, "require_rt", &t.require_rt)) return f;
-    for (service::ThreadPolicy* p : {&t.vision, &t.tracker, &t.control, &t.can, &t.telemetry}) {
+    for (service::ThreadPolicy* p :
+         {&t.vision, &t.vision_helper, &t.tracker, &t.control, &t.can, &t.telemetry}) {
       if (!s.has(p->name)) continue;
       Section m;
       if (auto f = open(s, p->name, {"sched", "priority", "cpu"}, &m)) return f;

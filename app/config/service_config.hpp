@@ -59,6 +59,7 @@ struct VisionSection {
   double roi_radius_scale = 3.0;
   double min_confidence_for_roi = 0.3;
   bool drop_repeated_frames = true;
+  int helper_threads = 1;  // threads sharing a full frame's coarse response with vision
 };
 
 // The CAN bus and the DroneCAN devices on it (hal/vehicle/*.hpp).
@@ -94,6 +95,8 @@ struct GpioSection {
 
 struct ThreadsSection {
   service::ThreadPolicy vision{"vision"};
+  service::ThreadPolicy vision_helper{
+      "vision_helper"};  // every helper thread (vision.helper_threads)
   service::ThreadPolicy tracker{"tracker"};
   service::ThreadPolicy control{"control"};
   service::ThreadPolicy can{"can"};

@@ -69,6 +69,50 @@ float Detector::estimateNoise(ImageView<const std::uint8_t> frame, std::span<con
   return (static_cast<float>(median) - 0.5F + frac) / 0.954F;
 }
 
+namespace {
+
+// One band of a full frame's coarse response, for a ParallelFor.
+struct CoarseBands {
+  const PaddedFrame* frame;
+  const ResponseParams* params;
+  ImageView<float> score;
+  ImageView<std::uint8_t> scale;
+  std::array<Rect, 8> bands;
+  std::array<bool, 8> failed{};
+
+  static void run(void* ctx, int i) {
+    auto* job = static_cast<CoarseBands*>(ctx);
+    const auto u = static_cast<std::size_t>(i);
+    job->failed[u] = !computeResponse(*job->frame, std::span<const Rect>(&job->bands[u], 1),
+                                      *job->params, job->score, job->scale);
+  }
+};
+
+}  // namespace
+
+Status Detector::coarseResponse(const ResponseParams& params, const Rect& full,
+                                ImageView<float> score, ImageView<std::uint8_t> scale) {
+  if (parallel_ == nullptr)
+    return computeResponse(frame_, std::span<const Rect>(&full, 1), params, score, scale);
+  // Each band starts on a row the serial pass computes (a multiple of the row step from the
+  // top), so the bands compute exactly its rows, and no row is written by two threads.
+  CoarseBands job{&frame_, &params, score, scale, {}, {}};
+  static_assert(std::tuple_size_v<decltype(job.bands)> == kCoarseBands);
+  const int step = params.row_step;
+  const int rows = (full.height + step - 1) / step;  // computed rows
+  for (int b = 0; b < kCoarseBands; ++b) {
+    const int y0 = (rows * b / kCoarseBands) * step;
+    const int y1 = std::min(full.height, (rows * (b + 1) / kCoarseBands) * step);
+    job.bands[static_cast<std::size_t>(b)] = Rect{full.x, y0, full.width, std::max(0, y1 - y0)};
+  }
+  parallel_->run(kCoarseBands, &CoarseBands::run, &job);
+  for (bool f : job.failed) {
+    // Only a bad parameter or map fails, and it fails every band: the serial call says why.
+    if (f) return computeResponse(frame_, std::span<const Rect>(&full, 1), params, score, scale);
+  }
+  return {};
+}
+
 Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rect> rois,
                         LandmarkList& out) {
   out.clear();
@@ -103,7 +147,7 @@ Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rec
       // finds it (at a slightly lower score: hence the lower threshold); the full response
       // is then computed only around the coarse peaks.
       rp.row_step = config_.coarse_row_step;
-      if (Status s = computeResponse(frame_, regions, rp, score, scale); !s) return s;
+      if (Status s = coarseResponse(rp, full, score, scale); !s) return s;
       const int step = config_.coarse_row_step;
       const ImageView<const float> coarse{score.data, frame.width, (frame.height + step - 1) / step,
                                           score.stride * step};

@@ -11,6 +11,7 @@
 #include "ssl/landmark.hpp"
 #include "ssl/match_params.hpp"
 #include "ssl/padded_frame.hpp"
+#include "ssl/parallel_for.hpp"
 #include "ssl/peaks.hpp"
 #include "ssl/radius_estimator.hpp"
 #include "ssl/rect.hpp"
@@ -68,6 +69,12 @@ class Detector {
   // with roles assigned over all landmarks found.
   Status detect(ImageView<const std::uint8_t> frame, std::span<const Rect> rois, LandmarkList& out);
 
+  // Threads for a full frame's coarse response (nullptr, the default: the calling thread
+  // does it all). The landmarks are the same either way, bit for bit: the bands are rows
+  // the serial pass computes too, and each is written by one thread. Not owned; must outlive
+  // the detect() calls.
+  void setParallel(ParallelFor* parallel) { parallel_ = parallel; }
+
   // The response map of the last detect() (score, or M in paper mode), for debugging.
   [[nodiscard]] ImageView<const float> response() const { return score_.view(); }
   [[nodiscard]] const DetectorConfig& config() const { return config_; }
@@ -88,11 +95,18 @@ class Detector {
   RadiusEstimator radius_;
   std::array<Peak, 64> peaks_{};
   std::array<Rect, 64> refine_rois_{};
+  ParallelFor* parallel_ = nullptr;
   int rejected_ = 0;
   float noise_sigma_ = 0.0F;
 
   static constexpr int kNoiseSampleStep = 3;
   static constexpr int kRefineHalf = 5;  // refine windows are 11x11 around coarse peaks
+  // A full frame's coarse pass is cut into this many bands of rows, claimed one at a time by
+  // the threads of a ParallelFor: small enough that a thread which is late to start (or is
+  // preempted) leaves little for the others to wait for.
+  static constexpr int kCoarseBands = 8;
+  Status coarseResponse(const ResponseParams& params, const Rect& full, ImageView<float> score,
+                        ImageView<std::uint8_t> scale);
   static float estimateNoise(ImageView<const std::uint8_t> frame, std::span<const Rect> regions);
 };
 

@@ -5,7 +5,7 @@
 // the ROI frames' CPU against the full frames' of the same run.
 //
 //   build/release/tests/bench/service-bench                 # both worlds
-//   build/release/tests/bench/service-bench --benchmark_filter=Facing$
+//   build/release/tests/bench/service-bench --benchmark_filter=Facing/
 //
 // The peak RSS is the whole process's (the simulator's renderer and world included, so an
 // upper bound of the service's own), reset before each run through /proc/self/clear_refs.
@@ -57,9 +57,11 @@ double ms(std::int64_t ns) { return 1e-6 * static_cast<double>(ns); }
 // measured: _Facing and _Tank with the simulator at nice 10, _FacingSimSamePriority without.
 constexpr int kSimNice = 10;
 
-// One real-time run of `frames` camera frames in world `world_file`, 640x480, 1000 particles.
+// One real-time run of `frames` camera frames in world `world_file`, 640x480, 1000 particles,
+// with range(1) vision helper threads (0: the vision thread alone, the baseline of the run).
 void runService(benchmark::State& state, const char* world_file, int sim_nice) {
   const int frames = static_cast<int>(state.range(0));
+  const int helpers = static_cast<int>(state.range(1));
   for (auto _ : state) {
     resetPeakRss();
     auto cfg = ssl::sim::io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
@@ -90,6 +92,7 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice) {
     // As config/auv-homing-vehicle.yaml: a new demand goes out at once (off in the simulated
     // runs' defaults, see hal::ThrustersConfig).
     params.thrusters.send_on_new_setpoint = true;
+    params.vision.helper_threads = helpers;
     ssl::hal::mock::MockGpioInput kill(0, false);
     ssl::hal::mock::MockGpioInput leak(0, false);
     const ssl::service::ServiceIo io{&hal.camera(), &hal.canBus(), &kill, &leak, nullptr};
@@ -150,6 +153,8 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice) {
             : 0.0;
     state.counters["deadline_misses"] = static_cast<double>(run.control_deadline_misses);
     state.counters["obs_dropped"] = static_cast<double>(st.observations_dropped);
+    // Coarse-pass bands the helper did (of 8 per full frame); the vision CPU above excludes them.
+    state.counters["helper_bands"] = static_cast<double>(service.helperPool().helped());
     state.counters["peak_rss_mb"] = static_cast<double>(hwm_kb) / 1024.0;
     state.counters["rss_over_goal"] = static_cast<double>(hwm_kb) / 1024.0 / kRssGoalMb;
     state.SetLabel(std::to_string(width) + "x" + std::to_string(height) + ", " +
@@ -170,18 +175,25 @@ void BM_ServiceRealTime_FacingSimSamePriority(benchmark::State& state) {
   runService(state, "tests/integration/worlds/facing.yaml", 0);
 }
 
+// {frames, helper threads}: the vision thread with one helper (the configurations' default),
+// then alone (the baseline: the ratio of the two p99s is what the helper buys).
 BENCHMARK(BM_ServiceRealTime_Facing)
-    ->Arg(600)
+    ->ArgNames({"frames", "helpers"})
+    ->Args({600, 1})
+    ->Args({600, 0})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 BENCHMARK(BM_ServiceRealTime_Tank)
-    ->Arg(600)
+    ->ArgNames({"frames", "helpers"})
+    ->Args({600, 1})
+    ->Args({600, 0})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 BENCHMARK(BM_ServiceRealTime_FacingSimSamePriority)
-    ->Arg(600)
+    ->ArgNames({"frames", "helpers"})
+    ->Args({600, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

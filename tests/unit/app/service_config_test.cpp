@@ -122,6 +122,9 @@ TEST(ServiceConfig, TheVehicleFileLoads) {
                 .norm(),
             1e-12);
   EXPECT_EQ(c.target_path, kDataDir + "/targets/a3-default.yaml");
+  EXPECT_EQ(c.vision.helper_threads, 1);
+  EXPECT_EQ(c.threads.vision_helper.sched, service::SchedPolicy::kFifo);
+  EXPECT_EQ(c.threads.vision_helper.cpu, 3);
   EXPECT_EQ(c.can.bus.interface, "can0");
   EXPECT_EQ(c.can.node.node_id, 1);
   EXPECT_EQ(c.can.thrusters.count, 5U);
@@ -160,6 +163,8 @@ TEST(ServiceConfig, AbsentSectionsTakeTheirDefaults) {
   EXPECT_EQ(c.vision.full_frame_every, 10);
   EXPECT_EQ(c.vision.roi_size_px, 100);
   EXPECT_DOUBLE_EQ(c.vision.roi_radius_scale, 3.0);
+  EXPECT_EQ(c.vision.helper_threads, 1);
+  EXPECT_EQ(c.threads.vision_helper.sched, service::SchedPolicy::kOther);
   EXPECT_EQ(c.tracker.num_particles, tracking::TrackerConfig{}.num_particles);
   EXPECT_DOUBLE_EQ(c.tracker.pixel_sigma_px, tracking::TrackerConfig{}.pixel_sigma_px);
   EXPECT_EQ(c.threads.vision.sched, service::SchedPolicy::kOther);
@@ -356,6 +361,8 @@ std::vector<Refusal> refusals() {
        "vision.roi_size_px: must be in 16..4096, got 8"},
       {"vision confidence", linuxDoc({}, "vision:\n  min_confidence_for_roi: 2 #<\n"),
        "vision.min_confidence_for_roi: must be in [0, 1], got 2"},
+      {"vision helpers", linuxDoc({}, "vision:\n  helper_threads: 8 #<\n"),
+       "vision.helper_threads: must be in 0..7, got 8"},
       {"vision typo", linuxDoc({}, "vision:\n  roi_size: 100 #<\n"),
        "vision.roi_size: unknown key (expected one of: full_frame_every, roi_size_px"},
       // can
@@ -436,6 +443,9 @@ std::vector<Refusal> refusals() {
       // threads
       {"thread priority", linuxDoc({}, "threads:\n  vision: {sched: fifo, priority: 120} #<\n"),
        "threads.vision.priority: must be in 1..99, got 120"},
+      {"helper priority",
+       linuxDoc({}, "threads:\n  vision_helper: {sched: fifo, priority: 0} #<\n"),
+       "threads.vision_helper.priority: must be in 1..99, got 0"},
       {"fifo without priority", linuxDoc({}, "threads:\n  can: {sched: fifo} #<\n"),
        "threads.can.priority: missing required field (sched: fifo)"},
       {"other with priority", linuxDoc({}, "threads:\n  telemetry: {priority: 5} #<\n"),

@@ -1,3 +1,4 @@
+find_package(Threads REQUIRED)
 # tests/unit/auv_homing: the homing service's support libraries (telemetry, RT set-up, systemd).
 ssl_add_test(ssl_rt_setup_test
   SOURCES rt_setup_test.cpp
@@ -27,6 +28,13 @@ ssl_add_test(ssl_systemd_unit_test
   LIBS ssl::service_config
   LABELS unit)
 target_compile_definitions(ssl_systemd_unit_test PRIVATE SSL_CMAKE_COMMAND="${CMAKE_COMMAND}")
+
+# The vision thread's helper pool: every item once per job (label tsan: CI runs it under
+# ThreadSanitizer).
+ssl_add_test(ssl_helper_pool_test
+  SOURCES helper_pool_test.cpp
+  LIBS ssl::os_support Threads::Threads
+  LABELS tsan)
 
 # The threads' futex wake-ups: no notify lost.
 ssl_add_test(ssl_wakeup_test

@@ -1,3 +1,4 @@
+find_package(Threads REQUIRED)
 ssl_add_test(ssl_kernel_test SOURCES match_kernel_test.cpp LIBS ssl::ssl LABELS unit)
 ssl_add_test(ssl_target_test SOURCES target_test.cpp LIBS ssl::ssl LABELS unit)
 ssl_add_test(ssl_kernel_paths_test SOURCES kernel_paths_test.cpp LIBS ssl::ssl LABELS unit)
@@ -11,7 +12,8 @@ ssl_add_test(ssl_role_assigner_test
   SOURCES role_assigner_test.cpp
   LIBS ssl::ssl ssl::render
   LABELS unit)
-ssl_add_test(ssl_detector_test SOURCES detector_test.cpp LIBS ssl::ssl ssl::render LABELS unit)
+ssl_add_test(ssl_detector_test SOURCES detector_test.cpp LIBS ssl::ssl ssl::render Threads::Threads
+  LABELS unit)
 # Replaces the global operator new to count allocations: must be its own executable.
 ssl_add_test(ssl_detector_alloc_test
   SOURCES detector_alloc_test.cpp

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "render/target_renderer.hpp"
@@ -133,6 +135,91 @@ TEST_F(DetectorTest, RoisAroundThePatternsGiveTheFullFrameLandmarks) {
     EXPECT_NEAR(again[i].x, part[i].x, 0.05F);
     EXPECT_NEAR(again[i].y, part[i].y, 0.05F);
   }
+}
+
+// A ParallelFor that runs the items out of order: even ones on a second thread, odd ones on
+// the caller in reverse. The detector must not depend on the order or the thread.
+class ScrambledParallelFor final : public ParallelFor {
+ public:
+  void run(int n, Task fn, void* ctx) noexcept override {
+    ++jobs;
+    items += n;
+    std::thread evens([&] {
+      for (int i = 0; i < n; i += 2) fn(ctx, i);
+    });
+    for (int i = n - 1 - ((n - 1) % 2 == 0 ? 1 : 0); i >= 0; i -= 2) fn(ctx, i);
+    evens.join();
+  }
+  int jobs = 0;
+  int items = 0;
+};
+
+bool sameLandmarks(const LandmarkList& a, const LandmarkList& b) {
+  if (a.count != b.count || a.overflow != b.overflow) return false;
+  for (int i = 0; i < a.count; ++i) {
+    const Landmark& x = a[i];
+    const Landmark& y = b[i];
+    if (x.x != y.x || x.y != y.y || x.score != y.score || x.radius_px != y.radius_px ||
+        x.minor_px != y.minor_px || x.role != y.role || x.window != y.window) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The full frame's coarse pass split over threads gives the serial landmarks bit for bit, at
+// heights the bands do not divide evenly; ROI frames do not use the threads.
+TEST_F(DetectorTest, ParallelCoarsePassGivesTheSerialLandmarks) {
+  ScrambledParallelFor parallel;
+  int frames = 0;
+  for (const auto& [w, h] : {std::pair{640, 480}, std::pair{320, 241}, std::pair{200, 17}}) {
+    render::PinholeIntrinsics cam = cam_;
+    cam.width = w;
+    cam.height = h;
+    cam.cx = 0.5 * w;
+    cam.cy = 0.5 * h;
+    auto serial = make(DetectorConfig{}, 640, 480);
+    auto split = make(DetectorConfig{}, 640, 480);
+    ASSERT_NE(serial, nullptr);
+    ASSERT_NE(split, nullptr);
+    split->setParallel(&parallel);
+    for (const Eigen::Isometry3d& pose :
+         {render::poseFacingCamera(1.0),
+          render::poseFacingCamera(1.6, 20.0 * kDeg, 30.0 * kDeg, 0.1),
+          render::poseFacingCamera(3.0, 0.0, 10.0 * kDeg, -0.2, 0.1)}) {
+      render::RenderOptions opt;
+      opt.noise_sigma_dn = 2.0F;
+      opt.seed = static_cast<std::uint64_t>(++frames);
+      const Image<std::uint8_t> img = render::renderTarget(target_, cam, pose, opt);
+      LandmarkList a;
+      LandmarkList b;
+      ASSERT_TRUE(serial->detect(img.view(), {}, a));
+      ASSERT_TRUE(split->detect(img.view(), {}, b));
+      EXPECT_TRUE(sameLandmarks(a, b)) << w << "x" << h << ": " << a.count << " vs " << b.count;
+      if (w == 640) {
+        EXPECT_GE(a.count, 1);
+      }
+      // The coarse rows of the response maps are the same too (the refined windows are).
+      const ImageView<const float> ra = serial->response();
+      const ImageView<const float> rb = split->response();
+      for (int y = 0; y < h; y += serial->config().coarse_row_step) {
+        for (int x = 0; x < w; ++x) {
+          ASSERT_EQ(ra.at(x, y), rb.at(x, y)) << w << "x" << h << " at " << x << ", " << y;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(parallel.jobs, frames);  // one split per full frame
+  EXPECT_EQ(parallel.items, 8 * frames);
+  const Image<std::uint8_t> img =
+      render::renderTarget(target_, cam_, render::poseFacingCamera(1.2));
+  const std::vector<Rect> rois{Rect{300, 200, 100, 100}};
+  auto det = make();
+  ASSERT_NE(det, nullptr);
+  det->setParallel(&parallel);
+  LandmarkList lm;
+  ASSERT_TRUE(det->detect(img.view(), rois, lm));
+  EXPECT_EQ(parallel.jobs, frames);
 }
 
 TEST_F(DetectorTest, RoisWithoutTheTargetFindNothing) {
