@@ -181,6 +181,7 @@ class HomingService {
   // helperPool().serve()): the real-time runner starts them.
   [[nodiscard]] int helperThreads() const { return params_.vision.helper_threads; }
   [[nodiscard]] HelperPool& helperPool() { return helpers_; }
+  [[nodiscard]] const HelperPool& helperPool() const { return helpers_; }
 
   [[nodiscard]] const ServiceStats& stats() const { return stats_; }
   [[nodiscard]] control::HomingState state() const { return state_.load(); }
