@@ -27,7 +27,8 @@ vision:
   roi_size_px: 100
   roi_radius_scale: 3.0
   min_confidence_for_roi: 0.3
-  helper_threads: 1        # a full frame's search split with one more thread (threads.vision_helper)
+  helper_threads: 1        # a full frame's search split with one more thread (threads.vision_helper);
+                           # not yet measured on the board: compare with 0 (auv-homing's summary)
 
 can:
   interface: can0          # bring it up with restart-ms set: ip link set can0 up type can

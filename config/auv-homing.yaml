@@ -20,7 +20,7 @@ vision:
   roi_size_px: 100        # else 100x100 ROIs around the predicted landmarks...
   roi_radius_scale: 3.0   # ...grown to 3 x the predicted radius for close patterns
   min_confidence_for_roi: 0.3  # below this tracker confidence: full frames
-  helper_threads: 1       # threads sharing a full frame's search with the vision thread (0: none)
+  helper_threads: 0       # threads sharing a full frame's search with vision (0: none; needs a free core)
 
 can:
   node_id: 1              # ours; the simulated nodes are 10 (AHRS), 11 (pressure), 12 (ADC), 20+ (ESCs)

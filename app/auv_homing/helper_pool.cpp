@@ -1,6 +1,8 @@
 // HelperPool: work claimed with one compare-and-swap, wake-ups on futexes.
 #include "helper_pool.hpp"
 
+#include <chrono>
+
 namespace ssl::service {
 namespace {
 
@@ -9,6 +11,19 @@ constexpr std::int64_t kHelperSleepNs = 1'000'000;  // a helper looks at `stop` 
 // The caller waits for the items helpers took in slices, so that a lost wake-up (there is
 // none by design) would cost a slice, not the frame.
 constexpr std::int64_t kCallerSliceNs = 100'000;
+// After prepare(), how long a helper polls for the job before it sleeps again: longer than
+// a full frame's load and noise estimate (~0.2 ms), short enough that a prepare() with no
+// job after it (an error on the way) costs little.
+constexpr auto kPollFor = std::chrono::milliseconds(1);
+
+// A spin-wait hint: lets the sibling hardware thread run, saves power.
+inline void cpuRelax() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__) || defined(__arm__)
+  asm volatile("yield");
+#endif
+}
 
 }  // namespace
 
@@ -63,11 +78,28 @@ void HelperPool::run(int n, Task fn, void* ctx) noexcept {
   }
 }
 
+void HelperPool::prepare() noexcept {
+  if (serving() > 0) job_wake_.notify();
+}
+
 void HelperPool::serve(const std::atomic<bool>& stop) noexcept {
   serving_.fetch_add(1, std::memory_order_relaxed);
+  std::uint32_t last_wake = job_wake_.value();
   while (!stop.load(std::memory_order_relaxed)) {
     const std::uint32_t seen = job_wake_.value();
-    const int ran = drain();
+    int ran = drain();
+    if (ran == 0 && seen != last_wake) {
+      // Woken (prepare() or run()) and nothing to claim yet: the job is on its way.
+      const auto until = std::chrono::steady_clock::now() + kPollFor;
+      std::uint64_t w = work_.load(std::memory_order_relaxed);
+      while ((w & kIndexMask) >= ((w >> 16) & kIndexMask) &&
+             std::chrono::steady_clock::now() < until && !stop.load(std::memory_order_relaxed)) {
+        cpuRelax();
+        w = work_.load(std::memory_order_relaxed);
+      }
+      ran = drain();
+    }
+    last_wake = seen;
     if (ran > 0) {
       helped_.fetch_add(static_cast<std::uint64_t>(ran), std::memory_order_relaxed);
     } else {

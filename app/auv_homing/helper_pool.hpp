@@ -23,6 +23,9 @@ class HelperPool final : public ParallelFor {
 
   // From one thread at a time (the vision thread). n in [0, 65535].
   void run(int n, Task fn, void* ctx) noexcept override;
+  // Wakes the helpers ahead of a run(): each then polls for the job for up to 1 ms before it
+  // sleeps again (a futex wake-up costs more than a band here).
+  void prepare() noexcept override;
 
   // A helper thread's loop: does the work items it can claim, sleeps on the pool's wake-up
   // between jobs (looking at `stop` at least every millisecond), returns once `stop` is set.

@@ -48,8 +48,11 @@ struct VisionConfig {
   double min_roi_confidence = 0.3;
   bool drop_repeated_frames = true;
   // Helper threads for a full frame's coarse response (HelperPool; runThreads starts them,
-  // the lock-step runner does not: it computes the same rows itself). 0: none.
-  int helper_threads = 1;
+  // the lock-step runner does not: it computes the same rows itself). 0: none. Off by
+  // default: a helper needs a core of its own (ssl-bench: a full frame in 0.73 of the time
+  // with an idle second core), and on the 2-core desktop, where the simulator takes the other
+  // core, service-bench measured no gain in latency.
+  int helper_threads = 0;
 };
 
 // Target identification (scenario E): a lone landmark is what the target looks like from

@@ -59,7 +59,7 @@ struct VisionSection {
   double roi_radius_scale = 3.0;
   double min_confidence_for_roi = 0.3;
   bool drop_repeated_frames = true;
-  int helper_threads = 1;  // threads sharing a full frame's coarse response with vision
+  int helper_threads = 0;  // threads sharing a full frame's coarse response with vision
 };
 
 // The CAN bus and the DroneCAN devices on it (hal/vehicle/*.hpp).

@@ -128,6 +128,8 @@ Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rec
 
   // The kernel reads up to the largest window around each ROI pixel, the profile check up to
   // 1.25 radii: load each ROI with a margin, and let the profile see only what was loaded.
+  const bool coarse_to_fine = rois.empty() && !config_.paper_mode && config_.coarse_row_step > 1;
+  if (coarse_to_fine && parallel_ != nullptr) parallel_->prepare();
   const int margin = PaddedFrame::kMargin;
   for (const Rect& r : regions) {
     if (Status s = frame_.load(frame, r.grownBy(margin)); !s) return s;
@@ -142,7 +144,7 @@ Status Detector::detect(ImageView<const std::uint8_t> frame, std::span<const Rec
     noise_sigma_ = estimateNoise(frame, regions);
     ResponseParams rp = config_.response;
     rp.noise_floor_dn = std::max(rp.noise_floor_dn, config_.noise_floor_per_sigma * noise_sigma_);
-    if (rois.empty() && config_.coarse_row_step > 1) {
+    if (coarse_to_fine) {
       // Coarse-to-fine: a pattern's response peak spans several rows, so every other row
       // finds it (at a slightly lower score: hence the lower threshold); the full response
       // is then computed only around the coarse peaks.

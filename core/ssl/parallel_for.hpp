@@ -24,6 +24,12 @@ class ParallelFor {
   virtual ~ParallelFor() = default;
 
   virtual void run(int n, Task fn, void* ctx) noexcept = 0;
+
+  // A run() will follow shortly (the detector calls this before it loads a full frame):
+  // threads that sleep between jobs may wake now, so that they are running when it comes.
+  // Waking a thread takes a good part of a work item (measured on this machine's VM with the
+  // pool in app/auv_homing: without this the helper took 3 of 8 bands).
+  virtual void prepare() noexcept {}
 };
 
 }  // namespace ssl

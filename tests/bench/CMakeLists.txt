@@ -1,7 +1,9 @@
 # ssl-bench: Google Benchmark suite for the detection kernels, with ratios against baselines.
 find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
 add_executable(ssl-bench ssl_bench.cpp)
-target_link_libraries(ssl-bench PRIVATE ssl::ssl ssl::render benchmark::benchmark ssl::warnings)
+target_link_libraries(ssl-bench PRIVATE ssl::ssl ssl::render ssl::os_support Threads::Threads
+  benchmark::benchmark ssl::warnings)
 
 # p3p-bench: the P3P solver's time per solve, and pose estimation (P3P + ranking, with and
 # without refinement) per frame.

@@ -175,25 +175,26 @@ void BM_ServiceRealTime_FacingSimSamePriority(benchmark::State& state) {
   runService(state, "tests/integration/worlds/facing.yaml", 0);
 }
 
-// {frames, helper threads}: the vision thread with one helper (the configurations' default),
-// then alone (the baseline: the ratio of the two p99s is what the helper buys).
+// {frames, helper threads}: the vision thread alone (the default), then with one helper
+// (vision.helper_threads: 1, the vehicle's configuration): the ratio of the two runs' p99s is
+// what the helper buys on this machine.
 BENCHMARK(BM_ServiceRealTime_Facing)
     ->ArgNames({"frames", "helpers"})
-    ->Args({600, 1})
     ->Args({600, 0})
+    ->Args({600, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 BENCHMARK(BM_ServiceRealTime_Tank)
     ->ArgNames({"frames", "helpers"})
-    ->Args({600, 1})
     ->Args({600, 0})
+    ->Args({600, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 BENCHMARK(BM_ServiceRealTime_FacingSimSamePriority)
     ->ArgNames({"frames", "helpers"})
-    ->Args({600, 1})
+    ->Args({600, 0})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

@@ -4,12 +4,15 @@
 // the paper's 2.8 FPS), so the figures survive a noisy or different machine.
 #include <benchmark/benchmark.h>
 
+#include <atomic>
 #include <cstdio>
 #include <map>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "auv_homing/helper_pool.hpp"
 #include "base/image.hpp"
 #include "render/target_renderer.hpp"
 #include "ssl/detector.hpp"
@@ -63,8 +66,7 @@ void matchFull(benchmark::State& state, int w, int h, ssl::Arithmetic a = ssl::A
   Fixture f(w, h);
   const Rect full{0, 0, w, h};
   for (auto _ : state) {
-    (void)ssl::computeMatch(f.frame, std::span<const Rect>(&full, 1), matchParams(a),
-                            f.out.view());
+    (void)ssl::computeMatch(f.frame, std::span<const Rect>(&full, 1), matchParams(a), f.out.view());
     benchmark::DoNotOptimize(f.out.data());
     benchmark::ClobberMemory();
   }
@@ -103,8 +105,8 @@ void BM_ResponseAllScales8Dir_640x480(benchmark::State& state) {
 // profile checks, roles; and a frame of three 100x100 ROIs around the landmarks.
 void detect(benchmark::State& state, bool rois) {
   const Image<std::uint8_t> img = sampleFrame(640, 480);
-  auto det = ssl::Detector::create(ssl::DetectorConfig{}, ssl::TargetGeometry::defaultA3(), 640,
-                                   480);
+  auto det =
+      ssl::Detector::create(ssl::DetectorConfig{}, ssl::TargetGeometry::defaultA3(), 640, 480);
   if (!det) {
     state.SkipWithError(det.error().message.c_str());
     return;
@@ -126,6 +128,34 @@ void detect(benchmark::State& state, bool rois) {
 void BM_Detect_640x480(benchmark::State& s) { detect(s, false); }
 void BM_Detect3Rois_640x480(benchmark::State& s) { detect(s, true); }
 
+// A full frame with the coarse pass split with one helper thread (the service's HelperPool,
+// vision.helper_threads: 1), wall time: against BM_Detect_640x480 in main()'s ratios.
+void BM_Detect_640x480_OneHelper(benchmark::State& state) {
+  const Image<std::uint8_t> img = sampleFrame(640, 480);
+  auto det =
+      ssl::Detector::create(ssl::DetectorConfig{}, ssl::TargetGeometry::defaultA3(), 640, 480);
+  if (!det) {
+    state.SkipWithError(det.error().message.c_str());
+    return;
+  }
+  ssl::service::HelperPool pool;
+  std::atomic<bool> stop{false};
+  std::thread helper([&] { pool.serve(stop); });
+  while (pool.serving() == 0) std::this_thread::yield();
+  det->setParallel(&pool);
+  ssl::LandmarkList lm;
+  for (auto _ : state) {
+    (void)det->detect(img.view(), {}, lm);
+    benchmark::DoNotOptimize(lm.count);
+  }
+  stop.store(true);
+  helper.join();
+  state.counters["landmarks"] = lm.count;
+  state.counters["helper_share"] =
+      static_cast<double>(pool.helped()) / (8.0 * static_cast<double>(state.iterations()));
+  setFps(state);
+}
+
 void BM_MatchReferenceW40_640x480(benchmark::State& state) {
   Fixture f(640, 480);
   for (auto _ : state) {
@@ -144,6 +174,7 @@ BENCHMARK(BM_MatchW40_3Rois100_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ResponseAllScales8Dir_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Detect_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Detect3Rois_640x480)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Detect_640x480_OneHelper)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Records each benchmark's real time per iteration so main() can print ratios.
 class RecordingReporter : public benchmark::ConsoleReporter {
@@ -193,6 +224,12 @@ int main(int argc, char** argv) {
   ratio("BM_ResponseAllScales8Dir_640x480", "response, 5 windows x 8 dirs, 640x480");
   ratio("BM_Detect_640x480", "whole detection, full 640x480 frame");
   ratio("BM_Detect3Rois_640x480", "whole detection, three 100x100 ROIs");
+  ratio("BM_Detect_640x480_OneHelper/real_time", "whole detection, full frame, one helper");
+  const double one = reporter.ms("BM_Detect_640x480");
+  const double helped = reporter.ms("BM_Detect_640x480_OneHelper/real_time");
+  if (one > 0.0 && helped > 0.0) {
+    std::printf("full frame with one helper / alone (wall, same run): %.2f\n", helped / one);
+  }
   benchmark::Shutdown();
   return 0;
 }

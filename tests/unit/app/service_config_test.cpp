@@ -163,7 +163,7 @@ TEST(ServiceConfig, AbsentSectionsTakeTheirDefaults) {
   EXPECT_EQ(c.vision.full_frame_every, 10);
   EXPECT_EQ(c.vision.roi_size_px, 100);
   EXPECT_DOUBLE_EQ(c.vision.roi_radius_scale, 3.0);
-  EXPECT_EQ(c.vision.helper_threads, 1);
+  EXPECT_EQ(c.vision.helper_threads, 0);
   EXPECT_EQ(c.threads.vision_helper.sched, service::SchedPolicy::kOther);
   EXPECT_EQ(c.tracker.num_particles, tracking::TrackerConfig{}.num_particles);
   EXPECT_DOUBLE_EQ(c.tracker.pixel_sigma_px, tracking::TrackerConfig{}.pixel_sigma_px);
