@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <thread>
 
 #include "hal/clock.hpp"
@@ -37,6 +38,9 @@ TEST(HomingServiceThreads, RunsEndToEndAndStopsTheThrusters) {
   params.controller.failsafe.imu_timeout_s = 5.0;
   params.controller.failsafe.depth_timeout_s = 5.0;
   params.controller.failsafe.camera_timeout_s = 5.0;
+  // With a vision helper (as the vehicle's configuration): its bands of the detector's maps
+  // are under ThreadSanitizer too.
+  params.vision.helper_threads = 1;
   hal::mock::MockGpioInput kill(0, false);
   hal::mock::MockGpioInput leak(0, false);
   auto svc = HomingService::create(
@@ -66,6 +70,12 @@ TEST(HomingServiceThreads, RunsEndToEndAndStopsTheThrusters) {
   EXPECT_GT((*svc)->thrusters().counters().commands_sent, 50U);
   for (std::int16_t c : (*svc)->thrusters().lastCommand()) EXPECT_EQ(c, 0);
   EXPECT_FALSE((*svc)->thrusters().armed());
+  // The world starts searching (full frames), so the helper was asked; whether it got to a
+  // band first depends on the machine: printed, not asserted.
+  std::printf("[threads] %llu frames, %llu full; the helper did %llu coarse-pass bands\n",
+              static_cast<unsigned long long>(st.frames),
+              static_cast<unsigned long long>(st.full_frames),
+              static_cast<unsigned long long>((*svc)->helperPool().helped()));
 }
 
 }  // namespace
