@@ -102,35 +102,10 @@ void BM_ResponseAllScales8Dir_640x480(benchmark::State& state) {
 }
 
 // The whole detection of a full frame: response (5 windows x 8 directions), peaks, radial
-// profile checks, roles; and a frame of three 100x100 ROIs around the landmarks.
-void detect(benchmark::State& state, bool rois) {
-  const Image<std::uint8_t> img = sampleFrame(640, 480);
-  auto det =
-      ssl::Detector::create(ssl::DetectorConfig{}, ssl::TargetGeometry::defaultA3(), 640, 480);
-  if (!det) {
-    state.SkipWithError(det.error().message.c_str());
-    return;
-  }
-  ssl::LandmarkList lm;
-  (void)det->detect(img.view(), {}, lm);
-  std::vector<Rect> roi_list;
-  for (const ssl::Landmark& l : lm) {
-    roi_list.push_back(Rect{static_cast<int>(l.x) - 50, static_cast<int>(l.y) - 50, 100, 100});
-  }
-  for (auto _ : state) {
-    (void)det->detect(img.view(), rois ? std::span<const Rect>(roi_list) : std::span<const Rect>(),
-                      lm);
-    benchmark::DoNotOptimize(lm.count);
-  }
-  state.counters["landmarks"] = lm.count;
-  setFps(state);
-}
-void BM_Detect_640x480(benchmark::State& s) { detect(s, false); }
-void BM_Detect3Rois_640x480(benchmark::State& s) { detect(s, true); }
-
-// A full frame with the coarse pass split with one helper thread (the service's HelperPool,
-// vision.helper_threads: 1), wall time: against BM_Detect_640x480 in main()'s ratios.
-void BM_Detect_640x480_OneHelper(benchmark::State& state) {
+// profile checks, roles; and a frame of three 100x100 ROIs around the landmarks. With
+// `helper`, a full frame's coarse pass is split with one helper thread (the service's
+// HelperPool, vision.helper_threads: 1): wall time, against the same without in main().
+void detect(benchmark::State& state, bool rois, bool helper = false) {
   const Image<std::uint8_t> img = sampleFrame(640, 480);
   auto det =
       ssl::Detector::create(ssl::DetectorConfig{}, ssl::TargetGeometry::defaultA3(), 640, 480);
@@ -140,21 +115,36 @@ void BM_Detect_640x480_OneHelper(benchmark::State& state) {
   }
   ssl::service::HelperPool pool;
   std::atomic<bool> stop{false};
-  std::thread helper([&] { pool.serve(stop); });
-  while (pool.serving() == 0) std::this_thread::yield();
-  det->setParallel(&pool);
+  std::thread helper_thread;
+  if (helper) {
+    helper_thread = std::thread([&] { pool.serve(stop); });
+    while (pool.serving() == 0) std::this_thread::yield();
+    det->setParallel(&pool);
+  }
   ssl::LandmarkList lm;
+  (void)det->detect(img.view(), {}, lm);
+  const std::uint64_t helped_before = pool.helped();
+  std::vector<Rect> roi_list;
+  for (const ssl::Landmark& l : lm) {
+    roi_list.push_back(Rect{static_cast<int>(l.x) - 50, static_cast<int>(l.y) - 50, 100, 100});
+  }
   for (auto _ : state) {
-    (void)det->detect(img.view(), {}, lm);
+    (void)det->detect(img.view(), rois ? std::span<const Rect>(roi_list) : std::span<const Rect>(),
+                      lm);
     benchmark::DoNotOptimize(lm.count);
   }
-  stop.store(true);
-  helper.join();
+  if (helper) {
+    stop.store(true);
+    helper_thread.join();
+    state.counters["helper_share"] = static_cast<double>(pool.helped() - helped_before) /
+                                     (8.0 * static_cast<double>(state.iterations()));
+  }
   state.counters["landmarks"] = lm.count;
-  state.counters["helper_share"] =
-      static_cast<double>(pool.helped()) / (8.0 * static_cast<double>(state.iterations()));
   setFps(state);
 }
+void BM_Detect_640x480(benchmark::State& s) { detect(s, false); }
+void BM_Detect3Rois_640x480(benchmark::State& s) { detect(s, true); }
+void BM_Detect_640x480_OneHelper(benchmark::State& s) { detect(s, false, true); }
 
 void BM_MatchReferenceW40_640x480(benchmark::State& state) {
   Fixture f(640, 480);
