@@ -7,6 +7,9 @@ namespace ssl::service {
 namespace {
 
 constexpr std::uint64_t kIndexMask = 0xFFFF;
+
+// Whether the job in work word `w` has an item nobody has claimed.
+constexpr bool itemsLeft(std::uint64_t w) { return (w & kIndexMask) < ((w >> 16) & kIndexMask); }
 constexpr std::int64_t kHelperSleepNs = 1'000'000;  // a helper looks at `stop` every 1 ms
 // The caller waits for the items helpers took in slices, so that a lost wake-up (there is
 // none by design) would cost a slice, not the frame.
@@ -30,13 +33,11 @@ inline void cpuRelax() noexcept {
 int HelperPool::claim() noexcept {
   std::uint64_t w = work_.load(std::memory_order_acquire);
   for (;;) {
-    const auto next = static_cast<int>(w & kIndexMask);
-    const auto size = static_cast<int>((w >> 16) & kIndexMask);
-    if (next >= size) return -1;
+    if (!itemsLeft(w)) return -1;
     // Acquire on success: the job's fn_, ctx_ (written before work_ was published) are seen.
     if (work_.compare_exchange_weak(w, w + 1, std::memory_order_acq_rel,
                                     std::memory_order_acquire)) {
-      return next;
+      return static_cast<int>(w & kIndexMask);
     }
   }
 }
@@ -92,8 +93,8 @@ void HelperPool::serve(const std::atomic<bool>& stop) noexcept {
       // Woken (prepare() or run()) and nothing to claim yet: the job is on its way.
       const auto until = std::chrono::steady_clock::now() + kPollFor;
       std::uint64_t w = work_.load(std::memory_order_relaxed);
-      while ((w & kIndexMask) >= ((w >> 16) & kIndexMask) &&
-             std::chrono::steady_clock::now() < until && !stop.load(std::memory_order_relaxed)) {
+      while (!itemsLeft(w) && std::chrono::steady_clock::now() < until &&
+             !stop.load(std::memory_order_relaxed)) {
         cpuRelax();
         w = work_.load(std::memory_order_relaxed);
       }

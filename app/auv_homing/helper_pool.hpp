@@ -19,6 +19,9 @@ namespace ssl::service {
 // item of a job that has already ended; a Wakeup (futex) wakes the helpers and the caller.
 class HelperPool final : public ParallelFor {
  public:
+  // The most helper threads a service starts (vision.helper_threads).
+  static constexpr int kMaxHelpers = 7;
+
   HelperPool() = default;
 
   // From one thread at a time (the vision thread). n in [0, 65535].

@@ -62,8 +62,9 @@ Result<std::unique_ptr<HomingService>> HomingService::create(const ServiceParams
     return Error{"vision.roi_size_px: must be >= 16, got " +
                  std::to_string(params.vision.roi_size_px)};
   }
-  if (params.vision.helper_threads < 0 || params.vision.helper_threads > 7) {
-    return Error{"vision.helper_threads: must be in [0, 7], got " +
+  if (params.vision.helper_threads < 0 || params.vision.helper_threads > HelperPool::kMaxHelpers) {
+    return Error{"vision.helper_threads: must be in [0, " +
+                 std::to_string(HelperPool::kMaxHelpers) + "], got " +
                  std::to_string(params.vision.helper_threads)};
   }
   if (Status s = hal::Thrusters::validate(params.thrusters); !s) return s.error();

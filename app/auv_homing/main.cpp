@@ -232,11 +232,11 @@ void printSummary(const ssl::service::HomingService& s, const ssl::service::RunS
       ms(st.vision_cpu_roi_ns.percentileNs(0.5)), ms(st.vision_cpu_roi_ns.percentileNs(0.99)),
       ms(st.tracker_cpu_ns.percentileNs(0.5)), ms(st.tracker_cpu_ns.percentileNs(0.99)));
   if (s.helperThreads() > 0) {
-    // Whether the helpers help: each full frame's coarse pass is 8 bands (none in lock-step,
-    // which starts no helper threads).
+    // Whether the helpers help: each full frame's coarse pass is kCoarseBands bands (none in
+    // lock-step, which starts no helper threads).
     std::printf("auv-homing: vision helpers: %d thread(s) did %llu of %llu coarse-pass bands\n",
                 s.helperThreads(), static_cast<unsigned long long>(s.helperPool().helped()),
-                static_cast<unsigned long long>(8 * st.full_frames));
+                static_cast<unsigned long long>(ssl::Detector::kCoarseBands * st.full_frames));
   }
   std::printf("auv-homing: thrusters: %llu commands sent, last command zero: %s\n",
               static_cast<unsigned long long>(s.thrusters().counters().commands_sent), [&] {

@@ -70,8 +70,8 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
   });
   // The vision thread's helpers: a full frame's coarse response is split with them
   // (HelperPool); they sleep between full frames.
-  std::array<std::thread, 7> helpers;
-  const int num_helpers = std::clamp(service.helperThreads(), 0, static_cast<int>(helpers.size()));
+  std::array<std::thread, HelperPool::kMaxHelpers> helpers;
+  const int num_helpers = service.helperThreads();  // in [0, kMaxHelpers]: create() checked
   for (int i = 0; i < num_helpers; ++i) {
     helpers[static_cast<std::size_t>(i)] = std::thread([&] {
       started("vision_helper");

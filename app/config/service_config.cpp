@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "auv_homing/helper_pool.hpp"
 #include "config/camera_info_yaml.hpp"
 #include "config/camera_model_from_info.hpp"
 #include "config/controller_yaml.hpp"
@@ -530,7 +531,10 @@ class Loader {
     if (auto f = real(s, "min_confidence_for_roi", &v.min_confidence_for_roi, within(0.0, 1.0))) {
       return f;
     }
-    if (auto f = integer(s, "helper_threads", 0, 7, &v.helper_threads)) return f;
+    if (auto f =
+            integer(s, "helper_threads", 0, service::HelperPool::kMaxHelpers, &v.helper_threads)) {
+      return f;
+    }
     return boolean(s, "drop_repeated_frames", &v.drop_repeated_frames);
   }
 

@@ -95,8 +95,8 @@ struct GpioSection {
 
 struct ThreadsSection {
   service::ThreadPolicy vision{"vision"};
-  service::ThreadPolicy vision_helper{
-      "vision_helper"};  // every helper thread (vision.helper_threads)
+  // Every helper thread's (vision.helper_threads).
+  service::ThreadPolicy vision_helper{"vision_helper"};
   service::ThreadPolicy tracker{"tracker"};
   service::ThreadPolicy control{"control"};
   service::ThreadPolicy can{"can"};

@@ -77,8 +77,8 @@ struct CoarseBands {
   const ResponseParams* params;
   ImageView<float> score;
   ImageView<std::uint8_t> scale;
-  std::array<Rect, 8> bands;
-  std::array<bool, 8> failed{};
+  std::array<Rect, Detector::kCoarseBands> bands;
+  std::array<bool, Detector::kCoarseBands> failed{};
 
   static void run(void* ctx, int i) {
     auto* job = static_cast<CoarseBands*>(ctx);
@@ -97,7 +97,6 @@ Status Detector::coarseResponse(const ResponseParams& params, const Rect& full,
   // Each band starts on a row the serial pass computes (a multiple of the row step from the
   // top), so the bands compute exactly its rows, and no row is written by two threads.
   CoarseBands job{&frame_, &params, score, scale, {}, {}};
-  static_assert(std::tuple_size_v<decltype(job.bands)> == kCoarseBands);
   const int step = params.row_step;
   const int rows = (full.height + step - 1) / step;  // computed rows
   for (int b = 0; b < kCoarseBands; ++b) {

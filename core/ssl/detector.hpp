@@ -75,6 +75,11 @@ class Detector {
   // the detect() calls.
   void setParallel(ParallelFor* parallel) { parallel_ = parallel; }
 
+  // A full frame's coarse pass is cut into this many bands of rows, claimed one at a time by
+  // the threads of the ParallelFor: small enough that a thread which is late to start (or is
+  // preempted) leaves little for the others to wait for.
+  static constexpr int kCoarseBands = 8;
+
   // The response map of the last detect() (score, or M in paper mode), for debugging.
   [[nodiscard]] ImageView<const float> response() const { return score_.view(); }
   [[nodiscard]] const DetectorConfig& config() const { return config_; }
@@ -101,10 +106,6 @@ class Detector {
 
   static constexpr int kNoiseSampleStep = 3;
   static constexpr int kRefineHalf = 5;  // refine windows are 11x11 around coarse peaks
-  // A full frame's coarse pass is cut into this many bands of rows, claimed one at a time by
-  // the threads of a ParallelFor: small enough that a thread which is late to start (or is
-  // preempted) leaves little for the others to wait for.
-  static constexpr int kCoarseBands = 8;
   Status coarseResponse(const ResponseParams& params, const Rect& full, ImageView<float> score,
                         ImageView<std::uint8_t> scale);
   static float estimateNoise(ImageView<const std::uint8_t> frame, std::span<const Rect> regions);

@@ -5,7 +5,7 @@ namespace ssl {
 
 // core/ has no threads (no OS calls): the caller that owns helper threads (the homing
 // service's vision thread) passes one of these to the Detector. A full frame's coarse
-// response is most of its detection time (3.7 of 5.2 ms at 640x480, ssl-bench), its rows are
+// response is most of its detection time (about 60% at 640x480: perf on ssl-bench), its rows are
 // independent, and the vehicle's computer has cores to spare while the tracker and the
 // controller wait for the frame: splitting it shortens the frame-to-thruster latency.
 //

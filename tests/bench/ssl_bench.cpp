@@ -136,8 +136,9 @@ void detect(benchmark::State& state, bool rois, bool helper = false) {
   if (helper) {
     stop.store(true);
     helper_thread.join();
-    state.counters["helper_share"] = static_cast<double>(pool.helped() - helped_before) /
-                                     (8.0 * static_cast<double>(state.iterations()));
+    state.counters["helper_share"] =
+        static_cast<double>(pool.helped() - helped_before) /
+        (ssl::Detector::kCoarseBands * static_cast<double>(state.iterations()));
   }
   state.counters["landmarks"] = lm.count;
   setFps(state);
