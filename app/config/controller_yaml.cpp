@@ -301,7 +301,9 @@ class Reader {
                              num("depth_offset_m", &c->home.depth_offset_m),
                              num("dock_min_surge_n", &c->home.dock_min_surge_n),
                              num("dock_blind_range_m", &c->home.dock_blind_range_m),
-                             num("dock_blind_timeout_s", &c->home.dock_blind_timeout_s)}),
+                             num("dock_blind_timeout_s", &c->home.dock_blind_timeout_s),
+                             num("dock_final_range_m", &c->home.dock_final_range_m),
+                             num("dock_final_surge_n", &c->home.dock_final_surge_n)}),
             section("docked", {{"collision_threshold_adc",
                                 [this, c](const YAML::Node& n, const std::string& f, int l) {
                                   return integer(n, f, l, &c->docked.collision_threshold_adc);
@@ -310,11 +312,14 @@ class Reader {
                                 [this, c](const YAML::Node& n, const std::string& f, int l) {
                                   return choice<DockedAction>(
                                       n, f, l,
-                                      {{"stop", DockedAction::kStop},
+                                      {{"press", DockedAction::kPress},
+                                       {"stop", DockedAction::kStop},
                                        {"hold", DockedAction::kHold},
                                        {"back_off", DockedAction::kBackOff}},
                                       &c->docked.action);
                                 }},
+                               num("press_surge_n", &c->docked.press_surge_n),
+                               num("contact_loss_s", &c->docked.contact_loss_s),
                                num("backoff_surge_n", &c->docked.backoff_surge_n),
                                num("backoff_s", &c->docked.backoff_s)}),
             section("lost", {num("timeout_s", &c->lost.timeout_s)}),

@@ -139,11 +139,15 @@ Status ControllerConfig::validate() const {
   SSL_CHECK(detail::requireNonNegative(home.dock_min_surge_n, "home.dock_min_surge_n"));
   SSL_CHECK(detail::requireNonNegative(home.dock_blind_range_m, "home.dock_blind_range_m"));
   SSL_CHECK(detail::requireNonNegative(home.dock_blind_timeout_s, "home.dock_blind_timeout_s"));
+  SSL_CHECK(detail::requireNonNegative(home.dock_final_range_m, "home.dock_final_range_m"));
+  SSL_CHECK(detail::requireNonNegative(home.dock_final_surge_n, "home.dock_final_surge_n"));
 
   if (docked.collision_threshold_adc < 0) {
     return Error{"docked.collision_threshold_adc: must be >= 0, got " +
                  std::to_string(docked.collision_threshold_adc)};
   }
+  SSL_CHECK(detail::requirePositive(docked.press_surge_n, "docked.press_surge_n"));
+  SSL_CHECK(detail::requirePositive(docked.contact_loss_s, "docked.contact_loss_s"));
   SSL_CHECK(detail::requirePositive(docked.backoff_surge_n, "docked.backoff_surge_n"));
   SSL_CHECK(detail::requireNonNegative(docked.backoff_s, "docked.backoff_s"));
   SSL_CHECK(detail::requirePositive(lost.timeout_s, "lost.timeout_s"));

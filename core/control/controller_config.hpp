@@ -19,6 +19,8 @@ enum class DepthStep : std::uint8_t {
 
 // What DOCKED does once the collision sensor fired.
 enum class DockedAction : std::uint8_t {
+  kPress,    // keep the bumper on the board: a small surge into it, heading, depth and the
+             // last sway force held; contact lost for docked.contact_loss_s -> back off, LOST
   kStop,     // thrusters off
   kHold,     // hold heading and depth, no surge
   kBackOff,  // reverse for docked.backoff_s, then hold
@@ -58,12 +60,32 @@ struct HomeConfig {
   // keep the last heading and depth and that surge for up to dock_blind_timeout_s.
   double dock_blind_range_m = 0.6;
   double dock_blind_timeout_s = 5.0;
+  // DOCK only: the last stretch is slow, so the bumper touches at a speed it can take and the
+  // vehicle does not bounce off (the scenarios ask <= 0.3 m/s; the Starbug touched at 0.47 m/s
+  // with its 8 N approach): within dock_final_range_m the surge force is at most
+  // dock_final_surge_n (N; 0: no cap), seen or blind.
+  double dock_final_range_m = 0.0;
+  double dock_final_surge_n = 0.0;
 };
 
 struct DockedConfig {
   int collision_threshold_adc = 300;  // contact when the ADC value exceeds this (paper: 300)
-  DockedAction action = DockedAction::kHold;
-  double backoff_surge_n = 10.0;  // reverse force for kBackOff (N, > 0)
+  // kPress by default: a dock is a state to maintain, not an event. With zero thrust the
+  // bumper's spring pushes the vehicle back off the board and any current carries it away
+  // while the state still reads DOCKED (measured on the simulator: 0.3 m after scenario C,
+  // 3.3 m in murky water with a current).
+  DockedAction action = DockedAction::kPress;
+  // kPress: the forward force (N, > 0) that keeps the bumper compressed. Small: it must beat
+  // the bumper's spring (0.9 N at full travel on the simulated Starbug), and any heading
+  // error to the board's normal turns a part of it into a push along the board (the contact
+  // has no friction in the simulator): on scenario C the nose slid 0.14 m in 10 s at 3 N,
+  // 0.05 m at 1.5 N.
+  double press_surge_n = 1.5;
+  // kPress: contact (ADC above the threshold) absent for longer than this (s) ends the dock:
+  // the vehicle backs off (backoff_surge_n for backoff_s) in LOST and re-approaches when it
+  // sees the target again. Long enough to ride out a bounce off the board.
+  double contact_loss_s = 2.0;
+  double backoff_surge_n = 10.0;  // reverse force for kBackOff and after a lost contact (N, > 0)
   double backoff_s = 3.0;
 };
 

@@ -99,14 +99,264 @@ void HomingController::enter(HomingState s, std::int64_t now_ns, double yaw_rad)
       break;
     case HomingState::kLost:
       lost_since_ns_ = now_ns;  // yaw and depth demands are held as they are
+      backoff_until_ns_ = now_ns;
       break;
     case HomingState::kDocked:
+      contact_ns_ = now_ns;
       break;
     case HomingState::kSafe:
       resetPids();
       break;
   }
 }
+
+double HomingController::clampDepth(double depth_m) const {
+  return std::clamp(depth_m, config_.depth.min_depth_m, config_.depth.max_depth_m);
+}
+
+HomingController::TargetView HomingController::viewOf(const ControllerInputs& in) const {
+  const ControllerConfig& c = config_;
+  // The target in the level frame (heading-aligned, horizontal): x_level = Ry(pitch) Rx(roll)
+  // x_vehicle for ZYX Euler angles.
+  const TargetEstimate& t = in.target;
+  TargetView v;
+  v.seen = t.status == TrackStatus::kTracking && t.confidence >= c.target.min_confidence &&
+           seconds(in.now_ns - t.t_ns) <= c.target.max_age_s && t.p_vehicle_target_m.allFinite();
+  if (v.seen) {
+    const Eigen::Vector3d p =
+        Eigen::AngleAxisd(in.attitude.pitch_rad, Eigen::Vector3d::UnitY()) *
+        (Eigen::AngleAxisd(in.attitude.roll_rad, Eigen::Vector3d::UnitX()) * t.p_vehicle_target_m);
+    v.bearing_rad = std::atan2(p.y(), p.x());
+    v.range_m = std::hypot(p.x(), p.y());
+    v.target_depth_m = in.depth_m + p.z();
+    v.seen = std::isfinite(v.bearing_rad) && std::isfinite(v.target_depth_m);
+  }
+  if (!v.seen) {
+    v.bearing_rad = 0.0;
+    v.range_m = 0.0;
+    v.target_depth_m = 0.0;
+  }
+  v.lateral_m = v.range_m * std::sin(v.bearing_rad);
+  return v;
+}
+
+// ---- Transitions ----------------------------------------------------------------------------
+
+void HomingController::leaveSearch(const TargetView& v, std::int64_t now_ns, double yaw_rad) {
+  if (v.seen) enter(HomingState::kAlign, now_ns, yaw_rad);
+}
+
+void HomingController::leaveAlign(const TargetView& v, std::int64_t now_ns, double yaw_rad) {
+  if (!v.seen) {
+    enter(HomingState::kLost, now_ns, yaw_rad);
+  } else if (std::abs(v.bearing_rad) <= config_.align.tolerance_rad) {
+    if (!aligned_) {
+      aligned_ = true;
+      aligned_since_ns_ = now_ns;
+    }
+    if (seconds(now_ns - aligned_since_ns_) >= config_.align.dwell_s) {
+      enter(HomingState::kHome, now_ns, yaw_rad);
+    }
+  } else {
+    aligned_ = false;
+  }
+}
+
+void HomingController::leaveHome(const TargetView& v, const ControllerInputs& in, double yaw_rad) {
+  const ControllerConfig& c = config_;
+  const std::int64_t now = in.now_ns;
+  if (in.collision_adc > c.docked.collision_threshold_adc) {
+    enter(HomingState::kDocked, now, yaw_rad);
+  } else if (!v.seen) {
+    // Docking: the camera loses the target at close range; keep going blind a while.
+    // Once this approach has been inside the blind range, a last estimate farther out
+    // does not cancel it: near the board a lone pattern, half out of the view, can put
+    // the estimate back out (scenario D: 1.18 m after 1.03 m, then lost -> LOST).
+    const bool dock = c.home.standoff_m == 0.0;
+    const bool may_go_blind = dock && closest_range_m_ <= c.home.dock_blind_range_m;
+    if (may_go_blind && !blind_) {
+      blind_ = true;
+      blind_since_ns_ = now;
+    }
+    if (!may_go_blind || seconds(now - blind_since_ns_) > c.home.dock_blind_timeout_s) {
+      enter(HomingState::kLost, now, yaw_rad);
+    }
+  } else {
+    blind_ = false;
+  }
+}
+
+void HomingController::leaveDocked(const ControllerInputs& in, double yaw_rad) {
+  const DockedConfig& d = config_.docked;
+  if (d.action != DockedAction::kPress) return;  // the other actions stay until reset()
+  if (in.collision_adc > d.collision_threshold_adc) {
+    contact_ns_ = in.now_ns;
+  } else if (seconds(in.now_ns - contact_ns_) > d.contact_loss_s) {
+    // Pushed off (a gust, the target moved): back off to see the target again, then LOST
+    // re-acquires it and HOME docks again.
+    enter(HomingState::kLost, in.now_ns, yaw_rad);
+    backoff_until_ns_ = in.now_ns + static_cast<std::int64_t>(std::llround(d.backoff_s * 1e9));
+  }
+}
+
+void HomingController::leaveLost(const TargetView& v, std::int64_t now_ns, double yaw_rad) {
+  if (v.seen) {
+    enter(HomingState::kAlign, now_ns, yaw_rad);
+  } else if (seconds(now_ns - lost_since_ns_) >= config_.lost.timeout_s) {
+    enter(HomingState::kSearch, now_ns, yaw_rad);
+  }
+}
+
+// ---- Control laws ---------------------------------------------------------------------------
+
+HomingController::StateDemand HomingController::runSearch(std::int64_t now_ns, double yaw_rad,
+                                                          double dt_s) {
+  const SearchConfig& s = config_.search;
+  double lead = wrapPi(yaw_demand_rad_ + s.yaw_rate_rad_s * dt_s - yaw_rad);
+  lead = std::clamp(lead, -s.max_yaw_lead_rad, s.max_yaw_lead_rad);
+  if (std::isfinite(yaw_rad)) {
+    yaw_demand_rad_ = wrapPi(yaw_rad + lead);
+    turned_rad_ += wrapPi(yaw_rad - last_yaw_rad_);
+    last_yaw_rad_ = yaw_rad;
+  }
+  bool next_depth = false;
+  if (s.depth_step == DepthStep::kFullTurn) {
+    if (std::abs(turned_rad_) >= kTwoPi) {
+      next_depth = true;
+      turned_rad_ -= std::copysign(kTwoPi, turned_rad_);
+    }
+  } else if (seconds(now_ns - depth_step_ns_) >= s.step_period_s) {
+    next_depth = true;
+    depth_step_ns_ = now_ns;
+  }
+  if (next_depth) {
+    depth_index_ = static_cast<std::uint32_t>((depth_index_ + 1) % s.depths_m.size());
+  }
+  depth_demand_m_ = s.depths_m[depth_index_];
+  return {};
+}
+
+HomingController::StateDemand HomingController::runAlign(const TargetView& v, double yaw_rad) {
+  yaw_demand_rad_ = wrapPi(yaw_rad + v.bearing_rad);
+  if (config_.home.track_target_depth) {
+    depth_demand_m_ = clampDepth(v.target_depth_m + config_.home.depth_offset_m);
+  }
+  return {};
+}
+
+HomingController::StateDemand HomingController::runHome(const TargetView& v, double yaw_rad,
+                                                        double dt_s) {
+  const HomeConfig& h = config_.home;
+  const bool dock = h.standoff_m == 0.0;
+  StateDemand d;
+  if (v.seen) {
+    yaw_demand_rad_ = wrapPi(yaw_rad + v.bearing_rad);
+    if (h.track_target_depth) depth_demand_m_ = clampDepth(v.target_depth_m + h.depth_offset_m);
+    // Range error as "-range towards -standoff": the PID's derivative acts on the range
+    // rate (braking while closing in) and its limits apply to the surge force as is.
+    const double pid = surge_pid_.update(-h.standoff_m, -v.range_m, dt_s);
+    const double gate =
+        std::abs(v.bearing_rad) < h.max_bearing_for_surge_rad ? std::cos(v.bearing_rad) : 0.0;
+    d.surge_n = gate * (dock ? std::max(pid, h.dock_min_surge_n) : pid);
+    if (dock && h.dock_final_surge_n > 0.0 && v.range_m <= h.dock_final_range_m) {
+      d.surge_n = std::min(d.surge_n, h.dock_final_surge_n);
+    }
+    d.sway_n = sway_pid_.update(0.0, -v.lateral_m, dt_s);
+    last_range_m_ = v.range_m;
+    closest_range_m_ = std::min(closest_range_m_, v.range_m);
+    last_surge_n_ = d.surge_n;
+  } else if (blind_) {
+    // Dead reckoning of the last half metre: the depth demand held; the line of sight
+    // keeps turning at its last rate (in a cross current the vehicle was turning to keep
+    // pointing at the target, and stopping that turn at the blind range let the current
+    // set the nose 0.1 m off the centre: scenario D); the last surge and sway forces,
+    // which were what held the vehicle against the current (crabbing and swaying) when
+    // the target was last seen.
+    yaw_demand_rad_ = wrapPi(yaw_demand_rad_ + los_rate_rad_s_ * dt_s);
+    d.surge_n = std::max(h.dock_min_surge_n, last_surge_n_);
+    if (h.dock_final_surge_n > 0.0 && closest_range_m_ <= h.dock_final_range_m) {
+      d.surge_n = std::min(d.surge_n, h.dock_final_surge_n);
+    }
+    d.sway_n = sway_pid_.output();
+  }
+  return d;
+}
+
+HomingController::StateDemand HomingController::runDocked(double time_in_state_s) {
+  const DockedConfig& c = config_.docked;
+  StateDemand d;
+  switch (c.action) {
+    case DockedAction::kPress:
+      // Heading and depth demands held as they were at contact, no sway: the camera sees
+      // nothing this close, and the sway PID's last output, held, pushed the nose along the
+      // board (scenario C in still water: 0.13 m in 10 s). Against a cross current this
+      // does not hold (see docs/architecture.md, Controller: DOCKED).
+      d.surge_n = c.press_surge_n;
+
+      break;
+    case DockedAction::kStop:
+      d.thrusters_off = true;
+      break;
+    case DockedAction::kHold:
+      break;
+    case DockedAction::kBackOff:
+      if (time_in_state_s < c.backoff_s) d.surge_n = -c.backoff_surge_n;
+      break;
+  }
+  return d;
+}
+
+HomingController::StateDemand HomingController::runLost(std::int64_t now_ns) const {
+  // Hold the yaw and depth demands, no surge or sway; reverse first after a lost dock.
+  StateDemand d;
+  if (now_ns < backoff_until_ns_) d.surge_n = -config_.docked.backoff_surge_n;
+  return d;
+}
+
+HomingController::StateDemand HomingController::runSafe(const FailsafeStatus& fs) const {
+  StateDemand d;
+  if (fs.action == FailsafeAction::kSafeSurface) {
+    d.heave_fixed = true;
+    d.fixed_heave_n = -config_.safe.surface_heave_n;
+  } else {
+    d.thrusters_off = true;
+  }
+  return d;
+}
+
+// Pointing at a target that moves across the view (it is moved, or a current sets the
+// vehicle sideways) is following a ramp: the yaw PID's derivative acts on the gyro rate and
+// so resists the very turn it must make, leaving a lag of kd x rate / kp (measured in
+// scenario D: 4.5-5 degrees all the way in, the nose 0.12 m off the centre at contact). Fed
+// forward as kd x (line-of-sight rate), the derivative acts on the bearing's rate instead.
+// The rate is the gyro's plus the bearing's change between tracker estimates (not between
+// control steps, which may be a few ms apart), filtered.
+void HomingController::updateLosRate(const TargetView& v, const ControllerInputs& in) {
+  const TargetEstimate& t = in.target;
+  const bool pointing = v.seen && (state_ == HomingState::kAlign || state_ == HomingState::kHome);
+  if (state_ == HomingState::kHome && blind_) {
+    // Docking blind: the last rate is kept (see runHome()).
+  } else if (!pointing) {
+    los_valid_ = false;
+    los_rate_rad_s_ = 0.0;
+  } else if (!los_valid_) {
+    los_valid_ = true;
+    last_bearing_rad_ = v.bearing_rad;
+    last_estimate_ns_ = t.t_ns;
+  } else if (t.t_ns > last_estimate_ns_) {
+    const double dt_e = seconds(t.t_ns - last_estimate_ns_);
+    const double raw =
+        in.attitude.yaw_rate_rad_s + wrapPi(v.bearing_rad - last_bearing_rad_) / dt_e;
+    if (std::isfinite(raw)) {
+      los_rate_rad_s_ += dt_e / (kLosRateFilterS + dt_e) * (raw - los_rate_rad_s_);
+      los_rate_rad_s_ = std::clamp(los_rate_rad_s_, -kMaxLosRateRadS, kMaxLosRateRadS);
+    }
+    last_bearing_rad_ = v.bearing_rad;
+    last_estimate_ns_ = t.t_ns;
+  }
+}
+
+// ---- One period -----------------------------------------------------------------------------
 
 ControllerOutput HomingController::step(const ControllerInputs& in) {
   const ControllerConfig& c = config_;
@@ -151,226 +401,84 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
   ControllerOutput out;
   out.failsafe = fs;
   out.thruster_count = allocator_.thrusterCount();
-
-  // The target in the level frame (heading-aligned, horizontal): x_level = Ry(pitch) Rx(roll)
-  // x_vehicle for ZYX Euler angles.
-  const TargetEstimate& t = in.target;
-  bool seen = t.status == TrackStatus::kTracking && t.confidence >= c.target.min_confidence &&
-              seconds(now - t.t_ns) <= c.target.max_age_s && t.p_vehicle_target_m.allFinite();
-  double bearing = 0.0;
-  double range = 0.0;
-  double target_depth = 0.0;
-  if (seen) {
-    const Eigen::Vector3d p =
-        Eigen::AngleAxisd(in.attitude.pitch_rad, Eigen::Vector3d::UnitY()) *
-        (Eigen::AngleAxisd(in.attitude.roll_rad, Eigen::Vector3d::UnitX()) * t.p_vehicle_target_m);
-    bearing = std::atan2(p.y(), p.x());
-    range = std::hypot(p.x(), p.y());
-    target_depth = in.depth_m + p.z();
-    seen = std::isfinite(bearing) && std::isfinite(target_depth);
-  }
-  const double lateral = range * std::sin(bearing);
-  const auto clampDepth = [&c](double d) {
-    return std::clamp(d, c.depth.min_depth_m, c.depth.max_depth_m);
-  };
+  const TargetView view = viewOf(in);
 
   // ---- Transitions: at most one per step (leaving SAFE is one: SEARCH runs a step first).
   const bool safe = fs.action == FailsafeAction::kKill || fs.action == FailsafeAction::kSafeStop ||
                     fs.action == FailsafeAction::kSafeSurface;
-  bool transitioned = false;
   if (safe) {
     if (state_ != HomingState::kSafe) enter(HomingState::kSafe, now, yaw);
-    transitioned = true;
   } else if (state_ == HomingState::kSafe) {
     enter(HomingState::kSearch, now, yaw);
-    transitioned = true;
-  }
-  const bool dock = c.home.standoff_m == 0.0;
-  switch (transitioned ? HomingState::kSafe : state_) {
-    case HomingState::kSearch:
-      if (seen) enter(HomingState::kAlign, now, yaw);
-      break;
-    case HomingState::kAlign:
-      if (!seen) {
-        enter(HomingState::kLost, now, yaw);
-      } else if (std::abs(bearing) <= c.align.tolerance_rad) {
-        if (!aligned_) {
-          aligned_ = true;
-          aligned_since_ns_ = now;
-        }
-        if (seconds(now - aligned_since_ns_) >= c.align.dwell_s) {
-          enter(HomingState::kHome, now, yaw);
-        }
-      } else {
-        aligned_ = false;
-      }
-      break;
-    case HomingState::kHome:
-      if (in.collision_adc > c.docked.collision_threshold_adc) {
-        enter(HomingState::kDocked, now, yaw);
-      } else if (!seen) {
-        // Docking: the camera loses the target at close range; keep going blind a while.
-        // Once this approach has been inside the blind range, a last estimate farther out
-        // does not cancel it: near the board a lone pattern, half out of the view, can put
-        // the estimate back out (scenario D: 1.18 m after 1.03 m, then lost -> LOST).
-        const bool may_go_blind = dock && closest_range_m_ <= c.home.dock_blind_range_m;
-        if (may_go_blind && !blind_) {
-          blind_ = true;
-          blind_since_ns_ = now;
-        }
-        if (!may_go_blind || seconds(now - blind_since_ns_) > c.home.dock_blind_timeout_s) {
-          enter(HomingState::kLost, now, yaw);
-        }
-      } else {
-        blind_ = false;
-      }
-      break;
-    case HomingState::kLost:
-      if (seen) {
-        enter(HomingState::kAlign, now, yaw);
-      } else if (seconds(now - lost_since_ns_) >= c.lost.timeout_s) {
-        enter(HomingState::kSearch, now, yaw);
-      }
-      break;
-    case HomingState::kDocked:
-    case HomingState::kSafe:
-      break;
+  } else {
+    switch (state_) {
+      case HomingState::kSearch:
+        leaveSearch(view, now, yaw);
+        break;
+      case HomingState::kAlign:
+        leaveAlign(view, now, yaw);
+        break;
+      case HomingState::kHome:
+        leaveHome(view, in, yaw);
+        break;
+      case HomingState::kDocked:
+        leaveDocked(in, yaw);
+        break;
+      case HomingState::kLost:
+        leaveLost(view, now, yaw);
+        break;
+      case HomingState::kSafe:
+        break;
+    }
   }
 
   // ---- Demands of the state.
-  double surge = 0.0;
-  double sway = 0.0;
-  bool thrusters_off = false;  // every command exactly 0
-  double fixed_heave = 0.0;
-  bool heave_fixed = false;  // heave set directly (surface), not by the depth PID
   const double time_in_state = seconds(now - state_since_ns_);
+  StateDemand d;
   switch (state_) {
-    case HomingState::kSearch: {
-      const double rate = c.search.yaw_rate_rad_s;
-      double lead = wrapPi(yaw_demand_rad_ + rate * dt_s - yaw);
-      lead = std::clamp(lead, -c.search.max_yaw_lead_rad, c.search.max_yaw_lead_rad);
-      if (std::isfinite(yaw)) yaw_demand_rad_ = wrapPi(yaw + lead);
-      if (std::isfinite(yaw)) {
-        turned_rad_ += wrapPi(yaw - last_yaw_rad_);
-        last_yaw_rad_ = yaw;
-      }
-      bool next_depth = false;
-      if (c.search.depth_step == DepthStep::kFullTurn) {
-        if (std::abs(turned_rad_) >= kTwoPi) {
-          next_depth = true;
-          turned_rad_ -= std::copysign(kTwoPi, turned_rad_);
-        }
-      } else if (seconds(now - depth_step_ns_) >= c.search.step_period_s) {
-        next_depth = true;
-        depth_step_ns_ = now;
-      }
-      if (next_depth) {
-        depth_index_ = static_cast<std::uint32_t>((depth_index_ + 1) % c.search.depths_m.size());
-      }
-      depth_demand_m_ = c.search.depths_m[depth_index_];
+    case HomingState::kSearch:
+      d = runSearch(now, yaw, dt_s);
       break;
-    }
     case HomingState::kAlign:
-      yaw_demand_rad_ = wrapPi(yaw + bearing);
-      if (c.home.track_target_depth)
-        depth_demand_m_ = clampDepth(target_depth + c.home.depth_offset_m);
+      d = runAlign(view, yaw);
       break;
     case HomingState::kHome:
-      if (seen) {
-        yaw_demand_rad_ = wrapPi(yaw + bearing);
-        if (c.home.track_target_depth) {
-          depth_demand_m_ = clampDepth(target_depth + c.home.depth_offset_m);
-        }
-        // Range error as "-range towards -standoff": the PID's derivative acts on the range
-        // rate (braking while closing in) and its limits apply to the surge force as is.
-        const double pid = surge_pid_.update(-c.home.standoff_m, -range, dt_s);
-        const double gate =
-            std::abs(bearing) < c.home.max_bearing_for_surge_rad ? std::cos(bearing) : 0.0;
-        surge = gate * (dock ? std::max(pid, c.home.dock_min_surge_n) : pid);
-        sway = sway_pid_.update(0.0, -lateral, dt_s);
-        last_range_m_ = range;
-        closest_range_m_ = std::min(closest_range_m_, range);
-        last_surge_n_ = surge;
-      } else if (blind_) {
-        // Dead reckoning of the last half metre: the depth demand held; the line of sight
-        // keeps turning at its last rate (in a cross current the vehicle was turning to keep
-        // pointing at the target, and stopping that turn at the blind range let the current
-        // set the nose 0.1 m off the centre: scenario D); the last surge and sway forces,
-        // which were what held the vehicle against the current (crabbing and swaying) when
-        // the target was last seen.
-        yaw_demand_rad_ = wrapPi(yaw_demand_rad_ + los_rate_rad_s_ * dt_s);
-        surge = std::max(c.home.dock_min_surge_n, last_surge_n_);
-        sway = sway_pid_.output();
-      }
+      d = runHome(view, yaw, dt_s);
       break;
     case HomingState::kLost:
-      break;  // hold the yaw and depth demands, no surge or sway
+      d = runLost(now);
+      break;
     case HomingState::kDocked:
-      if (c.docked.action == DockedAction::kStop) {
-        thrusters_off = true;
-      } else if (c.docked.action == DockedAction::kBackOff && time_in_state < c.docked.backoff_s) {
-        surge = -c.docked.backoff_surge_n;
-      }
+      d = runDocked(time_in_state);
       break;
     case HomingState::kSafe:
-      if (fs.action == FailsafeAction::kSafeSurface) {
-        heave_fixed = true;
-        fixed_heave = -c.safe.surface_heave_n;
-      } else {
-        thrusters_off = true;
-      }
+      d = runSafe(fs);
       break;
   }
-  if (state_ != HomingState::kHome) last_range_m_ = seen ? range : last_range_m_;
-  // Pointing at a target that moves across the view (it is moved, or a current sets the
-  // vehicle sideways) is following a ramp: the yaw PID's derivative acts on the gyro rate and
-  // so resists the very turn it must make, leaving a lag of kd x rate / kp (measured in
-  // scenario D: 4.5-5 degrees all the way in, the nose 0.12 m off the centre at contact). Fed
-  // forward as kd x (line-of-sight rate), the derivative acts on the bearing's rate instead.
-  // The rate is the gyro's plus the bearing's change between tracker estimates (not between
-  // control steps, which may be a few ms apart), filtered.
-  const bool pointing = seen && (state_ == HomingState::kAlign || state_ == HomingState::kHome);
-  if (state_ == HomingState::kHome && blind_) {
-    // Docking blind: the last rate is kept (see HOME above).
-  } else if (!pointing) {
-    los_valid_ = false;
-    los_rate_rad_s_ = 0.0;
-  } else if (!los_valid_) {
-    los_valid_ = true;
-    last_bearing_rad_ = bearing;
-    last_estimate_ns_ = t.t_ns;
-  } else if (t.t_ns > last_estimate_ns_) {
-    const double dt_e = seconds(t.t_ns - last_estimate_ns_);
-    const double raw = in.attitude.yaw_rate_rad_s + wrapPi(bearing - last_bearing_rad_) / dt_e;
-    if (std::isfinite(raw)) {
-      los_rate_rad_s_ += dt_e / (kLosRateFilterS + dt_e) * (raw - los_rate_rad_s_);
-      los_rate_rad_s_ = std::clamp(los_rate_rad_s_, -kMaxLosRateRadS, kMaxLosRateRadS);
-    }
-    last_bearing_rad_ = bearing;
-    last_estimate_ns_ = t.t_ns;
-  }
+  if (state_ != HomingState::kHome && view.seen) last_range_m_ = view.range_m;
+  updateLosRate(view, in);
   // A non-finite yaw sample (a bad IMU frame) must not stick in the held demand.
   if (!std::isfinite(yaw_demand_rad_)) yaw_demand_rad_ = std::isfinite(yaw) ? yaw : 0.0;
 
   out.state = state_;
   out.yaw_demand_rad = yaw_demand_rad_;
   out.depth_demand_m = depth_demand_m_;
-  out.target_seen = seen;
-  out.bearing_rad = seen ? bearing : 0.0;
-  out.range_m = seen ? range : 0.0;
+  out.target_seen = view.seen;
+  out.bearing_rad = view.bearing_rad;
+  out.range_m = view.range_m;
   out.search_depth_index = depth_index_;
   out.time_in_state_s = time_in_state;
 
   heave_demand_fraction_ = 0.0;
-  if (thrusters_off) {
+  if (d.thrusters_off) {
     // Kill, SAFE stop, DOCKED stop: exactly zero, no rate limit, no allocation rounding.
     resetPids();
     return out;
   }
   Wrench w = Wrench::Zero();
-  if (heave_fixed) {
+  if (d.heave_fixed) {
     resetPids();
-    w[kHeave] = fixed_heave;
+    w[kHeave] = d.fixed_heave_n;
   } else {
     w[kYaw] = yaw_pid_.updateWithRate(yaw_demand_rad_, yaw, in.attitude.yaw_rate_rad_s, dt_s,
                                       yaw_pid_.config().kd * los_rate_rad_s_);
@@ -388,8 +496,8 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
     } else {
       w[kHeave] = depth_pid_.update(depth_demand_m_, in.depth_m, dt_s);
     }
-    w[kSurge] = surge;
-    w[kSway] = sway;
+    w[kSurge] = d.surge_n;
+    w[kSway] = d.sway_n;
     const double limit =
         std::max(std::abs(c.depth_pid.output_min), std::abs(c.depth_pid.output_max));
     heave_demand_fraction_ = limit > 0.0 ? w[kHeave] / limit : 0.0;

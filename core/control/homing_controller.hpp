@@ -91,9 +91,12 @@ struct ControllerOutput {
 //   HOME    keep yawing at the target, sway to centre it, surge to hold home.standoff_m
 //           (0: DOCK, approach with at least home.dock_min_surge_n until contact).
 //           -> DOCKED when collision_adc > docked.collision_threshold_adc; -> LOST.
-//   DOCKED  docked.action: stop, hold, or back off then hold. Stays until reset().
-//   LOST    hold heading and depth, no surge/sway. -> ALIGN if seen again; -> SEARCH after
-//           lost.timeout_s.
+//   DOCKED  docked.action: press (the default: keep the bumper on the board with
+//           docked.press_surge_n, heading and depth held, no sway), stop, hold,
+//           or back off then hold. Stays until reset(), a failsafe, or (press only) contact
+//           lost for more than docked.contact_loss_s -> LOST, backing off first.
+//   LOST    hold heading and depth, no surge/sway (after a lost dock: reverse for
+//           docked.backoff_s first). -> ALIGN if seen again; -> SEARCH after lost.timeout_s.
 //   SAFE    a failsafe tripped (see Failsafe for the precedence): thrusters zero (kill: at
 //           once, every command exactly 0) or surface (up-thrust). -> SEARCH when every cause
 //           has cleared (a latched one needs clearFailsafeLatches()).
@@ -118,6 +121,44 @@ class HomingController {
 
  private:
   HomingController(const ControllerConfig& config, const ThrusterAllocator& allocator);
+
+  // The target as this step sees it, in the level frame (see step()).
+  struct TargetView {
+    bool seen = false;
+    double bearing_rad = 0.0;
+    double range_m = 0.0;  // horizontal
+    double lateral_m = 0.0;
+    double target_depth_m = 0.0;
+  };
+  // What a state asks of the thrusters this step, besides the yaw and depth demands.
+  struct StateDemand {
+    double surge_n = 0.0;
+    double sway_n = 0.0;
+    bool thrusters_off = false;  // every command exactly 0
+    bool heave_fixed = false;    // heave set directly (surface), not by the depth PID
+    double fixed_heave_n = 0.0;
+  };
+
+  [[nodiscard]] TargetView viewOf(const ControllerInputs& in) const;
+  [[nodiscard]] double clampDepth(double depth_m) const;
+
+  // Transitions out of each state (at most one per step).
+  void leaveSearch(const TargetView& v, std::int64_t now_ns, double yaw_rad);
+  void leaveAlign(const TargetView& v, std::int64_t now_ns, double yaw_rad);
+  void leaveHome(const TargetView& v, const ControllerInputs& in, double yaw_rad);
+  void leaveDocked(const ControllerInputs& in, double yaw_rad);
+  void leaveLost(const TargetView& v, std::int64_t now_ns, double yaw_rad);
+
+  // The control law of each state.
+  StateDemand runSearch(std::int64_t now_ns, double yaw_rad, double dt_s);
+  StateDemand runAlign(const TargetView& v, double yaw_rad);
+  StateDemand runHome(const TargetView& v, double yaw_rad, double dt_s);
+  StateDemand runDocked(double time_in_state_s);
+  StateDemand runLost(std::int64_t now_ns) const;
+  [[nodiscard]] StateDemand runSafe(const FailsafeStatus& fs) const;
+
+  // The line of sight's turn rate, fed forward to the yaw PID.
+  void updateLosRate(const TargetView& v, const ControllerInputs& in);
 
   void enter(HomingState s, std::int64_t now_ns, double yaw_rad);
   void resetPids();
@@ -153,8 +194,12 @@ class HomingController {
   double closest_range_m_ = 0.0;  // the closest range seen since entering HOME
   std::int64_t blind_since_ns_ = 0;
   bool blind_ = false;
+
+  // DOCKED (press): the last step with the ADC above the threshold.
+  std::int64_t contact_ns_ = 0;
   // LOST
   std::int64_t lost_since_ns_ = 0;
+  std::int64_t backoff_until_ns_ = 0;  // reversing until then (after a lost dock)
   // ALIGN, HOME: the line of sight's turn rate (world frame, rad/s), low-pass filtered, fed
   // forward to the yaw PID (see step()).
   double los_rate_rad_s_ = 0.0;

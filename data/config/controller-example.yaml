@@ -27,7 +27,9 @@ home:
   dock_blind_timeout_s: 5.0
 docked:
   collision_threshold_adc: 300
-  action: hold           # stop | hold | back_off
+  action: press          # press | stop | hold | back_off
+  press_surge_n: 1.5     # press: forward force that keeps the bumper on the board
+  contact_loss_s: 2.0    # press: no contact this long -> back off (below), LOST, re-approach
   backoff_surge_n: 10.0
   backoff_s: 3.0
 lost:

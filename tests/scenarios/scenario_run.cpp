@@ -6,6 +6,7 @@
 //   (range, bearing, nose distance) and the tracker's estimate; writes the telemetry CSV
 //   (and the plots) to DIR when given; --set overrides a service parameter (tuning
 //   experiments; `--set help` lists them). A tool for looking into a scenario, not a test.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +44,12 @@ const std::map<std::string, Setter>& setters() {
       {"depth.kp", [](P& p, double v) { p.controller.depth_pid.kp = v; }},
       {"dock_min_surge", [](P& p, double v) { p.controller.home.dock_min_surge_n = v; }},
       {"blind_range", [](P& p, double v) { p.controller.home.dock_blind_range_m = v; }},
+      {"dock_final_surge", [](P& p, double v) { p.controller.home.dock_final_surge_n = v; }},
+      {"press_surge", [](P& p, double v) { p.controller.docked.press_surge_n = v; }},
+      {"docked_action",  // 0 press, 1 stop, 2 hold, 3 back off
+       [](P& p, double v) {
+         p.controller.docked.action = static_cast<ssl::control::DockedAction>(static_cast<int>(v));
+       }},
       {"blind_timeout", [](P& p, double v) { p.controller.home.dock_blind_timeout_s = v; }},
       {"max_bearing_surge",
        [](P& p, double v) { p.controller.home.max_bearing_for_surge_rad = v; }},
@@ -142,6 +149,18 @@ int main(int argc, char** argv) {
     if (s.state == control::HomingState::kDocked) {
       std::printf("summary: DOCKED at %.2f s, ADC %d, nose to target centre %.3f m\n", s.t_s,
                   s.collision_adc, s.nose_to_target_m);
+      // The 10 s after it (the scenario tests' hold): samples DOCKED, in contact, worst nose.
+      int n = 0, docked = 0, contact = 0;
+      double worst = 0.0;
+      for (const scenarios::Sample& h : run->samples) {
+        if (h.t_s < s.t_s || h.t_s > s.t_s + 10.0) continue;
+        ++n;
+        docked += h.state == control::HomingState::kDocked ? 1 : 0;
+        contact += h.collision_adc > 300 ? 1 : 0;
+        worst = std::max(worst, h.nose_to_target_m);
+      }
+      std::printf("summary: 10 s from the dock: %d/%d DOCKED, %d in contact, nose <= %.3f m\n",
+                  docked, n, contact, worst);
       break;
     }
   }

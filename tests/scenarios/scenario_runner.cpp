@@ -168,6 +168,8 @@ void applyStarbugTuning(service::ServiceParams& params) {
   c.surge_pid.output_max = 8.0;
   c.home.dock_min_surge_n = 5.0;
   c.home.dock_blind_range_m = 1.1;
+  c.home.dock_final_range_m = 2.0;
+  c.home.dock_final_surge_n = 2.5;
   c.yaw_pid.kp = 20.0;
   c.yaw_pid.ki = 2.0;
   c.yaw_pid.kd = 12.0;
@@ -263,6 +265,10 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
       s.true_bearing_rad = wrapPi(std::atan2(d.y(), d.x()) - heading(q));
       s.nose_to_target_m = truth.nose_to_target_m;
       s.nose_in_target_m = truth.target.T_world_target.inverse() * (p + q * nose_body);
+      s.bumper_compression_m = truth.contact.compression_m;
+      const Eigen::Vector3d nose_v_world =
+          q * (truth.vehicle.v_body_m_s + truth.vehicle.w_body_rad_s.cross(nose_body));
+      s.nose_speed_into_board_m_s = nose_v_world.dot(truth.target.T_world_target.linear().col(2));
     }
     if (r.track_status != tracking::TrackStatus::kNoTarget) {
       const double to_target = s.target_present

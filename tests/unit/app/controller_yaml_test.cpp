@@ -42,6 +42,8 @@ TEST(ControllerYaml, ExampleEqualsTheTestedConfiguration) {
   EXPECT_EQ(got.home.dock_min_surge_n, want.home.dock_min_surge_n);
   EXPECT_EQ(got.docked.collision_threshold_adc, 300);
   EXPECT_EQ(got.docked.action, want.docked.action);
+  EXPECT_EQ(got.docked.press_surge_n, want.docked.press_surge_n);
+  EXPECT_EQ(got.docked.contact_loss_s, want.docked.contact_loss_s);
   EXPECT_EQ(got.lost.timeout_s, want.lost.timeout_s);
   EXPECT_EQ(got.failsafe.imu_timeout_s, want.failsafe.imu_timeout_s);
   EXPECT_EQ(got.failsafe.sensor_silent_action, want.failsafe.sensor_silent_action);

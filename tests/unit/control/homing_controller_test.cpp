@@ -242,15 +242,76 @@ TEST(HomingController, HomeGoesToDockedWhenTheCollisionAdcExceedsTheThreshold) {
             HomingState::kHome);
   EXPECT_EQ(sim.step([](ControllerInputs& in) { in.collision_adc = 301; }).state,
             HomingState::kDocked);
-  // DOCKED is final: the target disappearing does not change it.
+  // While the bumper reads contact, DOCKED stays: the target disappearing from the camera
+  // (it always does this close) does not change it.
   sim.world.target_present = false;
-  sim.run(20.0);
-  EXPECT_EQ(sim.history.back().state, HomingState::kDocked);
+  for (int i = 0; i < 400; ++i) {
+    ASSERT_EQ(sim.step([](ControllerInputs& in) { in.collision_adc = 900; }).state,
+              HomingState::kDocked)
+        << "step " << i;
+  }
+}
+
+// stop, hold and back_off are final: DOCKED stays without contact until reset().
+TEST(HomingController, DockedIsFinalWithoutPress) {
+  for (const DockedAction action :
+       {DockedAction::kStop, DockedAction::kHold, DockedAction::kBackOff}) {
+    ControllerConfig c = testConfig();
+    c.docked.action = action;
+    Sim sim(c);
+    placeTarget(sim, 0.0, 3.0);
+    ASSERT_TRUE(sim.runUntil(HomingState::kHome, 5.0));
+    ASSERT_EQ(sim.step([](ControllerInputs& in) { in.collision_adc = 900; }).state,
+              HomingState::kDocked);
+    sim.world.target_present = false;
+    sim.run(20.0);
+    EXPECT_EQ(sim.history.back().state, HomingState::kDocked);
+    sim.controller().reset();
+    EXPECT_EQ(sim.step().state, HomingState::kSearch);
+  }
+}
+
+// press: contact that comes back within docked.contact_loss_s (a bounce) keeps DOCKED;
+// contact absent for longer ends it: LOST, reversing for backoff_s, then holding.
+TEST(HomingController, PressEndsOnALostContactAndBacksOff) {
+  ControllerConfig c = testConfig();
+  ASSERT_EQ(c.docked.action, DockedAction::kPress);  // the default
+  Sim sim(c);
+  placeTarget(sim, 0.0, 3.0);
+  ASSERT_TRUE(sim.runUntil(HomingState::kHome, 5.0));
+  const auto contact = [](ControllerInputs& in) { in.collision_adc = 900; };
+  const auto free = [](ControllerInputs& in) { in.collision_adc = 60; };
+  const auto& docked = sim.step(contact);
+  ASSERT_EQ(docked.state, HomingState::kDocked);
+  EXPECT_EQ(docked.out.wrench[kSurge], c.docked.press_surge_n);
+  sim.world.target_present = false;
+  const int loss_steps = static_cast<int>(std::floor(c.docked.contact_loss_s / c.period_s));
+  // A bounce just shorter than the limit, then contact again: still DOCKED, still pressing.
+  for (int i = 0; i < loss_steps; ++i) {
+    const auto& r = sim.step(free);
+    ASSERT_EQ(r.state, HomingState::kDocked) << "step " << i;
+    EXPECT_EQ(r.out.wrench[kSurge], c.docked.press_surge_n);
+  }
+  ASSERT_EQ(sim.step(contact).state, HomingState::kDocked);
+  // Now longer than the limit: LOST, with the reverse force.
+  int steps = 0;
+  while (sim.step(free).state == HomingState::kDocked) {
+    ASSERT_LE(++steps, loss_steps + 2);
+  }
+  EXPECT_GT(steps, loss_steps - 1);
+  EXPECT_EQ(sim.history.back().state, HomingState::kLost);
+  EXPECT_EQ(sim.history.back().out.wrench[kSurge], -c.docked.backoff_surge_n);
+  sim.run(c.docked.backoff_s - 0.1);
+  EXPECT_EQ(sim.history.back().state, HomingState::kLost);
+  EXPECT_EQ(sim.history.back().out.wrench[kSurge], -c.docked.backoff_surge_n);
+  sim.run(0.2);
+  EXPECT_EQ(sim.history.back().out.wrench[kSurge], 0.0);
+  EXPECT_LT(sim.plant.u, 0.0);  // it did move back
 }
 
 TEST(HomingController, DockedActions) {
   for (const DockedAction action :
-       {DockedAction::kStop, DockedAction::kHold, DockedAction::kBackOff}) {
+       {DockedAction::kPress, DockedAction::kStop, DockedAction::kHold, DockedAction::kBackOff}) {
     ControllerConfig c = testConfig();
     c.docked.action = action;
     Sim sim(c);
@@ -259,6 +320,9 @@ TEST(HomingController, DockedActions) {
     const auto& docked = sim.step([](ControllerInputs& in) { in.collision_adc = 900; });
     ASSERT_EQ(docked.state, HomingState::kDocked);
     switch (action) {
+      case DockedAction::kPress:
+        EXPECT_EQ(docked.out.wrench[kSurge], c.docked.press_surge_n);
+        break;
       case DockedAction::kStop:
         EXPECT_TRUE(allZero(docked.out));
         break;
@@ -545,9 +609,16 @@ TEST(HomingClosedLoop, TargetRemovedAndReplaced) {
   EXPECT_NEAR(sim.history.back().range_m, 2.0, 0.2);
 }
 
+// A board across the north axis at the target, the bumper touching (and the sensor reading
+// contact) from world.contact_m + 1 cm.
+void putBoard(Sim& sim) {
+  sim.plant.wall = true;
+  sim.plant.wall_north_m = sim.world.target_m.x() - sim.world.contact_m + 0.02;
+}
+
 // The paper's experiment C: stand-off 0 docks. The camera loses the target inside 0.4 m; the
 // controller keeps pushing (dock_min_surge_n) on the last heading until the collision sensor
-// reads contact, then DOCKED holds with no surge.
+// reads contact, then DOCKED presses the bumper on the board.
 TEST(HomingClosedLoop, StandoffZeroDocksOnContact) {
   ControllerConfig c = testConfig();
   c.home.standoff_m = 0.0;
@@ -557,12 +628,85 @@ TEST(HomingClosedLoop, StandoffZeroDocksOnContact) {
   ASSERT_TRUE(sim.runUntil(HomingState::kDocked, 60.0));
   const auto& rec = sim.history.back();
   EXPECT_LE(rec.range_m, 0.15 + 0.01);
-  EXPECT_EQ(rec.out.wrench[kSurge], 0.0);
+  EXPECT_EQ(rec.out.wrench[kSurge], c.docked.press_surge_n);
   // It never went through LOST on the way in, though the camera lost the target.
   bool lost = false;
   for (const auto& r : sim.history) lost = lost || r.state == HomingState::kLost;
   EXPECT_FALSE(lost);
   std::printf("[homing] docked at %.1f s\n", sim.nowS() - 1.0);
+}
+
+// A dock that holds: against a sprung bumper and a board in still water, DOCKED presses for
+// 20 s with the bumper in contact (after at most one bounce shorter than contact_loss_s)
+// and the nose within 0.1 m of where it touched (the scenarios' criterion, over twice their
+// 10 s). `hold` (heading and depth, no surge), the old default, lets the bumper's spring push
+// the vehicle off the board while the state reads DOCKED.
+// In a 0.15 m/s cross current neither holds (printed, not asserted: the controller has no
+// estimate of the current, and the board no friction; issue 16's current estimate is the
+// missing part): press drifts 0.43 m along the board and loses contact.
+TEST(HomingClosedLoop, PressHoldsTheDockAgainstTheBumper) {
+  struct Case {
+    DockedAction action;
+    double current_east_m_s;
+  };
+  for (const Case k : {Case{DockedAction::kPress, 0.0}, Case{DockedAction::kPress, 0.15},
+                       Case{DockedAction::kHold, 0.0}, Case{DockedAction::kHold, 0.15}}) {
+    ControllerConfig c = testConfig();
+    c.home.standoff_m = 0.0;
+    c.docked.action = k.action;
+    Sim sim(c);
+    sim.plant.current_m_s = {0.0, k.current_east_m_s};
+    placeTarget(sim, 0.0, 5.0);
+    putBoard(sim);
+    ASSERT_TRUE(sim.runUntil(HomingState::kDocked, 60.0));
+    const double east_at_contact = sim.plant.east_m;
+    int in_contact = 0;
+    int docked = 0;
+    double worst_drift_m = 0.0;
+    const int steps = static_cast<int>(std::llround(20.0 / c.period_s));
+    for (int i = 0; i < steps; ++i) {
+      const auto& r = sim.step();
+      docked += r.state == HomingState::kDocked ? 1 : 0;
+      in_contact += sim.inputs().collision_adc > c.docked.collision_threshold_adc ? 1 : 0;
+      worst_drift_m = std::max(worst_drift_m, std::abs(sim.plant.east_m - east_at_contact));
+    }
+    std::printf(
+        "[homing] %s, current %.2f m/s: 20 s after contact: %d/%d steps in contact, "
+        "%d DOCKED, drift along the board <= %.3f m\n",
+        k.action == DockedAction::kPress ? "press" : "hold", k.current_east_m_s, in_contact, steps,
+        docked, worst_drift_m);
+    if (k.current_east_m_s != 0.0) continue;
+    if (k.action == DockedAction::kPress) {
+      EXPECT_GE(in_contact, steps - static_cast<int>(c.docked.contact_loss_s / c.period_s));
+      EXPECT_EQ(docked, steps);
+      EXPECT_LE(worst_drift_m, 0.1);
+    } else {
+      EXPECT_LT(in_contact, steps / 2) << "hold kept contact: the test's bumper does not push";
+    }
+  }
+}
+
+// Pushed off the board for good (the board moves away 1 m): the dock ends after
+// contact_loss_s, the vehicle backs off, sees the target again and docks again.
+TEST(HomingClosedLoop, PressRedocksAfterTheContactIsLost) {
+  ControllerConfig c = testConfig();
+  c.home.standoff_m = 0.0;
+  Sim sim(c);
+  placeTarget(sim, 0.0, 5.0);
+  putBoard(sim);
+  ASSERT_TRUE(sim.runUntil(HomingState::kDocked, 60.0));
+  sim.run(3.0);
+  ASSERT_EQ(sim.history.back().state, HomingState::kDocked);
+  sim.world.target_m.x() += 1.0;
+  putBoard(sim);
+  ASSERT_TRUE(sim.runUntil(HomingState::kLost, c.docked.contact_loss_s + 15.0));
+  const double lost_s = sim.nowS();
+  ASSERT_TRUE(sim.runUntil(HomingState::kDocked, 60.0)) << "not docked again";
+  std::printf("[homing] contact lost: LOST %.1f s later... docked again after %.1f s\n",
+              c.docked.contact_loss_s, sim.nowS() - lost_s);
+  sim.run(5.0);
+  EXPECT_EQ(sim.history.back().state, HomingState::kDocked);
+  EXPECT_LE(sim.history.back().range_m, sim.world.contact_m);
 }
 
 // The field trial's failure: docking in a current. A 0.15 m/s cross current: the sway loop

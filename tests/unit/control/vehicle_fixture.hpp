@@ -66,12 +66,36 @@ struct Plant {
   double north_m = 0.0, east_m = 0.0, depth_m = 1.0, yaw_rad = 0.0;
   double u = 0.0, v = 0.0, w = 0.0, r = 0.0;
 
+  // An optional board across the north axis (a wall facing south at north = wall_north_m):
+  // a sprung bumper (bumper_n_per_m over bumper_travel_m before the wall) and a stiff hull
+  // behind it push the vehicle back south; there is no friction along the wall.
+  bool wall = false;
+  double wall_north_m = 0.0;
+  double bumper_travel_m = 0.03;
+  double bumper_n_per_m = 30.0;
+  double hull_n_per_m = 3000.0;
+  double contact_damping_n_s_per_m = 150.0;  // on the speed into the wall, while touching
+
+  [[nodiscard]] double wallForceNorth() const {
+    if (!wall) return 0.0;
+    const double into = north_m - (wall_north_m - bumper_travel_m);
+    if (into <= 0.0) return 0.0;
+    const double north_speed = u * std::cos(yaw_rad) - v * std::sin(yaw_rad) + current_m_s.x();
+    const double push = bumper_n_per_m * std::min(into, bumper_travel_m) +
+                        hull_n_per_m * std::max(into - bumper_travel_m, 0.0) +
+                        contact_damping_n_s_per_m * north_speed;
+    return -std::max(push, 0.0);  // contact never pulls
+  }
+
   void step(const Wrench& tau, double dt_s) {
     const int n = 10;
     const double h = dt_s / n;
     for (int i = 0; i < n; ++i) {
-      u += h * (tau[kSurge] - drag_n_per_m_s * u) / mass_kg;
-      v += h * (tau[kSway] - drag_n_per_m_s * v) / mass_kg;
+      const double f_north = wallForceNorth();
+      const double f_surge = f_north * std::cos(yaw_rad);
+      const double f_sway = -f_north * std::sin(yaw_rad);
+      u += h * (tau[kSurge] + f_surge - drag_n_per_m_s * u) / mass_kg;
+      v += h * (tau[kSway] + f_sway - drag_n_per_m_s * v) / mass_kg;
       w += h * (tau[kHeave] - buoyancy_n - drag_n_per_m_s * w) / mass_kg;
       r += h * (tau[kYaw] - yaw_drag_n_m_per_rad_s * r) / inertia_kg_m2;
       const double cy = std::cos(yaw_rad);
@@ -101,7 +125,8 @@ struct World {
   double half_fov_rad = 40.0 * kPi / 180.0;
   double min_visible_m = 0.4;  // closer, the camera cannot see the whole pattern
   double max_visible_m = 8.0;
-  double contact_m = 0.15;  // the collision sensor touches at this range
+  double contact_m = 0.15;          // the collision sensor touches at this range
+  double board_half_width_m = 0.3;  // with Plant::wall: the board's extent across north
 };
 
 struct Record {
@@ -149,8 +174,14 @@ class Sim {
       in.target.confidence = 0.9;
       in.target.t_ns = now_ns_;
     }
-    in.collision_adc = world.target_present && range <= world.contact_m ? collision_adc_contact
-                                                                        : collision_adc_free;
+    // With a board: contact while the bumper touches it and the nose is over it; without,
+    // within contact_m of the target.
+    const bool touching =
+        plant.wall ? plant.north_m >= plant.wall_north_m - plant.bumper_travel_m + 0.01 &&
+                         std::abs(plant.east_m - world.target_m.y()) <= world.board_half_width_m
+                   : range <= world.contact_m;
+    in.collision_adc =
+        world.target_present && touching ? collision_adc_contact : collision_adc_free;
     return in;
   }
 
