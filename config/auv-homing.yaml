@@ -52,8 +52,6 @@ controller:               # app/config/controller_yaml.hpp; the allocation comes
     # the same values, tests/scenarios/scenario_runner.cpp applyStarbugTuning):
     dock_min_surge_n: 5.0   # 10 N pitches the hull past the camera's view (Munk moment)
     dock_blind_range_m: 1.1 # the patterns leave the view ~0.45 m from the board
-    dock_final_range_m: 2.0 # the last 2 m at <= 2.5 N: the bumper touches at <= 0.3 m/s
-    dock_final_surge_n: 2.5
   surge_pid: {output_min: -8.0, output_max: 8.0}   # ~0.47 m/s: faster pitches it nose-up
   yaw_pid: {kp: 20.0, ki: 2.0, kd: 12.0}           # stiff against current and Munk yaw moment
   docked: {collision_threshold_adc: 300, action: press}   # keep the bumper on the board

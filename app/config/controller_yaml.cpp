@@ -303,7 +303,9 @@ class Reader {
                              num("dock_blind_range_m", &c->home.dock_blind_range_m),
                              num("dock_blind_timeout_s", &c->home.dock_blind_timeout_s),
                              num("dock_final_range_m", &c->home.dock_final_range_m),
-                             num("dock_final_surge_n", &c->home.dock_final_surge_n)}),
+                             num("dock_contact_speed_m_s", &c->home.dock_contact_speed_m_s),
+                             num("dock_speed_gain_n_per_m", &c->home.dock_speed_gain_n_per_m),
+                             num("dock_current_gain_n_per_m", &c->home.dock_current_gain_n_per_m)}),
             section("docked", {{"collision_threshold_adc",
                                 [this, c](const YAML::Node& n, const std::string& f, int l) {
                                   return integer(n, f, l, &c->docked.collision_threshold_adc);

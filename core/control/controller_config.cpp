@@ -140,7 +140,10 @@ Status ControllerConfig::validate() const {
   SSL_CHECK(detail::requireNonNegative(home.dock_blind_range_m, "home.dock_blind_range_m"));
   SSL_CHECK(detail::requireNonNegative(home.dock_blind_timeout_s, "home.dock_blind_timeout_s"));
   SSL_CHECK(detail::requireNonNegative(home.dock_final_range_m, "home.dock_final_range_m"));
-  SSL_CHECK(detail::requireNonNegative(home.dock_final_surge_n, "home.dock_final_surge_n"));
+  SSL_CHECK(detail::requireNonNegative(home.dock_contact_speed_m_s, "home.dock_contact_speed_m_s"));
+  SSL_CHECK(detail::requirePositive(home.dock_speed_gain_n_per_m, "home.dock_speed_gain_n_per_m"));
+  SSL_CHECK(
+      detail::requireNonNegative(home.dock_current_gain_n_per_m, "home.dock_current_gain_n_per_m"));
 
   if (docked.collision_threshold_adc < 0) {
     return Error{"docked.collision_threshold_adc: must be >= 0, got " +

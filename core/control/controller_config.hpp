@@ -60,12 +60,25 @@ struct HomeConfig {
   // keep the last heading and depth and that surge for up to dock_blind_timeout_s.
   double dock_blind_range_m = 0.6;
   double dock_blind_timeout_s = 5.0;
-  // DOCK only: the last stretch is slow, so the bumper touches at a speed it can take and the
-  // vehicle does not bounce off (the scenarios ask <= 0.3 m/s; the Starbug touched at 0.47 m/s
-  // with its 8 N approach): within dock_final_range_m the surge force is at most
-  // dock_final_surge_n (N; 0: no cap), seen or blind.
-  double dock_final_range_m = 0.0;
-  double dock_final_surge_n = 0.0;
+  // DOCK only: the last stretch is slow, so the bumper touches at a speed it takes without
+  // bouncing off (the scenarios ask <= 0.3 m/s; the simulated Starbug touched at 0.47 m/s
+  // with its 8 N approach). Within dock_final_range_m a governor caps the surge force so
+  // that the closing speed (the range's rate, from the tracker's estimates) stays at
+  // dock_contact_speed_m_s (0: off): a PI law, dock_speed_gain_n_per_m N per m/s of speed
+  // error, integral time 4 s. A speed, not a force: a fixed small force also makes no
+  // headway when a cross current makes the vehicle crab (tried: 2.5 N in scenario D stalled
+  // 0.35 m from the board). The cap may go negative (braking). Blind, the cap stays where it
+  // was last seen, floored at docked.press_surge_n.
+  double dock_final_range_m = 2.5;
+  double dock_contact_speed_m_s = 0.25;
+  double dock_speed_gain_n_per_m = 40.0;
+  // DOCK only, within dock_final_range_m: the cross current's sway force, learnt by
+  // integrating the vehicle's drift across the line of sight (-range x its turn rate, m/s)
+  // with this gain (N per m/s, per s; 0: off), added to the sway PID's force and kept blind
+  // and while DOCKED. Only there: farther out the line of sight also turns while the vehicle
+  // centres itself, which this would learn as a current (tried on the whole approach:
+  // scenario C, in still water, slid 0.2-0.8 m along the board while DOCKED).
+  double dock_current_gain_n_per_m = 8.0;
 };
 
 struct DockedConfig {
@@ -78,8 +91,9 @@ struct DockedConfig {
   // kPress: the forward force (N, > 0) that keeps the bumper compressed. Small: it must beat
   // the bumper's spring (0.9 N at full travel on the simulated Starbug), and any heading
   // error to the board's normal turns a part of it into a push along the board (the contact
-  // has no friction in the simulator): on scenario C the nose slid 0.14 m in 10 s at 3 N,
-  // 0.05 m at 1.5 N.
+  // has no friction in the simulator): on scenario C the nose slid 0.14 m in 10 s at 3 N;
+  // at 1.5 N, 0.04-0.14 m over the three seeds (1 N, no better, leaves little margin over
+  // the spring: the unit tests' plant bounced off and lost the contact).
   double press_surge_n = 1.5;
   // kPress: contact (ADC above the threshold) absent for longer than this (s) ends the dock:
   // the vehicle backs off (backoff_surge_n for backoff_s) in LOST and re-approaches when it

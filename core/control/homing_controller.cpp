@@ -92,6 +92,11 @@ void HomingController::enter(HomingState s, std::int64_t now_ns, double yaw_rad)
       break;
     case HomingState::kHome:
       blind_ = false;
+      closing_valid_ = false;
+      closing_speed_m_s_ = 0.0;
+      current_sway_n_ = 0.0;
+      surge_cap_n_ = std::numeric_limits<double>::infinity();
+      speed_integral_n_ = std::numeric_limits<double>::infinity();
       last_surge_n_ = 0.0;
       closest_range_m_ = std::numeric_limits<double>::infinity();
       surge_pid_.reset();
@@ -137,6 +142,7 @@ HomingController::TargetView HomingController::viewOf(const ControllerInputs& in
     v.target_depth_m = 0.0;
   }
   v.lateral_m = v.range_m * std::sin(v.bearing_rad);
+  v.t_ns = t.t_ns;
   return v;
 }
 
@@ -258,10 +264,19 @@ HomingController::StateDemand HomingController::runHome(const TargetView& v, dou
     const double gate =
         std::abs(v.bearing_rad) < h.max_bearing_for_surge_rad ? std::cos(v.bearing_rad) : 0.0;
     d.surge_n = gate * (dock ? std::max(pid, h.dock_min_surge_n) : pid);
-    if (dock && h.dock_final_surge_n > 0.0 && v.range_m <= h.dock_final_range_m) {
-      d.surge_n = std::min(d.surge_n, h.dock_final_surge_n);
-    }
+    if (dock) d.surge_n = governSurge(v, d.surge_n, dt_s);
     d.sway_n = sway_pid_.update(0.0, -v.lateral_m, dt_s);
+    if (dock && v.range_m <= h.dock_final_range_m && los_valid_) {
+      // The last stretch: pointed at the target and slowed, the line of sight turns only when
+      // something carries the vehicle across it, -range x rate m/s (> 0: to the right): a
+      // cross current. The sway force that stops it is learnt (integrated) and kept blind
+      // and while DOCKED, where the camera sees nothing.
+      current_sway_n_ = std::clamp(
+          current_sway_n_ + h.dock_current_gain_n_per_m * v.range_m * los_rate_rad_s_ * dt_s,
+          config_.sway_pid.output_min, config_.sway_pid.output_max);
+    }
+    d.sway_n = std::clamp(d.sway_n + current_sway_n_, config_.sway_pid.output_min,
+                          config_.sway_pid.output_max);
     last_range_m_ = v.range_m;
     closest_range_m_ = std::min(closest_range_m_, v.range_m);
     last_surge_n_ = d.surge_n;
@@ -274,12 +289,49 @@ HomingController::StateDemand HomingController::runHome(const TargetView& v, dou
     // the target was last seen.
     yaw_demand_rad_ = wrapPi(yaw_demand_rad_ + los_rate_rad_s_ * dt_s);
     d.surge_n = std::max(h.dock_min_surge_n, last_surge_n_);
-    if (h.dock_final_surge_n > 0.0 && closest_range_m_ <= h.dock_final_range_m) {
-      d.surge_n = std::min(d.surge_n, h.dock_final_surge_n);
+    if (std::isfinite(surge_cap_n_)) {
+      // Governed: the cap as last seen, but never less than the press force, so a cap that
+      // was braking at the last sighting cannot back the vehicle away from a board it no
+      // longer sees.
+      d.surge_n = std::max(std::min(d.surge_n, surge_cap_n_), config_.docked.press_surge_n);
     }
-    d.sway_n = sway_pid_.output();
+    d.sway_n = std::clamp(sway_pid_.output() + current_sway_n_, config_.sway_pid.output_min,
+                          config_.sway_pid.output_max);
   }
   return d;
+}
+
+double HomingController::governSurge(const TargetView& v, double surge_n, double dt_s) {
+  constexpr double kClosingFilterS = 0.5;  // a few tracker updates: the range is noisy
+  const HomeConfig& h = config_.home;
+  if (!closing_valid_) {
+    closing_valid_ = true;
+    closing_range_m_ = v.range_m;
+    closing_t_ns_ = v.t_ns;
+  } else if (v.t_ns > closing_t_ns_) {
+    const double dt_e = seconds(v.t_ns - closing_t_ns_);
+    const double raw = (closing_range_m_ - v.range_m) / dt_e;
+    if (std::isfinite(raw)) {
+      closing_speed_m_s_ += dt_e / (kClosingFilterS + dt_e) * (raw - closing_speed_m_s_);
+    }
+    closing_range_m_ = v.range_m;
+    closing_t_ns_ = v.t_ns;
+  }
+  if (h.dock_contact_speed_m_s <= 0.0 || v.range_m > h.dock_final_range_m) return surge_n;
+  // A PI law on the speed error: the integral starts from the force of the moment
+  // (bumpless) and its time constant, kIntegralS, is a few times the vehicle's speed
+  // response (an integral alone, tried first, oscillated: braking at -2.4 N to 0.1 m/s,
+  // then 7.2 N again into the blind stretch, touching at 0.35 m/s in scenario C). Negative
+  // values brake: the vehicle's momentum outlasts a cut in thrust.
+  constexpr double kIntegralS = 4.0;
+  const double lo = config_.surge_pid.output_min;
+  const double hi = config_.surge_pid.output_max;
+  const double error = h.dock_contact_speed_m_s - closing_speed_m_s_;
+  if (!std::isfinite(speed_integral_n_)) speed_integral_n_ = surge_n;
+  speed_integral_n_ =
+      std::clamp(speed_integral_n_ + h.dock_speed_gain_n_per_m / kIntegralS * error * dt_s, lo, hi);
+  surge_cap_n_ = std::clamp(speed_integral_n_ + h.dock_speed_gain_n_per_m * error, lo, hi);
+  return std::min(surge_n, surge_cap_n_);
 }
 
 HomingController::StateDemand HomingController::runDocked(double time_in_state_s) {
@@ -292,6 +344,7 @@ HomingController::StateDemand HomingController::runDocked(double time_in_state_s
       // board (scenario C in still water: 0.13 m in 10 s). Against a cross current this
       // does not hold (see docs/architecture.md, Controller: DOCKED).
       d.surge_n = c.press_surge_n;
+      d.sway_n = current_sway_n_;
 
       break;
     case DockedAction::kStop:

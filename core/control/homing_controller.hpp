@@ -129,6 +129,7 @@ class HomingController {
     double range_m = 0.0;  // horizontal
     double lateral_m = 0.0;
     double target_depth_m = 0.0;
+    std::int64_t t_ns = 0;  // the estimate's time
   };
   // What a state asks of the thrusters this step, besides the yaw and depth demands.
   struct StateDemand {
@@ -153,6 +154,8 @@ class HomingController {
   StateDemand runSearch(std::int64_t now_ns, double yaw_rad, double dt_s);
   StateDemand runAlign(const TargetView& v, double yaw_rad);
   StateDemand runHome(const TargetView& v, double yaw_rad, double dt_s);
+  // The last stretch's speed governor: the surge force capped to hold the closing speed.
+  double governSurge(const TargetView& v, double surge_n, double dt_s);
   StateDemand runDocked(double time_in_state_s);
   StateDemand runLost(std::int64_t now_ns) const;
   [[nodiscard]] StateDemand runSafe(const FailsafeStatus& fs) const;
@@ -194,6 +197,16 @@ class HomingController {
   double closest_range_m_ = 0.0;  // the closest range seen since entering HOME
   std::int64_t blind_since_ns_ = 0;
   bool blind_ = false;
+  // HOME (dock): the closing speed (m/s, filtered, from the estimates' ranges) and the surge
+  // cap of the last stretch's speed governor (infinite until it acts).
+  double closing_speed_m_s_ = 0.0;
+  double closing_range_m_ = 0.0;
+  std::int64_t closing_t_ns_ = 0;
+  bool closing_valid_ = false;
+  double surge_cap_n_ = 0.0;
+  // HOME (dock), DOCKED: the sway force learnt against the cross current in the last stretch.
+  double current_sway_n_ = 0.0;
+  double speed_integral_n_ = 0.0;
 
   // DOCKED (press): the last step with the ADC above the threshold.
   std::int64_t contact_ns_ = 0;

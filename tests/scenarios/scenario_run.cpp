@@ -44,7 +44,11 @@ const std::map<std::string, Setter>& setters() {
       {"depth.kp", [](P& p, double v) { p.controller.depth_pid.kp = v; }},
       {"dock_min_surge", [](P& p, double v) { p.controller.home.dock_min_surge_n = v; }},
       {"blind_range", [](P& p, double v) { p.controller.home.dock_blind_range_m = v; }},
-      {"dock_final_surge", [](P& p, double v) { p.controller.home.dock_final_surge_n = v; }},
+      {"dock_final_range", [](P& p, double v) { p.controller.home.dock_final_range_m = v; }},
+      {"dock_contact_speed", [](P& p, double v) { p.controller.home.dock_contact_speed_m_s = v; }},
+      {"dock_current_gain",
+       [](P& p, double v) { p.controller.home.dock_current_gain_n_per_m = v; }},
+      {"dock_speed_gain", [](P& p, double v) { p.controller.home.dock_speed_gain_n_per_m = v; }},
       {"press_surge", [](P& p, double v) { p.controller.docked.press_surge_n = v; }},
       {"docked_action",  // 0 press, 1 stop, 2 hold, 3 back off
        [](P& p, double v) {
@@ -134,14 +138,16 @@ int main(int argc, char** argv) {
     std::printf(
         "%7.2f %-6s %s range %5.2f brg %6.1f nose %5.2f | %-9s lm %d conf %.2f est (%5.2f %5.2f "
         "%5.2f) true (%5.2f %5.2f %5.2f) err %5.2f%s adc %d | depth %.2f/%.2f true %.2f pitch %.1f "
-        "X %.1f Y %.1f Z %.1f N %.1f\n",
+        "X %.1f Y %.1f Z %.1f N %.1f | nose on board (%.3f %.3f %.3f) bumper %.3f\n",
         s.t_s, control::stateName(s.state), s.target_present ? "T" : "-", s.true_range_m,
         s.true_bearing_rad * 180.0 / M_PI, s.nose_to_target_m, tracking::toString(s.track),
         s.landmarks, s.confidence, s.est_target_body_m.x(), s.est_target_body_m.y(),
         s.est_target_body_m.z(), s.true_target_body_m.x(), s.true_target_body_m.y(),
         s.true_target_body_m.z(), s.est_error_m, s.on_distractor ? " ON-DISTRACTOR" : "",
         s.collision_adc, s.depth_m, s.depth_demand_m, s.true_depth_m,
-        s.true_pitch_rad * 180.0 / M_PI, s.wrench[0], s.wrench[1], s.wrench[2], s.wrench[5]);
+        s.true_pitch_rad * 180.0 / M_PI, s.wrench[0], s.wrench[1], s.wrench[2], s.wrench[5],
+        s.nose_in_target_m.x(), s.nose_in_target_m.y(), s.nose_in_target_m.z(),
+        s.bumper_compression_m);
   }
   // Summary: docking (first DOCKED step) or the stand-off (from 10 s after the range first
   // came within 0.2 m of it, in HOME).
@@ -159,8 +165,24 @@ int main(int argc, char** argv) {
         contact += h.collision_adc > 300 ? 1 : 0;
         worst = std::max(worst, h.nose_to_target_m);
       }
-      std::printf("summary: 10 s from the dock: %d/%d DOCKED, %d in contact, nose <= %.3f m\n",
-                  docked, n, contact, worst);
+      // The nose's speed into the board over the half second before the bumper first touched.
+      double touch_s = s.t_s;
+      for (const scenarios::Sample& h : run->samples) {
+        if (h.bumper_compression_m > 0.0) {
+          touch_s = h.t_s;
+          break;
+        }
+      }
+      double speed = 0.0;
+      for (const scenarios::Sample& h : run->samples) {
+        if (h.t_s >= touch_s - 0.5 && h.t_s <= touch_s) {
+          speed = std::max(speed, h.nose_speed_into_board_m_s);
+        }
+      }
+      std::printf(
+          "summary: contact speed %.2f m/s; 10 s from the dock: %d/%d DOCKED, %d in "
+          "contact, nose <= %.3f m\n",
+          speed, docked, n, contact, worst);
       break;
     }
   }

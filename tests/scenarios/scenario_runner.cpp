@@ -168,8 +168,6 @@ void applyStarbugTuning(service::ServiceParams& params) {
   c.surge_pid.output_max = 8.0;
   c.home.dock_min_surge_n = 5.0;
   c.home.dock_blind_range_m = 1.1;
-  c.home.dock_final_range_m = 2.0;
-  c.home.dock_final_surge_n = 2.5;
   c.yaw_pid.kp = 20.0;
   c.yaw_pid.ki = 2.0;
   c.yaw_pid.kd = 12.0;

@@ -110,8 +110,6 @@ using ParamsHook = std::function<void(service::ServiceParams&)>;
 //   home.dock_min_surge_n 5 N (was 10: 0.55 m/s, past the pitch limit).
 //   home.dock_blind_range_m 1.1 m (was 0.6): the camera is 0.6 m ahead of the CG; the
 //     three patterns leave its view when it is ~0.45 m from the board (range ~1.05 m).
-//   home.dock_final_range_m 2 m, dock_final_surge_n 2.5 N (was no cap): the bumper touched
-//     at 0.47 m/s with the 8 N approach and bounced; the scenarios ask <= 0.3 m/s.
 //   yaw_pid kp 20, ki 2, kd 12 (was 8, 0.8, 6): stiffness against the current's push and the
 //     hull's Munk yaw moment (with the defaults D docked 0.163 m off, B's bearing reached 3.8
 //     degrees instead of 2.1).

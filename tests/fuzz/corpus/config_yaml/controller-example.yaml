@@ -25,6 +25,10 @@ home:
   dock_min_surge_n: 10.0
   dock_blind_range_m: 0.6
   dock_blind_timeout_s: 5.0
+  dock_final_range_m: 2.5         # the last stretch: closing speed governed...
+  dock_contact_speed_m_s: 0.25    # ...to this (0: off), so the bumper touches gently
+  dock_speed_gain_n_per_m: 40.0   # the governor's PI gain (integral time 4 s)
+  dock_current_gain_n_per_m: 8.0  # the cross current's sway force, learnt there (0: off)
 docked:
   collision_threshold_adc: 300
   action: press          # press | stop | hold | back_off
