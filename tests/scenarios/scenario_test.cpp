@@ -181,7 +181,7 @@ class ScenarioTest : public ::testing::TestWithParam<Case> {
   // press slides it along the frictionless board, 0.04-0.16 m over the seeds) and D's hold
   // (the cross current carries the vehicle along the board and off it: the controller's
   // current estimate covers the last stretch only, from the line of sight's turn).
-  void expectDockHeld(bool hold_in_current_known_to_fail) {  void expectDockHeld(bool hold_in_current_known_to_fail) {
+  void expectDockHeld(bool hold_in_current_known_to_fail) {
     std::size_t first = run_.samples.size();
     for (std::size_t i = 0; i < run_.samples.size(); ++i) {
       if (run_.samples[i].state == HomingState::kDocked) {
