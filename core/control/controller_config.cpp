@@ -154,6 +154,7 @@ Status ControllerConfig::validate() const {
   SSL_CHECK(detail::requirePositive(docked.backoff_surge_n, "docked.backoff_surge_n"));
   SSL_CHECK(detail::requireNonNegative(docked.backoff_s, "docked.backoff_s"));
   SSL_CHECK(detail::requirePositive(lost.timeout_s, "lost.timeout_s"));
+  SSL_CHECK(detail::requireNonNegative(target.lost_grace_s, "target.lost_grace_s"));
   SSL_CHECK(detail::requirePositive(safe.surface_heave_n, "safe.surface_heave_n"));
 
   SSL_CHECK(validatePid(yaw_pid, "yaw_pid"));

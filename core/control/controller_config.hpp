@@ -39,6 +39,12 @@ struct SearchConfig {
 struct TargetConfig {
   double min_confidence = 0.5;  // the tracker's estimate counts as "seen" from this confidence
   double max_age_s = 0.5;       // and when it is at most this old
+  // ALIGN and HOME ride out a target unseen for up to this long (s) before LOST: heading and
+  // depth held, no surge or sway (what LOST does), but the state kept (ALIGN's dwell, HOME's
+  // PIDs). At the edge of the detection range a 5 px pattern is found every other frame or
+  // so, and without it the first approach of experiment A went ALIGN -> LOST five times at
+  // 9-10 m. 0: LOST at once.
+  double lost_grace_s = 1.0;
 };
 
 struct AlignConfig {

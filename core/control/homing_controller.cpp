@@ -87,11 +87,13 @@ void HomingController::enter(HomingState s, std::int64_t now_ns, double yaw_rad)
       break;
     case HomingState::kAlign:
       aligned_ = false;
+      unseen_ = false;
       surge_pid_.reset();
       sway_pid_.reset();
       break;
     case HomingState::kHome:
       blind_ = false;
+      unseen_ = false;
       closing_valid_ = false;
       closing_speed_m_s_ = 0.0;
       current_sway_n_ = 0.0;
@@ -152,9 +154,22 @@ void HomingController::leaveSearch(const TargetView& v, std::int64_t now_ns, dou
   if (v.seen) enter(HomingState::kAlign, now_ns, yaw_rad);
 }
 
+bool HomingController::graceOver(bool seen, std::int64_t now_ns) {
+  if (seen) {
+    unseen_ = false;
+    return false;
+  }
+  if (!unseen_) {
+    unseen_ = true;
+    unseen_since_ns_ = now_ns;
+  }
+  return seconds(now_ns - unseen_since_ns_) >= config_.target.lost_grace_s;
+}
+
 void HomingController::leaveAlign(const TargetView& v, std::int64_t now_ns, double yaw_rad) {
+  const bool gone = graceOver(v.seen, now_ns);
   if (!v.seen) {
-    enter(HomingState::kLost, now_ns, yaw_rad);
+    if (gone) enter(HomingState::kLost, now_ns, yaw_rad);
   } else if (std::abs(v.bearing_rad) <= config_.align.tolerance_rad) {
     if (!aligned_) {
       aligned_ = true;
@@ -184,11 +199,13 @@ void HomingController::leaveHome(const TargetView& v, const ControllerInputs& in
       blind_ = true;
       blind_since_ns_ = now;
     }
-    if (!may_go_blind || seconds(now - blind_since_ns_) > c.home.dock_blind_timeout_s) {
+    const bool gone = graceOver(false, now);
+    if (may_go_blind ? seconds(now - blind_since_ns_) > c.home.dock_blind_timeout_s : gone) {
       enter(HomingState::kLost, now, yaw_rad);
     }
   } else {
     blind_ = false;
+    graceOver(true, now);
   }
 }
 
@@ -243,6 +260,7 @@ HomingController::StateDemand HomingController::runSearch(std::int64_t now_ns, d
 }
 
 HomingController::StateDemand HomingController::runAlign(const TargetView& v, double yaw_rad) {
+  if (!v.seen) return {};  // within the grace: the demands held, as LOST would
   yaw_demand_rad_ = wrapPi(yaw_rad + v.bearing_rad);
   if (config_.home.track_target_depth) {
     depth_demand_m_ = clampDepth(v.target_depth_m + config_.home.depth_offset_m);

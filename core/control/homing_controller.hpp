@@ -87,7 +87,8 @@ struct ControllerOutput {
 //   SEARCH  spin about z at search.yaw_rate_rad_s, stepping through search.depths_m after
 //           each full turn or on a timer. -> ALIGN when the target is seen.
 //   ALIGN   yaw towards the target centre; depth follows the target (home.track_target_depth).
-//           -> HOME after |bearing| <= align.tolerance_rad for align.dwell_s; -> LOST.
+//           -> HOME after |bearing| <= align.tolerance_rad for align.dwell_s; -> LOST once
+//           the target has been unseen for target.lost_grace_s (meanwhile as LOST).
 //   HOME    keep yawing at the target, sway to centre it, surge to hold home.standoff_m
 //           (0: DOCK, approach with at least home.dock_min_surge_n until contact).
 //           -> DOCKED when collision_adc > docked.collision_threshold_adc; -> LOST.
@@ -157,11 +158,14 @@ class HomingController {
   // The last stretch's speed governor: the surge force capped to hold the closing speed.
   double governSurge(const TargetView& v, double surge_n, double dt_s);
   StateDemand runDocked(double time_in_state_s);
-  StateDemand runLost(std::int64_t now_ns) const;
+  [[nodiscard]] StateDemand runLost(std::int64_t now_ns) const;
   [[nodiscard]] StateDemand runSafe(const FailsafeStatus& fs) const;
 
   // The line of sight's turn rate, fed forward to the yaw PID.
   void updateLosRate(const TargetView& v, const ControllerInputs& in);
+
+  // ALIGN, HOME: true once the target has been unseen for target.lost_grace_s.
+  bool graceOver(bool seen, std::int64_t now_ns);
 
   void enter(HomingState s, std::int64_t now_ns, double yaw_rad);
   void resetPids();
@@ -188,6 +192,9 @@ class HomingController {
   double turned_rad_ = 0.0;  // measured yaw turned since the last depth step
   double last_yaw_rad_ = 0.0;
   std::int64_t depth_step_ns_ = 0;
+  // ALIGN, HOME: the target unseen since (TargetConfig::lost_grace_s).
+  std::int64_t unseen_since_ns_ = 0;
+  bool unseen_ = false;
   // ALIGN
   std::int64_t aligned_since_ns_ = 0;
   bool aligned_ = false;

@@ -181,12 +181,24 @@ TEST(HomingController, AlignNeedsTheBearingWithinToleranceForTheDwell) {
   EXPECT_EQ(at_bearing(-3 * kDeg).state, HomingState::kHome);  // ...1.0 s later is
 }
 
+// ALIGN rides out target.lost_grace_s unseen (as LOST would: heading held, no surge or
+// sway), then LOST; seen again, ALIGN.
 TEST(HomingController, AlignLosesTheTargetToLostThenBackToAlign) {
-  Sim sim(testConfig());
+  const ControllerConfig c = testConfig();
+  ASSERT_EQ(c.target.lost_grace_s, 1.0);
+  Sim sim(c);
   placeTarget(sim, 20 * kDeg, 5.0);
   ASSERT_EQ(sim.step().state, HomingState::kAlign);
   const double demand = sim.history.back().out.yaw_demand_rad;
   sim.world.target_present = false;
+  const int grace_steps = static_cast<int>(std::llround(c.target.lost_grace_s / c.period_s));
+  for (int i = 0; i < grace_steps; ++i) {
+    const auto& r = sim.step();
+    ASSERT_EQ(r.state, HomingState::kAlign) << "step " << i;
+    EXPECT_DOUBLE_EQ(r.out.yaw_demand_rad, demand);
+    EXPECT_EQ(r.out.wrench[kSurge], 0.0);
+    EXPECT_EQ(r.out.wrench[kSway], 0.0);
+  }
   const auto& lost = sim.step();
   EXPECT_EQ(lost.state, HomingState::kLost);
   // LOST holds the heading demanded last and demands no surge or sway.
@@ -197,12 +209,35 @@ TEST(HomingController, AlignLosesTheTargetToLostThenBackToAlign) {
   EXPECT_EQ(sim.step().state, HomingState::kAlign);
 }
 
+// The edge of the detection range: the target seen one frame in three. ALIGN and HOME ride
+// it out (no LOST), and reach and keep HOME; with lost_grace_s 0, LOST flaps.
+TEST(HomingController, AFlickeringTargetDoesNotFlapThroughLost) {
+  for (const double grace : {1.0, 0.0}) {
+    ControllerConfig c = testConfig();
+    c.target.lost_grace_s = grace;
+    Sim sim(c);
+    placeTarget(sim, 10 * kDeg, 7.5);
+    int lost = 0;
+    int step = 0;
+    const auto flicker = [&step](ControllerInputs& in) {
+      if (step++ % 3 != 0) in.target.status = TrackStatus::kNone;
+    };
+    for (int i = 0; i < 400; ++i) lost += sim.step(flicker).state == HomingState::kLost ? 1 : 0;
+    if (grace > 0.0) {
+      EXPECT_EQ(lost, 0);
+      EXPECT_EQ(sim.history.back().state, HomingState::kHome);
+    } else {
+      EXPECT_GT(lost, 50);
+    }
+  }
+}
+
 TEST(HomingController, LostGoesBackToSearchAfterTheTimeout) {
   Sim sim(testConfig());  // lost.timeout_s = 10
   placeTarget(sim, 0.0, 5.0);
   ASSERT_EQ(sim.step().state, HomingState::kAlign);
   sim.world.target_present = false;
-  ASSERT_EQ(sim.step().state, HomingState::kLost);
+  ASSERT_TRUE(sim.runUntil(HomingState::kLost, 1.1));
   sim.run(9.9);
   EXPECT_EQ(sim.history.back().state, HomingState::kLost);
   sim.run(0.15);
@@ -218,6 +253,7 @@ TEST(HomingController, DockBlindRangeOnceReachedStaysEligible) {
     c.home.standoff_m = 0.0;
     c.home.dock_blind_range_m = 1.1;
     c.home.dock_blind_timeout_s = 2.0;
+    c.target.lost_grace_s = 0.0;  // LOST at once when not blind
     Sim sim(c);
     placeTarget(sim, 0.0, 3.0);
     ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
@@ -598,7 +634,8 @@ TEST(HomingClosedLoop, TargetRemovedAndReplaced) {
   sim.run(30.0);
   EXPECT_NEAR(sim.history.back().range_m, 2.0, 0.2);
   sim.world.target_present = false;
-  EXPECT_EQ(sim.step().state, HomingState::kLost);
+  EXPECT_EQ(sim.step().state, HomingState::kHome);  // the grace: 1 s
+  ASSERT_TRUE(sim.runUntil(HomingState::kLost, 1.1));
   ASSERT_TRUE(sim.runUntil(HomingState::kSearch, 10.5));
   sim.run(5.0);
   sim.world.target_present = true;
