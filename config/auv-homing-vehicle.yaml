@@ -94,7 +94,7 @@ tracker:
 
 controller:                # app/config/controller_yaml.hpp (data/config/controller-example.yaml)
   period_s: 0.05
-  target: {min_confidence: 0.5, max_age_s: 0.5}
+  target: {min_confidence: 0.5, max_age_s: 0.5, lost_grace_s: 2.0}
   search: {yaw_rate_rad_s: 0.2, depths_m: [1.0, 2.0, 3.0], depth_step: full_turn}
   align: {tolerance_rad: 0.0873, dwell_s: 1.0}
   home: {standoff_m: 2.0}  # 0: dock

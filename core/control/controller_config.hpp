@@ -42,9 +42,9 @@ struct TargetConfig {
   // ALIGN and HOME ride out a target unseen for up to this long (s) before LOST: heading and
   // depth held, no surge or sway (what LOST does), but the state kept (ALIGN's dwell, HOME's
   // PIDs). At the edge of the detection range a 5 px pattern is found every other frame or
-  // so, and without it the first approach of experiment A went ALIGN -> LOST five times at
-  // 9-10 m. 0: LOST at once.
-  double lost_grace_s = 1.0;
+  // so: over the first 60 s of experiment A (10 seeds, lock-step) the state went to LOST 29
+  // times with 0 s, 8 with 1 s, 4 with 2 s. 0: LOST at once.
+  double lost_grace_s = 2.0;
 };
 
 struct AlignConfig {

@@ -42,6 +42,7 @@ TEST(ControllerYaml, ExampleEqualsTheTestedConfiguration) {
   EXPECT_EQ(got.home.dock_min_surge_n, want.home.dock_min_surge_n);
   EXPECT_EQ(got.docked.collision_threshold_adc, 300);
   EXPECT_EQ(got.docked.action, want.docked.action);
+  EXPECT_EQ(got.target.lost_grace_s, want.target.lost_grace_s);
   EXPECT_EQ(got.home.dock_final_range_m, want.home.dock_final_range_m);
   EXPECT_EQ(got.home.dock_contact_speed_m_s, want.home.dock_contact_speed_m_s);
   EXPECT_EQ(got.home.dock_speed_gain_n_per_m, want.home.dock_speed_gain_n_per_m);

@@ -185,7 +185,7 @@ TEST(HomingController, AlignNeedsTheBearingWithinToleranceForTheDwell) {
 // sway), then LOST; seen again, ALIGN.
 TEST(HomingController, AlignLosesTheTargetToLostThenBackToAlign) {
   const ControllerConfig c = testConfig();
-  ASSERT_EQ(c.target.lost_grace_s, 1.0);
+  ASSERT_GT(c.target.lost_grace_s, 0.0);  // the default
   Sim sim(c);
   placeTarget(sim, 20 * kDeg, 5.0);
   ASSERT_EQ(sim.step().state, HomingState::kAlign);
@@ -212,7 +212,7 @@ TEST(HomingController, AlignLosesTheTargetToLostThenBackToAlign) {
 // The edge of the detection range: the target seen one frame in three. ALIGN and HOME ride
 // it out (no LOST), and reach and keep HOME; with lost_grace_s 0, LOST flaps.
 TEST(HomingController, AFlickeringTargetDoesNotFlapThroughLost) {
-  for (const double grace : {1.0, 0.0}) {
+  for (const double grace : {2.0, 0.0}) {
     ControllerConfig c = testConfig();
     c.target.lost_grace_s = grace;
     Sim sim(c);
@@ -237,7 +237,8 @@ TEST(HomingController, LostGoesBackToSearchAfterTheTimeout) {
   placeTarget(sim, 0.0, 5.0);
   ASSERT_EQ(sim.step().state, HomingState::kAlign);
   sim.world.target_present = false;
-  ASSERT_TRUE(sim.runUntil(HomingState::kLost, 1.1));
+  ASSERT_TRUE(
+      sim.runUntil(HomingState::kLost, sim.controller().config().target.lost_grace_s + 0.1));
   sim.run(9.9);
   EXPECT_EQ(sim.history.back().state, HomingState::kLost);
   sim.run(0.15);
@@ -634,8 +635,9 @@ TEST(HomingClosedLoop, TargetRemovedAndReplaced) {
   sim.run(30.0);
   EXPECT_NEAR(sim.history.back().range_m, 2.0, 0.2);
   sim.world.target_present = false;
-  EXPECT_EQ(sim.step().state, HomingState::kHome);  // the grace: 1 s
-  ASSERT_TRUE(sim.runUntil(HomingState::kLost, 1.1));
+  EXPECT_EQ(sim.step().state, HomingState::kHome);  // within target.lost_grace_s
+  ASSERT_TRUE(
+      sim.runUntil(HomingState::kLost, sim.controller().config().target.lost_grace_s + 0.1));
   ASSERT_TRUE(sim.runUntil(HomingState::kSearch, 10.5));
   sim.run(5.0);
   sim.world.target_present = true;

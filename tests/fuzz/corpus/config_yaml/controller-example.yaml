@@ -8,6 +8,7 @@ max_dt_s: 0.5           # a longer gap between steps counts as this much
 target:
   min_confidence: 0.5   # the tracker's estimate counts as "seen" from this confidence...
   max_age_s: 0.5        # ...and at most this old
+  lost_grace_s: 2.0     # ALIGN/HOME ride out an unseen target this long before LOST
 search:
   yaw_rate_rad_s: 0.2   # constant spin (> 0 turns right)
   max_yaw_lead_rad: 0.5
