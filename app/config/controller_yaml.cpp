@@ -272,6 +272,7 @@ class Reader {
     }
     using control::DepthStep;
     using control::DockedAction;
+    using control::SearchPattern;
     bool has_allocation = false;
     const std::vector<Field> top =
         {
@@ -293,7 +294,26 @@ class Reader {
                                                             {"timer", DepthStep::kTimer}},
                                                            &c->search.depth_step);
                                 }},
-                               num("step_period_s", &c->search.step_period_s)}),
+                               num("step_period_s", &c->search.step_period_s),
+                               {"pattern",
+                                [this, c](const YAML::Node& n, const std::string& f, int l) {
+                                  return choice<SearchPattern>(
+                                      n, f, l,
+                                      {{"spin", SearchPattern::kSpin},
+                                       {"expanding_square", SearchPattern::kExpandingSquare}},
+                                      &c->search.pattern);
+                                }},
+                               {"spins_per_stop",
+                                [this, c](const YAML::Node& n, const std::string& f, int l) {
+                                  return integer(n, f, l, &c->search.spins_per_stop);
+                                }},
+                               num("leg_s", &c->search.leg_s),
+                               num("transit_surge_n", &c->search.transit_surge_n),
+                               {"max_legs",
+                                [this, c](const YAML::Node& n, const std::string& f, int l) {
+                                  return integer(n, f, l, &c->search.max_legs);
+                                }},
+                               num("give_up_s", &c->search.give_up_s)}),
             section("align", {num("tolerance_rad", &c->align.tolerance_rad),
                               num("dwell_s", &c->align.dwell_s)}),
             section("home", {num("standoff_m", &c->home.standoff_m),

@@ -118,6 +118,16 @@ Status ControllerConfig::validate() const {
                       "search.depths_m[" + std::to_string(i) + "]", depth_range));
   }
   SSL_CHECK(detail::requirePositive(search.step_period_s, "search.step_period_s"));
+  if (search.spins_per_stop < 1) {
+    return Error{"search.spins_per_stop: must be >= 1, got " +
+                 std::to_string(search.spins_per_stop)};
+  }
+  if (search.max_legs < 0) {
+    return Error{"search.max_legs: must be >= 0, got " + std::to_string(search.max_legs)};
+  }
+  SSL_CHECK(detail::requirePositive(search.leg_s, "search.leg_s"));
+  SSL_CHECK(detail::requireNonNegative(search.transit_surge_n, "search.transit_surge_n"));
+  SSL_CHECK(detail::requireNonNegative(search.give_up_s, "search.give_up_s"));
 
   if (!std::isfinite(align.tolerance_rad) || align.tolerance_rad <= 0.0 ||
       align.tolerance_rad >= kPi) {

@@ -26,6 +26,12 @@ enum class DockedAction : std::uint8_t {
   kBackOff,  // reverse for docked.backoff_s, then hold
 };
 
+// How SEARCH covers ground.
+enum class SearchPattern : std::uint8_t {
+  kSpin,             // spin in place (the paper's search)
+  kExpandingSquare,  // spin, then timed legs of an expanding square, spinning at each corner
+};
+
 struct SearchConfig {
   double yaw_rate_rad_s = 0.2;  // constant spin rate (sign: direction; > 0 turns right)
   // How far the yaw demand may lead the measured yaw (rad): if the vehicle cannot turn at the
@@ -34,6 +40,20 @@ struct SearchConfig {
   std::vector<double> depths_m = {1.0};  // the depths stepped through, in order, cyclically
   DepthStep depth_step = DepthStep::kFullTurn;
   double step_period_s = 60.0;  // for kTimer
+  // kExpandingSquare: a target beyond the camera's reach from where the search starts is
+  // never found by spinning in place. After spins_per_stop full turns with nothing seen the
+  // vehicle transits a leg at transit_surge_n, then spins again; the legs turn 90 degrees (in
+  // the spin's direction) and last 1, 1, 2, 2, 3, 3 ... x leg_s, up to max_legs, after which
+  // it spins where it is. Legs are timed: there is no position sensing to close a square
+  // on. The default spins, as the paper's tank trials and the scenarios expect.
+  SearchPattern pattern = SearchPattern::kSpin;
+  int spins_per_stop = 1;
+  double leg_s = 10.0;
+  double transit_surge_n = 5.0;
+  int max_legs = 12;
+  // SEARCH lasting longer than this (s; 0: never) gives up: the failsafe's abort (SAFE with
+  // failsafe.abort_action, latched), so a vehicle that cannot find its target comes home.
+  double give_up_s = 0.0;
 };
 
 struct TargetConfig {

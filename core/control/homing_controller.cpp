@@ -82,6 +82,10 @@ void HomingController::enter(HomingState s, std::int64_t now_ns, double yaw_rad)
       turned_rad_ = 0.0;
       last_yaw_rad_ = yaw_rad;
       depth_step_ns_ = now_ns;
+      // The square starts here: the target was last seen near here, or never.
+      transit_ = false;
+      stop_turned_rad_ = 0.0;
+      leg_index_ = 0;
       surge_pid_.reset();
       sway_pid_.reset();
       break;
@@ -151,7 +155,12 @@ HomingController::TargetView HomingController::viewOf(const ControllerInputs& in
 // ---- Transitions ----------------------------------------------------------------------------
 
 void HomingController::leaveSearch(const TargetView& v, std::int64_t now_ns, double yaw_rad) {
-  if (v.seen) enter(HomingState::kAlign, now_ns, yaw_rad);
+  if (v.seen) {
+    enter(HomingState::kAlign, now_ns, yaw_rad);
+  } else if (config_.search.give_up_s > 0.0 &&
+             seconds(now_ns - state_since_ns_) >= config_.search.give_up_s) {
+    failsafe_.abort();  // SAFE from the next step, latched
+  }
 }
 
 bool HomingController::graceOver(bool seen, std::int64_t now_ns) {
@@ -235,12 +244,45 @@ void HomingController::leaveLost(const TargetView& v, std::int64_t now_ns, doubl
 HomingController::StateDemand HomingController::runSearch(std::int64_t now_ns, double yaw_rad,
                                                           double dt_s) {
   const SearchConfig& s = config_.search;
+  if (transit_) {
+    if (now_ns < leg_until_ns_) {
+      // On the leg's heading, driving once roughly on it (as HOME gates its surge).
+      yaw_demand_rad_ = leg_heading_rad_;
+      const double error = wrapPi(leg_heading_rad_ - yaw_rad);
+      StateDemand d;
+      if (std::isfinite(error) && std::abs(error) < config_.home.max_bearing_for_surge_rad) {
+        d.surge_n = s.transit_surge_n * std::cos(error);
+      }
+      depth_demand_m_ = s.depths_m[depth_index_];
+      return d;
+    }
+    // The corner: spin again from here.
+    transit_ = false;
+    stop_turned_rad_ = 0.0;
+    if (std::isfinite(yaw_rad)) {
+      yaw_demand_rad_ = yaw_rad;
+      last_yaw_rad_ = yaw_rad;
+    }
+  }
   double lead = wrapPi(yaw_demand_rad_ + s.yaw_rate_rad_s * dt_s - yaw_rad);
   lead = std::clamp(lead, -s.max_yaw_lead_rad, s.max_yaw_lead_rad);
   if (std::isfinite(yaw_rad)) {
     yaw_demand_rad_ = wrapPi(yaw_rad + lead);
-    turned_rad_ += wrapPi(yaw_rad - last_yaw_rad_);
+    const double turned = wrapPi(yaw_rad - last_yaw_rad_);
+    turned_rad_ += turned;
+    stop_turned_rad_ += turned;
     last_yaw_rad_ = yaw_rad;
+  }
+  if (s.pattern == SearchPattern::kExpandingSquare && leg_index_ < s.max_legs &&
+      std::abs(stop_turned_rad_) >= kTwoPi * s.spins_per_stop && std::isfinite(yaw_rad)) {
+    // Legs 1, 1, 2, 2, 3, 3 ... x leg_s, each 90 degrees on from the last in the spin's
+    // direction; the first on the heading where the spin ended.
+    const double turn = std::copysign(kTwoPi / 4.0, s.yaw_rate_rad_s);
+    leg_heading_rad_ = leg_index_ == 0 ? yaw_rad : wrapPi(leg_heading_rad_ + turn);
+    const double leg_s = s.leg_s * static_cast<double>(leg_index_ / 2 + 1);
+    leg_until_ns_ = now_ns + static_cast<std::int64_t>(std::llround(leg_s * 1e9));
+    ++leg_index_;
+    transit_ = true;
   }
   bool next_depth = false;
   if (s.depth_step == DepthStep::kFullTurn) {

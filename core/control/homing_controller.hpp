@@ -85,7 +85,9 @@ struct ControllerOutput {
 //
 // States (the paper's three, and what a real vehicle needs):
 //   SEARCH  spin about z at search.yaw_rate_rad_s, stepping through search.depths_m after
-//           each full turn or on a timer. -> ALIGN when the target is seen.
+//           each full turn or on a timer; with search.pattern expanding_square, timed legs
+//           between spins. -> ALIGN when the target is seen; SAFE (abort) after
+//           search.give_up_s.
 //   ALIGN   yaw towards the target centre; depth follows the target (home.track_target_depth).
 //           -> HOME after |bearing| <= align.tolerance_rad for align.dwell_s; -> LOST once
 //           the target has been unseen for target.lost_grace_s (meanwhile as LOST).
@@ -188,6 +190,11 @@ class HomingController {
   // were off or surfacing: the failsafe's depth_stuck evidence.
   double heave_demand_fraction_ = 0.0;
   // SEARCH
+  bool transit_ = false;         // on a leg of the expanding square (else spinning)
+  double stop_turned_rad_ = 0.0;  // measured yaw turned at this stop
+  int leg_index_ = 0;            // legs done since SEARCH was entered
+  double leg_heading_rad_ = 0.0;
+  std::int64_t leg_until_ns_ = 0;
   std::uint32_t depth_index_ = 0;
   double turned_rad_ = 0.0;  // measured yaw turned since the last depth step
   double last_yaw_rad_ = 0.0;

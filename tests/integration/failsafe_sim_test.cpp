@@ -206,7 +206,8 @@ std::int64_t ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e
 
 // Kill switch pressed while docking: thrusters off at once, latched (released: still off).
 TEST_F(FailsafeSim, KillSwitchMidDockingStopsTheThrustersAtOnce) {
-  build(0.0);
+  // 1.5 m farther out than the world's 4 m: from 4 m the dock (7.8 s) comes before the kill.
+  build(0.0, {}, [](sim::SimConfig& c) { c.world.start.position_world_m.x() -= 1.5; });
   bool pressed = false;
   bool released = false;
   run(14.0, [&](double t) {
@@ -457,8 +458,9 @@ constexpr double kStarveS = 2.0;
 
 // Vision starved 2 s while homing: no frame is processed, the camera drops what its buffers
 // cannot hold (counted: frames_missed), the estimate ages. After target.max_age_s (0.5 s) the
-// controller no longer takes it as the target: LOST, heading and depth held on the IMU and
-// depth sensor, no surge or sway (nothing steers on the stale estimate). After
+// controller no longer takes it as the target: it holds, heading and depth on the IMU and
+// depth sensor, no surge or sway (nothing steers on the stale estimate), in HOME for
+// target.lost_grace_s (2 s), as LOST would, which SAFE overtakes here. After
 // camera_timeout_s (1 s) without a processed frame: SAFE (camera_silent), thrusters off,
 // latched (latch_sensor_silence, the default) after vision is back.
 TEST_F(FailsafeSim, VisionStarvedHoldsThenStopsAndLatches) {
@@ -470,9 +472,9 @@ TEST_F(FailsafeSim, VisionStarvedHoldsThenStopsAndLatches) {
         return th == ServiceThread::kVision && t >= kFaultS && t < end_s;
       });
   expectHomingBeforeFault();
-  ASSERT_TRUE(everIn(HomingState::kLost, kFaultS, kFaultS + 1.0)) << "never LOST (hold)";
   const double max_age = params_.controller.target.max_age_s;
-  EXPECT_EQ(at(kFaultS + max_age + 0.1).state, HomingState::kLost);
+  const HomingState held = at(kFaultS + max_age + 0.1).state;
+  EXPECT_TRUE(held == HomingState::kHome || held == HomingState::kLost) << stateName(held);
   const double t_safe = expectSafeStop(control::kReasonCameraSilent,
                                        params_.controller.failsafe.camera_timeout_s, 14.0);
   for (const Rec& r : recs_) {
@@ -488,8 +490,8 @@ TEST_F(FailsafeSim, VisionStarvedHoldsThenStopsAndLatches) {
 
 // Tracker starved 2 s, with latch_sensor_silence: false (the failsafe clears when its input
 // is back): the observations pile up in the vision -> tracker ring (8) and the rest are
-// dropped and counted; the estimate ages as above (LOST at 0.5 s, SAFE camera_silent at 1 s,
-// thrusters off); when the tracker runs again the estimate is fresh, SAFE clears to SEARCH
+// dropped and counted; the estimate ages as above (held, no surge or sway, from 0.5 s; SAFE
+// camera_silent at 1 s, thrusters off); when the tracker runs again the estimate is fresh, SAFE clears to SEARCH
 // and the target is acquired again: HOME before the end.
 TEST_F(FailsafeSim, TrackerStarvedStopsThenRecoversWhenNotLatched) {
   build(2.0, [](ServiceParams& p) { p.controller.failsafe.latch_sensor_silence = false; });
@@ -500,8 +502,15 @@ TEST_F(FailsafeSim, TrackerStarvedStopsThenRecoversWhenNotLatched) {
         return th == ServiceThread::kTracker && t >= kFaultS && t < end_s;
       });
   expectHomingBeforeFault();
-  EXPECT_TRUE(everIn(HomingState::kLost, kFaultS, kFaultS + 1.0)) << "never LOST (hold)";
   const std::optional<Rec> safe = firstSafe(kFaultS, control::kReasonCameraSilent);
+  for (const Rec& r : recs_) {
+    if (r.t_s < kFaultS + params_.controller.target.max_age_s + 0.06 || !safe ||
+        r.t_s > safe->t_s) {
+      continue;
+    }
+    ASSERT_EQ(r.surge_n, 0.0) << "steering on a stale estimate at " << r.t_s;
+    ASSERT_EQ(r.sway_n, 0.0) << "steering on a stale estimate at " << r.t_s;
+  }
   ASSERT_TRUE(safe) << "never SAFE on the stale estimate";
   EXPECT_NEAR(safe->t_s, kFaultS + params_.controller.failsafe.camera_timeout_s, 0.15);
   EXPECT_EQ(escMax(safe->t_s + kAtOnceS, end_s), 0.0) << "thrusters running on a stale estimate";

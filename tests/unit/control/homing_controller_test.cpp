@@ -90,6 +90,103 @@ TEST(HomingController, SearchSpinsAtTheConfiguredRate) {
   EXPECT_DOUBLE_EQ(sim.history.back().out.wrench[kSurge], 0.0);
 }
 
+// A target 14 m away, beyond the camera's 8 m: spinning in place never finds it; the
+// expanding square (legs of 20 s at 10 N, 5 m per leg unit on the test plant) does, and homes
+// on it. The first leg starts after one full turn, on the heading where the spin ended, and
+// drives (surge > 0) on it.
+TEST(HomingController, ExpandingSquareFindsATargetBeyondTheSpinsReach) {
+  for (const SearchPattern pattern : {SearchPattern::kSpin, SearchPattern::kExpandingSquare}) {
+    ControllerConfig c = testConfig();
+    c.search.depths_m = {1.0};
+    c.search.pattern = pattern;
+    c.search.leg_s = 20.0;
+    c.search.transit_surge_n = 10.0;
+    Sim sim(c);
+    sim.world.target_m = {14.0, 0.0, 1.0};
+    const bool found = sim.runUntil(HomingState::kAlign, 600.0);
+    double farthest = 0.0;
+    double first_leg_yaw = 0.0;
+    bool first_leg = false;
+    for (const auto& r : sim.history) {
+      if (!first_leg && r.out.wrench[kSurge] > 0.0) {
+        first_leg = true;
+        first_leg_yaw = r.out.yaw_demand_rad;
+        EXPECT_GE(r.t_s - 1.0, 2 * kPi / c.search.yaw_rate_rad_s * 0.95) << "before a full turn";
+      }
+    }
+    farthest = std::hypot(sim.plant.north_m, sim.plant.east_m);
+    std::printf("[homing] target at 14 m, %s: %s after %.0f s, %.1f m from the start\n",
+                pattern == SearchPattern::kSpin ? "spin" : "expanding square",
+                found ? "found" : "not found", sim.nowS() - 1.0, farthest);
+    if (pattern == SearchPattern::kSpin) {
+      EXPECT_FALSE(found);
+      EXPECT_FALSE(first_leg);
+      continue;
+    }
+    ASSERT_TRUE(found);
+    ASSERT_TRUE(first_leg);
+    EXPECT_NEAR(wrapPi(first_leg_yaw), 0.0, 0.2);  // a full turn from heading 0
+    ASSERT_TRUE(sim.runUntil(HomingState::kHome, 60.0));
+    sim.run(40.0);
+    EXPECT_NEAR(sim.history.back().range_m, c.home.standoff_m, 0.2);
+  }
+}
+
+// The legs: 1, 1, 2, 2 ... x leg_s, each 90 degrees on (the spin turns right: +90), a full
+// turn at each corner, max_legs of them, then spinning in place.
+TEST(HomingController, ExpandingSquareLegsGrowAndTurn) {
+  ControllerConfig c = testConfig();
+  c.search.depths_m = {1.0};
+  c.search.pattern = SearchPattern::kExpandingSquare;
+  c.search.leg_s = 5.0;
+  c.search.max_legs = 4;
+  Sim sim(c);
+  sim.world.target_present = false;
+  sim.run(400.0);
+  struct Leg {
+    double start_s, end_s, heading;
+  };
+  // On a leg the yaw demand stays put (spinning, it moves every step).
+  std::vector<Leg> legs;
+  bool on = false;
+  for (std::size_t i = 1; i < sim.history.size(); ++i) {
+    const auto& r = sim.history[i];
+    const bool leg = r.out.yaw_demand_rad == sim.history[i - 1].out.yaw_demand_rad;
+    if (leg && !on) legs.push_back({sim.history[i - 1].t_s, r.t_s, r.out.yaw_demand_rad});
+    if (leg) legs.back().end_s = r.t_s;
+    on = leg;
+  }
+  ASSERT_EQ(legs.size(), 4U);
+  const double want_s[4] = {5.0, 5.0, 10.0, 10.0};
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    EXPECT_NEAR(legs[i].end_s - legs[i].start_s, want_s[i], 0.6) << "leg " << i;
+    if (i > 0) {
+      EXPECT_NEAR(wrapPi(legs[i].heading - legs[i - 1].heading), kPi / 2, 1e-9) << "leg " << i;
+      // A full turn (31 s at 0.2 rad/s) between legs.
+      EXPECT_GE(legs[i].start_s - legs[i - 1].end_s, 2 * kPi / 0.2 * 0.95) << "leg " << i;
+    }
+  }
+  EXPECT_EQ(sim.history.back().state, HomingState::kSearch);
+  EXPECT_NEAR(sim.plant.r, 0.2, 0.01);  // spinning in place after the last leg
+}
+
+// search.give_up_s: a search that finds nothing ends in SAFE (abort: the failsafe's
+// abort_action, surface by default), latched.
+TEST(HomingController, SearchGivesUpAfterTheConfiguredTime) {
+  ControllerConfig c = testConfig();
+  c.search.give_up_s = 30.0;
+  Sim sim(c);
+  sim.world.target_present = false;
+  sim.run(29.9);
+  EXPECT_EQ(sim.history.back().state, HomingState::kSearch);
+  sim.run(0.2);
+  EXPECT_EQ(sim.history.back().state, HomingState::kSafe);
+  EXPECT_EQ(sim.history.back().out.failsafe.cause, kReasonAbort);
+  sim.world.target_present = true;
+  sim.run(5.0);
+  EXPECT_EQ(sim.history.back().state, HomingState::kSafe);  // latched
+}
+
 // The depth list is stepped through after each full turn: 1 m, then 2 m after 2 pi of yaw.
 TEST(HomingController, SearchStepsDepthAfterEachFullTurn) {
   Sim sim(testConfig());
