@@ -95,7 +95,11 @@ tracker:
 controller:                # app/config/controller_yaml.hpp (data/config/controller-example.yaml)
   period_s: 0.05
   target: {min_confidence: 0.5, max_age_s: 0.5, lost_grace_s: 2.0}
-  search: {yaw_rate_rad_s: 0.2, depths_m: [1.0, 2.0, 3.0], depth_step: full_turn}
+  # Open water: spin through the three depths at each stop, then an expanding square of
+  # 20 s legs; after 20 min without the target, give up (failsafe.abort_action: surface).
+  search: {yaw_rate_rad_s: 0.2, depths_m: [1.0, 2.0, 3.0], depth_step: full_turn,
+           pattern: expanding_square, spins_per_stop: 3, leg_s: 20.0, transit_surge_n: 5.0,
+           max_legs: 12, give_up_s: 1200.0}
   align: {tolerance_rad: 0.0873, dwell_s: 1.0}
   home: {standoff_m: 2.0}  # 0: dock
   docked: {collision_threshold_adc: 300, action: press, press_surge_n: 1.5, contact_loss_s: 2.0}

@@ -43,6 +43,12 @@ TEST(ControllerYaml, ExampleEqualsTheTestedConfiguration) {
   EXPECT_EQ(got.docked.collision_threshold_adc, 300);
   EXPECT_EQ(got.docked.action, want.docked.action);
   EXPECT_EQ(got.target.lost_grace_s, want.target.lost_grace_s);
+  EXPECT_EQ(got.search.pattern, want.search.pattern);
+  EXPECT_EQ(got.search.spins_per_stop, want.search.spins_per_stop);
+  EXPECT_EQ(got.search.leg_s, want.search.leg_s);
+  EXPECT_EQ(got.search.transit_surge_n, want.search.transit_surge_n);
+  EXPECT_EQ(got.search.max_legs, want.search.max_legs);
+  EXPECT_EQ(got.search.give_up_s, want.search.give_up_s);
   EXPECT_EQ(got.home.dock_final_range_m, want.home.dock_final_range_m);
   EXPECT_EQ(got.home.dock_contact_speed_m_s, want.home.dock_contact_speed_m_s);
   EXPECT_EQ(got.home.dock_speed_gain_n_per_m, want.home.dock_speed_gain_n_per_m);

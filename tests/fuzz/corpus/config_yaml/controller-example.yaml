@@ -15,6 +15,12 @@ search:
   depths_m: [1.0, 2.0, 3.0]
   depth_step: full_turn  # full_turn | timer
   step_period_s: 60.0    # for timer
+  pattern: spin          # spin (in place) | expanding_square (timed legs between spins)
+  spins_per_stop: 1      # expanding_square: full turns at each stop before the next leg
+  leg_s: 10.0            # expanding_square: legs of 1, 1, 2, 2, 3, 3 ... x this
+  transit_surge_n: 5.0   # expanding_square: forward force on a leg
+  max_legs: 12           # expanding_square: then spin where it is
+  give_up_s: 0.0         # SEARCH longer than this -> SAFE (abort_action); 0: never
 align:
   tolerance_rad: 0.0873  # 5 degrees...
   dwell_s: 1.0           # ...for this long -> HOME
