@@ -59,6 +59,11 @@ const std::map<std::string, Setter>& setters() {
        [](P& p, double v) { p.controller.home.max_bearing_for_surge_rad = v; }},
       {"track_depth", [](P& p, double v) { p.controller.home.track_target_depth = v != 0.0; }},
       {"search.rate", [](P& p, double v) { p.controller.search.yaw_rate_rad_s = v; }},
+      {"search.pattern",  // 0 spin, 1 expanding square
+       [](P& p, double v) {
+         p.controller.search.pattern =
+             static_cast<ssl::control::SearchPattern>(static_cast<int>(v));
+       }},
       {"lost.timeout", [](P& p, double v) { p.controller.lost.timeout_s = v; }},
       {"align.dwell", [](P& p, double v) { p.controller.align.dwell_s = v; }},
       {"min_confidence", [](P& p, double v) { p.controller.target.min_confidence = v; }},

@@ -123,9 +123,9 @@ Result<std::vector<ScenarioSpec>> loadScenarioList(const std::string& path) {
           s.name = kv.first.as<std::string>();
           const std::string p = "scenarios." + s.name;
           Entries e;
-          if (auto f =
-                  config::detail::entries(kv.second, p, lineOf(kv.first, 1),
-                                          {"world", "vehicle", "standoff_m", "duration_s"}, &e)) {
+          if (auto f = config::detail::entries(
+                  kv.second, p, lineOf(kv.first, 1),
+                  {"world", "vehicle", "standoff_m", "duration_s", "search"}, &e)) {
             return f;
           }
           if (auto f = config::detail::requireKeys(e, p, {"world", "standoff_m", "duration_s"},
@@ -136,6 +136,14 @@ Result<std::vector<ScenarioSpec>> loadScenarioList(const std::string& path) {
           std::string vehicle;
           if (auto f = readText(e, "world", p, &world)) return f;
           if (auto f = readText(e, "vehicle", p, &vehicle)) return f;
+          std::string search;
+          if (auto f = readText(e, "search", p, &search)) return f;
+          if (search == "expanding_square") {
+            s.search = control::SearchPattern::kExpandingSquare;
+          } else if (!search.empty() && search != "spin") {
+            return Failure{e.lines.at("search"),
+                           p + ".search: expected spin or expanding_square, got '" + search + "'"};
+          }
           if (auto f = readNumber(e, "standoff_m", p, 0.0, &s.standoff_m)) return f;
           if (auto f = readNumber(e, "duration_s", p, 0.0, &s.duration_s)) return f;
           if (!(s.duration_s > 0.0)) {
@@ -198,6 +206,7 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
   params.node.node_id = 1;
   applyStarbugTuning(params);
   params.controller.home.standoff_m = spec.standoff_m;
+  params.controller.search.pattern = spec.search;
   // The tracker's own random stream follows the scenario's seed, so seeds differ there too.
   params.tracker.seed = seed;
   if (hook) hook(params);

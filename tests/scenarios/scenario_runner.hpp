@@ -23,11 +23,12 @@ struct ScenarioSpec {
   std::string world_path;    // the world file (sim/io's format), resolved against the list
   std::string vehicle_path;  // the vehicle file, likewise (default: sim/config/starbug.yaml)
   double standoff_m = 2.0;   // controller.home.standoff_m (0: dock)
+  control::SearchPattern search = control::SearchPattern::kSpin;  // controller.search.pattern
   double duration_s = 120.0;
 };
 
 // Reads the scenario list: a map `scenarios:` of name -> {world, vehicle?, standoff_m,
-// duration_s}; paths relative to the list's folder. Unknown keys are refused; errors say
+// duration_s, search?}; paths relative to the list's folder. Unknown keys are refused; errors say
 // "FILE:LINE: field: message".
 Result<std::vector<ScenarioSpec>> loadScenarioList(const std::string& path);
 // The entry `name` of the list at `path` ("path: no scenario 'x' (have: a, b)").

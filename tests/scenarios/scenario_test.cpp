@@ -348,11 +348,42 @@ TEST_P(ScenarioE, NeverHomesOnAFalseTarget) {
   expectHeld(*home_on_target, endS(), 10.0, "on the target");
 }
 
+// ---- F: the target beyond the camera's reach from the start: the search covers ground. ----
+class ScenarioF : public ScenarioTest {};
+
+TEST_P(ScenarioF, TheSearchCoversGroundAndFindsAFarTarget) {
+  ASSERT_EQ(spec_.search, control::SearchPattern::kExpandingSquare);
+  const std::optional<double> align = firstTimeIn(run_, HomingState::kAlign);
+  ASSERT_TRUE(align) << "never saw the target";
+  // Not from where it started: the first spin (a full turn, ~31 s) sees nothing.
+  const double start_range = run_.samples.front().true_range_m;
+  double align_range = start_range;
+  for (const Sample& s : run_.samples) {
+    if (s.t_s >= *align) {
+      align_range = s.true_range_m;
+      break;
+    }
+  }
+  const double moved_m = start_range - align_range;
+  figure(fmt("first ALIGN %.1f s at a true range of %.1f m (from %.1f m)", *align, align_range,
+             start_range));
+  EXPECT_GT(*align, 25.0) << "seen from the start: the world does not test the search";
+  EXPECT_GT(moved_m, 1.0);
+  const std::optional<double> home = firstTimeIn(run_, HomingState::kHome, *align);
+  ASSERT_TRUE(home) << "never reached HOME";
+  expectHeld(*home, endS(), 10.0, "on the target");
+}
+
 #ifdef SSL_SCENARIO_LONG
 // Label scenario_long: scenario A at the paper's timings (300 s each, ~2.5 min of CPU).
 INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioA,
                          ::testing::Values(Case{"a_standoff", 1}, Case{"a_standoff", 2},
                                            Case{"a_standoff", 3}),
+                         caseName);
+// The far target (issue 16): ~1 min of CPU each, so not in the CI's scenario label.
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioF,
+                         ::testing::Values(Case{"f_search_far", 1}, Case{"f_search_far", 2},
+                                           Case{"f_search_far", 3}),
                          caseName);
 #else
 // Label scenario: A's short variant, B-E; three seeds each.
@@ -370,6 +401,7 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioDock,
                                            Case{"d_dock_current_turbid", 2},
                                            Case{"d_dock_current_turbid", 3}),
                          caseName);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ScenarioF);  // label scenario_long only
 INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioE,
                          ::testing::Values(Case{"e_false_targets", 1}, Case{"e_false_targets", 2},
                                            Case{"e_false_targets", 3}),
