@@ -14,6 +14,13 @@ add_executable(scenario-run scenario_run.cpp)
 target_link_libraries(scenario-run PRIVATE ssl::scenario_runner ssl::warnings)
 target_compile_definitions(scenario-run PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# scenario-family FAMILY: Monte-Carlo families of drawn worlds, judged like the scenarios
+# (issue 16; figures in docs/measurements.md; not a test: minutes of CPU per family).
+add_executable(scenario-family scenario_family.cpp)
+target_link_libraries(scenario-family PRIVATE ssl::scenario_runner ssl::warnings)
+target_compile_definitions(scenario-family PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   SSL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
 # The scenarios with their pass criteria: several seeds each, telemetry and plots under
 # <build>/scenarios/.
 ssl_add_test(ssl_scenario_test

@@ -1,0 +1,246 @@
+// scenario-family: Monte-Carlo families of closed-loop runs (issue 16). Each seed draws a
+// world (start range, bearing, heading and depth offsets, current and gusts, turbidity)
+// that no scenario file holds, runs the service lock-step on it (scenario_runner, the
+// Starbug and its tuning), and judges it with the scenarios' criteria; the causes of the
+// failures are classified. A tool for the figures of docs/measurements.md, not a test.
+//
+// usage: scenario-family FAMILY [--seeds N] [--first S] [--dir DIR]
+//   FAMILY: standoff (2 m, current 0-0.35 m/s), dock (current 0-0.2 m/s), dock_current
+//   (0.2-0.35 m/s). Prints one line per seed and a summary; writes the drawn worlds to DIR
+//   (default: the build's scenarios/family/).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "scenario_runner.hpp"
+
+namespace {
+
+using ssl::control::HomingState;
+using ssl::scenarios::RunResult;
+using ssl::scenarios::Sample;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct Family {
+  double standoff_m = 2.0;
+  double duration_s = 120.0;
+  double current_min_m_s = 0.0;
+  double current_max_m_s = 0.35;
+};
+
+const std::map<std::string, Family>& families() {
+  static const std::map<std::string, Family> f{
+      {"standoff", {2.0, 120.0, 0.0, 0.35}},
+      {"dock", {0.0, 60.0, 0.0, 0.2}},
+      {"dock_current", {0.0, 60.0, 0.2, 0.35}},
+  };
+  return f;
+}
+
+// The drawn world, as the issue's families give it.
+struct Draw {
+  double range_m, bearing_deg, heading_off_deg, depth_off_m;
+  double current_m_s, current_dir_deg, attenuation_per_m;
+};
+
+Draw draw(const Family& f, std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + 17);
+  const auto u = [&rng](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  Draw d{};
+  d.range_m = u(2.0, 10.0);
+  d.bearing_deg = u(-60.0, 60.0);  // where the vehicle is, seen from the target's normal
+  d.heading_off_deg = u(-45.0, 45.0);
+  d.depth_off_m = u(-1.5, 1.5);
+  d.current_m_s = u(f.current_min_m_s, f.current_max_m_s);
+  d.current_dir_deg = u(-180.0, 180.0);
+  d.attenuation_per_m = u(0.05, 0.5);
+  return d;
+}
+
+// The world file (sim/io's format): the target 3 m deep at (20, 0), its face looking south
+// (heading 0); the vehicle in front of it.
+std::string worldYaml(const Draw& d) {
+  const double tx = 20.0, ty = 0.0, tz = 3.0;
+  const double b = d.bearing_deg * kDeg;
+  const double vx = tx - d.range_m * std::cos(b);
+  const double vy = ty + d.range_m * std::sin(b);
+  const double vz = std::max(0.5, tz + d.depth_off_m);
+  const double to_target_deg = std::atan2(ty - vy, tx - vx) / kDeg;
+  const double c = d.current_dir_deg * kDeg;
+  char buf[2048];
+  std::snprintf(buf, sizeof buf,
+                "# drawn by scenario-family\n"
+                "step_ms: 2\n"
+                "environment: {water_density_kg_m3: 1000.0, gravity_m_s2: 9.81, "
+                "surface_pressure_pa: 101325}\n"
+                "optics: {attenuation_per_m: %.3f, backscatter_dn: %.0f}\n"
+                "current: {mean_m_s: [%.4f, %.4f, 0.0], gust_sigma_m_s: %.4f, gust_period_s: 8.0}\n"
+                "start: {position_m: [%.3f, %.3f, %.3f], heading_deg: %.2f}\n"
+                "target:\n"
+                "  geometry: a3-default\n"
+                "  position_m: [%.1f, %.1f, %.1f]\n"
+                "  heading_deg: 0\n"
+                "  sway: {translation_m: 0.02, rotation_deg: 3.0, period_s: 5.0}\n"
+                "schedule: []\n",
+                d.attenuation_per_m, 60.0 + 60.0 * d.attenuation_per_m / 0.5,
+                d.current_m_s * std::cos(c), d.current_m_s * std::sin(c), 0.2 * d.current_m_s, vx,
+                vy, vz, to_target_deg + d.heading_off_deg, tx, ty, tz);
+  return buf;
+}
+
+std::optional<double> firstIn(const RunResult& run, HomingState s) {
+  for (const Sample& x : run.samples) {
+    if (x.state == s) return x.t_s;
+  }
+  return std::nullopt;
+}
+
+// The verdict and its cause.
+struct Verdict {
+  bool pass = false;
+  std::string what;
+  bool held = false;  // dock: DOCKED and in contact for the 10 s after the dock
+};
+
+Verdict judgeStandoff(const RunResult& run, double standoff_m) {
+  if (!firstIn(run, HomingState::kAlign)) return {false, "detection: never seen"};
+  if (!firstIn(run, HomingState::kHome)) return {false, "control: seen, never HOME"};
+  // Held: the last 10 s all in HOME within 0.2 m of the stand-off.
+  const double end_s = run.samples.back().t_s;
+  int n = 0, ok = 0;
+  double worst = 0.0;
+  for (const Sample& s : run.samples) {
+    if (s.t_s < end_s - 10.0) continue;
+    ++n;
+    const double e = std::abs(s.true_range_m - standoff_m);
+    worst = std::max(worst, e);
+    ok += s.state == HomingState::kHome && e <= 0.2 ? 1 : 0;
+  }
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "last 10 s: %d/%d in HOME within 0.2 m (worst %.2f m)", ok, n,
+                worst);
+  return {ok == n, ok == n ? buf : std::string("tracking/control: ") + buf};
+}
+
+Verdict judgeDock(const RunResult& run) {
+  if (!firstIn(run, HomingState::kAlign)) return {false, "detection: never seen"};
+  if (!firstIn(run, HomingState::kHome)) return {false, "control: seen, never HOME"};
+  const Sample* docked = nullptr;
+  for (const Sample& s : run.samples) {
+    if (s.state == HomingState::kDocked) {
+      docked = &s;
+      break;
+    }
+  }
+  if (docked == nullptr) {
+    double closest = 1e9;
+    for (const Sample& s : run.samples) closest = std::min(closest, s.nose_to_target_m);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "control: no contact (nose came within %.2f m)", closest);
+    return {false, buf};
+  }
+  // The contact speed and the 10 s hold, reported beside the verdict (the docking criterion).
+  double touch_s = docked->t_s;
+  for (const Sample& s : run.samples) {
+    if (s.bumper_compression_m > 0.0) {
+      touch_s = s.t_s;
+      break;
+    }
+  }
+  double speed = 0.0;
+  int n = 0, held = 0;
+  for (const Sample& s : run.samples) {
+    if (s.t_s >= touch_s - 0.5 && s.t_s <= touch_s) {
+      speed = std::max(speed, s.nose_speed_into_board_m_s);
+    }
+    if (s.t_s >= docked->t_s && s.t_s <= docked->t_s + 10.0) {
+      ++n;
+      held += s.state == HomingState::kDocked && s.collision_adc > 300 ? 1 : 0;
+    }
+  }
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "DOCKED %.1f s, nose %.3f m, contact %.2f m/s, held %d/%d of the next 10 s",
+                docked->t_s, docked->nose_to_target_m, speed, held, n);
+  const bool pass = docked->nose_to_target_m <= 0.1;
+  return {pass, pass ? buf : std::string("control: off-centre: ") + buf, n > 0 && held == n};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || families().count(argv[1]) == 0) {
+    std::fprintf(stderr,
+                 "usage: scenario-family standoff|dock|dock_current [--seeds N] [--first S] "
+                 "[--dir DIR]\n");
+    return 2;
+  }
+  const std::string name = argv[1];
+  const Family& family = families().at(name);
+  int seeds = 32;
+  std::uint64_t first = 1;
+  std::string dir = std::string(SSL_BINARY_DIR) + "/scenarios/family";
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--seeds" && i + 1 < argc) {
+      seeds = std::atoi(argv[++i]);
+    } else if (a == "--first" && i + 1 < argc) {
+      first = std::strtoull(argv[++i], nullptr, 10);
+    } else if (a == "--dir" && i + 1 < argc) {
+      dir = argv[++i];
+    } else {
+      std::fprintf(stderr, "scenario-family: unknown argument '%s'\n", a.c_str());
+      return 2;
+    }
+  }
+  std::filesystem::create_directories(dir);
+  int passed = 0;
+  int contact_held = 0;
+  std::map<std::string, int> causes;
+  for (int k = 0; k < seeds; ++k) {
+    const std::uint64_t seed = first + static_cast<std::uint64_t>(k);
+    const Draw d = draw(family, seed);
+    ssl::scenarios::ScenarioSpec spec;
+    spec.name = name + "-" + std::to_string(seed);
+    spec.world_path = dir + "/" + spec.name + ".yaml";
+    spec.vehicle_path = std::string(SSL_SOURCE_DIR) + "/sim/config/starbug.yaml";
+    spec.standoff_m = family.standoff_m;
+    spec.duration_s = family.duration_s;
+    std::ofstream(spec.world_path) << worldYaml(d);
+    const ssl::Result<RunResult> run = ssl::scenarios::runScenario(spec, seed);
+    if (!run) {
+      std::printf("%s seed %llu: error: %s\n", name.c_str(), static_cast<unsigned long long>(seed),
+                  run.error().message.c_str());
+      ++causes["error"];
+      continue;
+    }
+    const Verdict v =
+        family.standoff_m > 0.0 ? judgeStandoff(*run, family.standoff_m) : judgeDock(*run);
+    passed += v.pass ? 1 : 0;
+    if (!v.pass) ++causes[v.what.substr(0, v.what.find(':'))];
+    contact_held += v.held ? 1 : 0;
+    std::printf(
+        "%s seed %llu: %s | range %.1f m, bearing %+.0f deg, heading %+.0f deg, depth %+.1f m, "
+        "current %.2f m/s from %+.0f deg, attenuation %.2f /m | %s\n",
+        name.c_str(), static_cast<unsigned long long>(seed), v.pass ? "pass" : "FAIL", d.range_m,
+        d.bearing_deg, d.heading_off_deg, d.depth_off_m, d.current_m_s, d.current_dir_deg,
+        d.attenuation_per_m, v.what.c_str());
+    std::fflush(stdout);
+  }
+  std::printf("summary: %s: %d/%d pass", name.c_str(), passed, seeds);
+  for (const auto& [cause, n] : causes) std::printf("; %s %d", cause.c_str(), n);
+  if (family.standoff_m == 0.0) std::printf("; contact held 10 s: %d", contact_held);
+  std::printf("\n");
+  return 0;
+}
