@@ -68,10 +68,14 @@ Draw draw(const Family& f, std::uint64_t seed) {
   return d;
 }
 
-// The world file (sim/io's format): the target 3 m deep at (20, 0), its face looking south
-// (heading 0); the vehicle in front of it.
+// The target's depth, which is also the search's (the mission gives the depth band: a
+// search at another depth is a test of the camera's vertical field of view, not of homing).
+constexpr double kTargetDepthM = 2.0;
+
+// The world file (sim/io's format): the target at (20, 0), kTargetDepthM deep, its face
+// looking south (heading 0); the vehicle in front of it.
 std::string worldYaml(const Draw& d) {
-  const double tx = 20.0, ty = 0.0, tz = 3.0;
+  const double tx = 20.0, ty = 0.0, tz = kTargetDepthM;
   const double b = d.bearing_deg * kDeg;
   const double vx = tx - d.range_m * std::cos(b);
   const double vy = ty + d.range_m * std::sin(b);
@@ -218,7 +222,9 @@ int main(int argc, char** argv) {
     spec.standoff_m = family.standoff_m;
     spec.duration_s = family.duration_s;
     std::ofstream(spec.world_path) << worldYaml(d);
-    const ssl::Result<RunResult> run = ssl::scenarios::runScenario(spec, seed);
+    const ssl::Result<RunResult> run = ssl::scenarios::runScenario(
+        spec, seed, {},
+        [](ssl::service::ServiceParams& p) { p.controller.search.depths_m = {kTargetDepthM}; });
     if (!run) {
       std::printf("%s seed %llu: error: %s\n", name.c_str(), static_cast<unsigned long long>(seed),
                   run.error().message.c_str());
