@@ -19,8 +19,8 @@ enum class DepthStep : std::uint8_t {
 
 // What DOCKED does once the collision sensor fired.
 enum class DockedAction : std::uint8_t {
-  kPress,    // keep the bumper on the board: a small surge into it, heading, depth and the
-             // last sway force held; contact lost for docked.contact_loss_s -> back off, LOST
+  kPress,    // keep the bumper on the board: a small surge into it, heading and depth held,
+             // sway the current's learnt force; no contact for contact_loss_s -> back off, LOST
   kStop,     // thrusters off
   kHold,     // hold heading and depth, no surge
   kBackOff,  // reverse for docked.backoff_s, then hold

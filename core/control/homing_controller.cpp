@@ -337,7 +337,6 @@ HomingController::StateDemand HomingController::runHome(const TargetView& v, dou
     }
     d.sway_n = std::clamp(d.sway_n + current_sway_n_, config_.sway_pid.output_min,
                           config_.sway_pid.output_max);
-    last_range_m_ = v.range_m;
     closest_range_m_ = std::min(closest_range_m_, v.range_m);
     last_surge_n_ = d.surge_n;
   } else if (blind_) {
@@ -399,13 +398,13 @@ HomingController::StateDemand HomingController::runDocked(double time_in_state_s
   StateDemand d;
   switch (c.action) {
     case DockedAction::kPress:
-      // Heading and depth demands held as they were at contact, no sway: the camera sees
-      // nothing this close, and the sway PID's last output, held, pushed the nose along the
-      // board (scenario C in still water: 0.13 m in 10 s). Against a cross current this
-      // does not hold (see docs/architecture.md, Controller: DOCKED).
+      // Heading and depth demands held as they were at contact; sway only the current's
+      // force learnt in the last stretch: the camera sees nothing this close, and the sway
+      // PID's last output, held, pushed the nose along the board (scenario C in still water:
+      // 0.13 m in 10 s). Against a 0.2 m/s cross current this does not hold (see
+      // docs/architecture.md, Controller: a dock that holds).
       d.surge_n = c.press_surge_n;
       d.sway_n = current_sway_n_;
-
       break;
     case DockedAction::kStop:
       d.thrusters_off = true;
@@ -469,6 +468,62 @@ void HomingController::updateLosRate(const TargetView& v, const ControllerInputs
   }
 }
 
+// At most one transition per step (leaving SAFE is one: SEARCH runs a step first).
+void HomingController::transition(const TargetView& view, const ControllerInputs& in,
+                                  const FailsafeStatus& fs) {
+  const std::int64_t now = in.now_ns;
+  const double yaw = in.attitude.yaw_rad;
+  const bool safe = fs.action == FailsafeAction::kKill || fs.action == FailsafeAction::kSafeStop ||
+                    fs.action == FailsafeAction::kSafeSurface;
+  if (safe) {
+    if (state_ != HomingState::kSafe) enter(HomingState::kSafe, now, yaw);
+  } else if (state_ == HomingState::kSafe) {
+    enter(HomingState::kSearch, now, yaw);
+  } else {
+    switch (state_) {
+      case HomingState::kSearch:
+        leaveSearch(view, now, yaw);
+        break;
+      case HomingState::kAlign:
+        leaveAlign(view, now, yaw);
+        break;
+      case HomingState::kHome:
+        leaveHome(view, in, yaw);
+        break;
+      case HomingState::kDocked:
+        leaveDocked(in, yaw);
+        break;
+      case HomingState::kLost:
+        leaveLost(view, now, yaw);
+        break;
+      case HomingState::kSafe:
+        break;
+    }
+  }
+}
+
+// The control law of the state this step ends in.
+HomingController::StateDemand HomingController::runState(const TargetView& view,
+                                                         const FailsafeStatus& fs, std::int64_t now,
+                                                         double yaw, double dt_s,
+                                                         double time_in_state_s) {
+  switch (state_) {
+    case HomingState::kSearch:
+      return runSearch(now, yaw, dt_s);
+    case HomingState::kAlign:
+      return runAlign(view, yaw);
+    case HomingState::kHome:
+      return runHome(view, yaw, dt_s);
+    case HomingState::kLost:
+      return runLost(now);
+    case HomingState::kDocked:
+      return runDocked(time_in_state_s);
+    case HomingState::kSafe:
+      return runSafe(fs);
+  }
+  return {};
+}
+
 // ---- One period -----------------------------------------------------------------------------
 
 ControllerOutput HomingController::step(const ControllerInputs& in) {
@@ -516,59 +571,9 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
   out.thruster_count = allocator_.thrusterCount();
   const TargetView view = viewOf(in);
 
-  // ---- Transitions: at most one per step (leaving SAFE is one: SEARCH runs a step first).
-  const bool safe = fs.action == FailsafeAction::kKill || fs.action == FailsafeAction::kSafeStop ||
-                    fs.action == FailsafeAction::kSafeSurface;
-  if (safe) {
-    if (state_ != HomingState::kSafe) enter(HomingState::kSafe, now, yaw);
-  } else if (state_ == HomingState::kSafe) {
-    enter(HomingState::kSearch, now, yaw);
-  } else {
-    switch (state_) {
-      case HomingState::kSearch:
-        leaveSearch(view, now, yaw);
-        break;
-      case HomingState::kAlign:
-        leaveAlign(view, now, yaw);
-        break;
-      case HomingState::kHome:
-        leaveHome(view, in, yaw);
-        break;
-      case HomingState::kDocked:
-        leaveDocked(in, yaw);
-        break;
-      case HomingState::kLost:
-        leaveLost(view, now, yaw);
-        break;
-      case HomingState::kSafe:
-        break;
-    }
-  }
-
-  // ---- Demands of the state.
+  transition(view, in, fs);
   const double time_in_state = seconds(now - state_since_ns_);
-  StateDemand d;
-  switch (state_) {
-    case HomingState::kSearch:
-      d = runSearch(now, yaw, dt_s);
-      break;
-    case HomingState::kAlign:
-      d = runAlign(view, yaw);
-      break;
-    case HomingState::kHome:
-      d = runHome(view, yaw, dt_s);
-      break;
-    case HomingState::kLost:
-      d = runLost(now);
-      break;
-    case HomingState::kDocked:
-      d = runDocked(time_in_state);
-      break;
-    case HomingState::kSafe:
-      d = runSafe(fs);
-      break;
-  }
-  if (state_ != HomingState::kHome && view.seen) last_range_m_ = view.range_m;
+  const StateDemand d = runState(view, fs, now, yaw, dt_s, time_in_state);
   updateLosRate(view, in);
   // A non-finite yaw sample (a bad IMU frame) must not stick in the held demand.
   if (!std::isfinite(yaw_demand_rad_)) yaw_demand_rad_ = std::isfinite(yaw) ? yaw : 0.0;

@@ -163,6 +163,11 @@ class HomingController {
   [[nodiscard]] StateDemand runLost(std::int64_t now_ns) const;
   [[nodiscard]] StateDemand runSafe(const FailsafeStatus& fs) const;
 
+  // The step's transition and the control law of the state it ends in.
+  void transition(const TargetView& view, const ControllerInputs& in, const FailsafeStatus& fs);
+  StateDemand runState(const TargetView& view, const FailsafeStatus& fs, std::int64_t now_ns,
+                       double yaw_rad, double dt_s, double time_in_state_s);
+
   // The line of sight's turn rate, fed forward to the yaw PID.
   void updateLosRate(const TargetView& v, const ControllerInputs& in);
 
@@ -190,9 +195,9 @@ class HomingController {
   // were off or surfacing: the failsafe's depth_stuck evidence.
   double heave_demand_fraction_ = 0.0;
   // SEARCH
-  bool transit_ = false;         // on a leg of the expanding square (else spinning)
+  bool transit_ = false;          // on a leg of the expanding square (else spinning)
   double stop_turned_rad_ = 0.0;  // measured yaw turned at this stop
-  int leg_index_ = 0;            // legs done since SEARCH was entered
+  int leg_index_ = 0;             // legs done since SEARCH was entered
   double leg_heading_rad_ = 0.0;
   std::int64_t leg_until_ns_ = 0;
   std::uint32_t depth_index_ = 0;
@@ -206,7 +211,6 @@ class HomingController {
   std::int64_t aligned_since_ns_ = 0;
   bool aligned_ = false;
   // HOME
-  double last_range_m_ = 0.0;
   double last_surge_n_ = 0.0;     // the surge force of the last step with the target seen
   double closest_range_m_ = 0.0;  // the closest range seen since entering HOME
   std::int64_t blind_since_ns_ = 0;

@@ -140,14 +140,8 @@ Verdict judgeStandoff(const RunResult& run, double standoff_m) {
 Verdict judgeDock(const RunResult& run) {
   if (!firstIn(run, HomingState::kAlign)) return {false, "detection: never seen"};
   if (!firstIn(run, HomingState::kHome)) return {false, "control: seen, never HOME"};
-  const Sample* docked = nullptr;
-  for (const Sample& s : run.samples) {
-    if (s.state == HomingState::kDocked) {
-      docked = &s;
-      break;
-    }
-  }
-  if (docked == nullptr) {
+  const std::optional<ssl::scenarios::DockHold> h = ssl::scenarios::dockHold(run, 10.0, 300, 0.1);
+  if (!h) {
     double closest = 1e9;
     for (const Sample& s : run.samples) closest = std::min(closest, s.nose_to_target_m);
     char buf[160];
@@ -155,30 +149,14 @@ Verdict judgeDock(const RunResult& run) {
     return {false, buf};
   }
   // The contact speed and the 10 s hold, reported beside the verdict (the docking criterion).
-  double touch_s = docked->t_s;
-  for (const Sample& s : run.samples) {
-    if (s.bumper_compression_m > 0.0) {
-      touch_s = s.t_s;
-      break;
-    }
-  }
-  double speed = 0.0;
-  int n = 0, held = 0;
-  for (const Sample& s : run.samples) {
-    if (s.t_s >= touch_s - 0.5 && s.t_s <= touch_s) {
-      speed = std::max(speed, s.nose_speed_into_board_m_s);
-    }
-    if (s.t_s >= docked->t_s && s.t_s <= docked->t_s + 10.0) {
-      ++n;
-      held += s.state == HomingState::kDocked && s.collision_adc > 300 ? 1 : 0;
-    }
-  }
+  const Sample& docked = run.samples[h->first];
   char buf[200];
-  std::snprintf(buf, sizeof buf,
-                "DOCKED %.1f s, nose %.3f m, contact %.2f m/s, held %d/%d of the next 10 s",
-                docked->t_s, docked->nose_to_target_m, speed, held, n);
-  const bool pass = docked->nose_to_target_m <= 0.1;
-  return {pass, pass ? buf : std::string("control: off-centre: ") + buf, n > 0 && held == n};
+  std::snprintf(
+      buf, sizeof buf, "DOCKED %.1f s, nose %.3f m, contact %.2f m/s, held %d/%d of the next 10 s",
+      docked.t_s, docked.nose_to_target_m, h->contact_speed_m_s, h->docked_in_contact, h->samples);
+  const bool pass = docked.nose_to_target_m <= 0.1;
+  return {pass, pass ? buf : std::string("control: off-centre: ") + buf,
+          h->samples > 0 && h->docked_in_contact == h->samples};
 }
 
 }  // namespace

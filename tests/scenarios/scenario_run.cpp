@@ -160,34 +160,12 @@ int main(int argc, char** argv) {
     if (s.state == control::HomingState::kDocked) {
       std::printf("summary: DOCKED at %.2f s, ADC %d, nose to target centre %.3f m\n", s.t_s,
                   s.collision_adc, s.nose_to_target_m);
-      // The 10 s after it (the scenario tests' hold): samples DOCKED, in contact, worst nose.
-      int n = 0, docked = 0, contact = 0;
-      double worst = 0.0;
-      for (const scenarios::Sample& h : run->samples) {
-        if (h.t_s < s.t_s || h.t_s > s.t_s + 10.0) continue;
-        ++n;
-        docked += h.state == control::HomingState::kDocked ? 1 : 0;
-        contact += h.collision_adc > 300 ? 1 : 0;
-        worst = std::max(worst, h.nose_to_target_m);
-      }
-      // The nose's speed into the board over the half second before the bumper first touched.
-      double touch_s = s.t_s;
-      for (const scenarios::Sample& h : run->samples) {
-        if (h.bumper_compression_m > 0.0) {
-          touch_s = h.t_s;
-          break;
-        }
-      }
-      double speed = 0.0;
-      for (const scenarios::Sample& h : run->samples) {
-        if (h.t_s >= touch_s - 0.5 && h.t_s <= touch_s) {
-          speed = std::max(speed, h.nose_speed_into_board_m_s);
-        }
-      }
+      // The 10 s after it (the scenario tests' hold) and the contact speed.
+      const std::optional<scenarios::DockHold> h = scenarios::dockHold(*run, 10.0, 300, 0.1);
       std::printf(
           "summary: contact speed %.2f m/s; 10 s from the dock: %d/%d DOCKED, %d in "
           "contact, nose <= %.3f m\n",
-          speed, docked, n, contact, worst);
+          h->contact_speed_m_s, h->docked, h->samples, h->contact, h->worst_nose_m);
       break;
     }
   }

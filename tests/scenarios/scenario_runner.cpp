@@ -348,6 +348,47 @@ HoldStats holdStats(const RunResult& run, double t0_s, double t1_s, double stand
   return h;
 }
 
+std::optional<DockHold> dockHold(const RunResult& run, double window_s, int contact_adc,
+                                 double offset_m) {
+  DockHold h;
+  h.first = run.samples.size();
+  for (std::size_t i = 0; i < run.samples.size(); ++i) {
+    if (run.samples[i].state == control::HomingState::kDocked) {
+      h.first = i;
+      break;
+    }
+  }
+  if (h.first == run.samples.size()) return std::nullopt;
+  h.t_dock_s = run.samples[h.first].t_s;
+  std::size_t touch = h.first;
+  for (std::size_t i = 0; i <= h.first; ++i) {
+    if (run.samples[i].bumper_compression_m > 0.0) {
+      touch = i;
+      break;
+    }
+  }
+  for (std::size_t i = 0; i <= touch; ++i) {
+    const Sample& s = run.samples[i];
+    if (s.t_s >= run.samples[touch].t_s - 0.5) {
+      h.contact_speed_m_s = std::max(h.contact_speed_m_s, s.nose_speed_into_board_m_s);
+    }
+  }
+  for (std::size_t i = h.first; i < run.samples.size(); ++i) {
+    const Sample& s = run.samples[i];
+    if (s.t_s > h.t_dock_s + window_s) break;
+    const bool docked = s.state == control::HomingState::kDocked;
+    const bool contact = s.collision_adc > contact_adc;
+    ++h.samples;
+    h.docked += docked ? 1 : 0;
+    h.contact += contact ? 1 : 0;
+    h.docked_in_contact += docked && contact ? 1 : 0;
+    h.centred += s.nose_to_target_m <= offset_m ? 1 : 0;
+    h.worst_nose_m = std::max(h.worst_nose_m, s.nose_to_target_m);
+    h.min_adc = std::min(h.min_adc, s.collision_adc);
+  }
+  return h;
+}
+
 std::string describeChanges(const RunResult& run) {
   std::ostringstream o;
   o.setf(std::ios::fixed);

@@ -143,6 +143,27 @@ struct HoldStats {
 HoldStats holdStats(const RunResult& run, double t0_s, double t1_s, double standoff_m,
                     double tol_m);
 
+// The dock (issue 16): from the first DOCKED sample, over the next window_s, how many
+// samples, how many in DOCKED, with the collision ADC above contact_adc, both, and with the
+// nose within offset_m of the target centre; the worst nose offset and the lowest ADC. And
+// the contact speed: the nose's fastest speed into the board over the half second before
+// the bumper first touched (the bumper's 3 cm take about one control period). nullopt if
+// the run never docked.
+struct DockHold {
+  std::size_t first = 0;  // index of the first DOCKED sample
+  double t_dock_s = 0.0;
+  double contact_speed_m_s = 0.0;
+  int samples = 0;
+  int docked = 0;
+  int contact = 0;
+  int docked_in_contact = 0;
+  int centred = 0;
+  double worst_nose_m = 0.0;
+  int min_adc = 1 << 20;
+};
+std::optional<DockHold> dockHold(const RunResult& run, double window_s, int contact_adc,
+                                 double offset_m);
+
 // A one-line human summary (state changes, first HOME, contact...) for the test log.
 std::string describeChanges(const RunResult& run);
 

@@ -182,59 +182,22 @@ class ScenarioTest : public ::testing::TestWithParam<Case> {
   // (the cross current carries the vehicle along the board and off it: the controller's
   // current estimate covers the last stretch only, from the line of sight's turn).
   void expectDockHeld(bool hold_in_current_known_to_fail) {
-    std::size_t first = run_.samples.size();
-    for (std::size_t i = 0; i < run_.samples.size(); ++i) {
-      if (run_.samples[i].state == HomingState::kDocked) {
-        first = i;
-        break;
-      }
-    }
-    ASSERT_LT(first, run_.samples.size()) << "never DOCKED";
-    const double t_dock = run_.samples[first].t_s;
-    ASSERT_GE(endS() - t_dock, kDockHeldS) << "the run ends too soon after the dock";
-    std::size_t touch = first;
-    for (std::size_t i = 0; i <= first; ++i) {
-      if (run_.samples[i].bumper_compression_m > 0.0) {
-        touch = i;
-        break;
-      }
-    }
-    double contact_speed = 0.0;
-    for (std::size_t i = 0; i <= touch; ++i) {
-      const Sample& s = run_.samples[i];
-      if (s.t_s >= run_.samples[touch].t_s - 0.5) {
-        contact_speed = std::max(contact_speed, s.nose_speed_into_board_m_s);
-      }
-    }
-    int samples = 0;
-    int docked = 0;
-    int contact = 0;
-    int centred = 0;
-    double worst_offset = 0.0;
-    int min_adc = 1 << 20;
-    for (std::size_t i = first; i < run_.samples.size(); ++i) {
-      const Sample& s = run_.samples[i];
-      if (s.t_s > t_dock + kDockHeldS) break;
-      ++samples;
-      docked += s.state == HomingState::kDocked ? 1 : 0;
-      contact += s.collision_adc > kContactAdc ? 1 : 0;
-      centred += s.nose_to_target_m <= kDockOffsetM ? 1 : 0;
-      worst_offset = std::max(worst_offset, s.nose_to_target_m);
-      min_adc = std::min(min_adc, s.collision_adc);
-    }
+    const std::optional<DockHold> h = dockHold(run_, kDockHeldS, kContactAdc, kDockOffsetM);
+    ASSERT_TRUE(h) << "never DOCKED";
+    ASSERT_GE(endS() - h->t_dock_s, kDockHeldS) << "the run ends too soon after the dock";
     const double end_offset = run_.samples.back().nose_to_target_m;
     const char* const end_state = control::stateName(run_.samples.back().state);
     figure(
         fmt("contact speed %.2f m/s; %.0f s from the dock: %d/%d samples DOCKED, %d in "
             "contact (ADC >= %d), nose <= %.3f m; at the end (%.0f s) %s, nose %.3f m",
-            contact_speed, kDockHeldS, docked, samples, contact, min_adc, worst_offset, endS(),
-            end_state, end_offset));
-    EXPECT_LE(contact_speed, kContactSpeedMS) << "touched the board too fast";
+            h->contact_speed_m_s, kDockHeldS, h->docked, h->samples, h->contact, h->min_adc,
+            h->worst_nose_m, endS(), end_state, end_offset));
+    EXPECT_LE(h->contact_speed_m_s, kContactSpeedMS) << "touched the board too fast";
     figure(fmt("the nose within %.1f m for %d/%d samples (reported, not asserted)", kDockOffsetM,
-               centred, samples));
+               h->centred, h->samples));
     if (hold_in_current_known_to_fail) return;
-    EXPECT_EQ(docked, samples) << "left DOCKED within " << kDockHeldS << " s";
-    EXPECT_EQ(contact, samples) << "lost contact within " << kDockHeldS << " s";
+    EXPECT_EQ(h->docked, h->samples) << "left DOCKED within " << kDockHeldS << " s";
+    EXPECT_EQ(h->contact, h->samples) << "lost contact within " << kDockHeldS << " s";
   }
 
   ScenarioSpec spec_;
