@@ -1,11 +1,17 @@
 # tests/: GoogleTest suites (one label each: unit, quality, ablation, kernel) and the benchmark.
 include(GoogleTest)
 
+# tests/support: helpers shared by the test executables (alloc_counter.hpp: the counting global
+# operator new; include_scan.hpp: the #include scanner of the purity tests).
+add_library(ssl_test_support INTERFACE)
+target_include_directories(ssl_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+
 # ssl_add_test(NAME SOURCES a.cpp b.cpp LIBS ssl::x LABELS unit)
 function(ssl_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main ssl::warnings)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main ssl_test_support
+                                        ssl::warnings)
   target_compile_definitions(${name} PRIVATE
     SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SSL_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
@@ -18,6 +24,7 @@ function(ssl_add_test name)
 endfunction()
 
 add_subdirectory(unit/base)
+add_subdirectory(unit/core)
 add_subdirectory(unit/ssl)
 add_subdirectory(unit/render)
 add_subdirectory(unit/app)

@@ -9,7 +9,6 @@ ssl_add_test(ssl_homing_service_alloc_test
   SOURCES homing_service_alloc_test.cpp
   LIBS ssl::homing_service ssl::hal_mock ssl::sim_io
   LABELS integration)
-target_include_directories(ssl_homing_service_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
 # The service's threads for real (what CI runs under ThreadSanitizer: label tsan).
 ssl_add_test(ssl_homing_service_threads_test

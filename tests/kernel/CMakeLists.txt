@@ -36,7 +36,7 @@ function(ssl_add_kernel_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   add_dependencies(ssl_tests_kernel ${name})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} ssl_kernel_test_main ssl::warnings)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} ssl_kernel_test_main ssl_test_support ssl::warnings)
   target_compile_definitions(${name} PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME kernel.${name}
     COMMAND ${SSL_VM_DIR}/run-in-vm.sh --arch ${SSL_VM_ARCH} --share ${PROJECT_BINARY_DIR} --

@@ -13,38 +13,16 @@
 #include "control/homing_controller.hpp"
 #include "vehicle_fixture.hpp"
 
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
+// The counting global operator new / delete (this file is its own test executable).
+#include "alloc_counter.hpp"
 
 extern "C" void* __real_malloc(std::size_t size);   // NOLINT(bugprone-reserved-identifier)
 extern "C" void* __wrap_malloc(std::size_t size) {  // NOLINT(bugprone-reserved-identifier)
-  count();
+  // operator new above calls malloc too, so an allocation through it counts twice: the tests
+  // below only tell zero from non-zero.
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
   return __real_malloc(size);
 }
-
-// libstdc++'s nothrow and array forms call these. GCC, seeing the replaced new and delete
-// inlined into a `new T` / `delete p` pair, takes the free() for a mismatch: it is not one.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  count();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, std::align_val_t al) {
-  count();
-  const auto a = static_cast<std::size_t>(al);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace ssl::control {
 namespace {

@@ -15,21 +15,8 @@
 #include <new>
 #include <random>
 
-namespace {
-
-// Counts global allocations so a test can prove the solver never allocates.
-std::atomic<long> g_allocations{0};
-
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-// Not inlined: GCC otherwise pairs `new T` with the free() inside and warns of a mismatch.
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+// The counting global operator new / delete (only this file of the test executable has it).
+#include "alloc_counter.hpp"
 
 namespace ssl::geometry {
 namespace {
@@ -348,9 +335,11 @@ TEST(P3P, SolverDoesNotAllocate) {
   for (auto& c : configs) c = randomConfig(rng);
   std::array<P3PSolution, 4> sols;
   int total = 0;
-  const long before = g_allocations.load();
+  g_allocations = 0;
+  g_counting = true;
   for (const auto& c : configs) total += solveP3P(c.bearings_cam, c.points_world, sols);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(total, 0);
 }
 

@@ -3,9 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <string>
+
+#include "include_scan.hpp"
 
 namespace {
 
@@ -22,36 +23,18 @@ const std::set<std::string> kStandard = {
     "type_traits",      "utility",     "variant",      "vector"};
 
 TEST(HalPurity, OnlyStandardAndProjectHeaders) {
-  const std::filesystem::path root = std::filesystem::path(SSL_SOURCE_DIR) / "hal";
-  int files = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
-    const std::string ext = entry.path().extension().string();
-    if (ext != ".hpp" && ext != ".cpp") continue;
-    ++files;
-    std::ifstream in(entry.path());
-    std::string line;
-    int n = 0;
-    while (std::getline(in, line)) {
-      ++n;
-      // "#include <x>" or "#include \"x\"" (std::regex trips a GCC 12 warning under ASan).
-      const std::size_t hash = line.find_first_not_of(" \t");
-      if (hash == std::string::npos || line.compare(hash, 8, "#include") != 0) continue;
-      const std::size_t open = line.find_first_of("<\"", hash + 8);
-      if (open == std::string::npos) continue;
-      const std::size_t close = line.find(line[open] == '<' ? '>' : '"', open + 1);
-      if (close == std::string::npos) continue;
-      const bool angle = line[open] == '<';
-      const std::string name = line.substr(open + 1, close - open - 1);
-      const std::string where = entry.path().string() + ":" + std::to_string(n);
-      if (angle) {
-        EXPECT_TRUE(kStandard.count(name)) << where << ": <" << name << "> is not allowed in hal/";
-      } else {
-        EXPECT_TRUE(name.rfind("hal/", 0) == 0 || name.rfind("base/", 0) == 0)
-            << where << ": \"" << name << "\" is not a hal/ or base/ header";
-      }
+  const ssl::testing::IncludeScan scan =
+      ssl::testing::scanIncludes(std::filesystem::path(SSL_SOURCE_DIR) / "hal");
+  for (const auto& inc : scan.includes) {
+    if (inc.angle) {
+      EXPECT_TRUE(kStandard.count(inc.name))
+          << inc.where << ": <" << inc.name << "> is not allowed in hal/";
+    } else {
+      EXPECT_TRUE(inc.name.rfind("hal/", 0) == 0 || inc.name.rfind("base/", 0) == 0)
+          << inc.where << ": \"" << inc.name << "\" is not a hal/ or base/ header";
     }
   }
-  EXPECT_GT(files, 40);  // the scan found the sources
+  EXPECT_GT(scan.files, 40);  // the scan found the sources
 }
 
 }  // namespace

@@ -86,11 +86,16 @@ TEST(SpscRing, FrontPeeksWithoutConsuming) {
   SpscRing<int, 4> ring;
   ASSERT_TRUE(ring.tryPush(7));
   ASSERT_TRUE(ring.tryPush(8));
-  ASSERT_NE(ring.front(), nullptr);
-  EXPECT_EQ(*ring.front(), 7);
-  EXPECT_EQ(*ring.front(), 7);
+  // Each pointer is checked before it is read: at -O3, g++'s -Wnull-dereference sees the
+  // null path of an unchecked front() (the release preset builds with -Werror).
+  const int* first = ring.front();
+  ASSERT_NE(first, nullptr);
+  EXPECT_EQ(*first, 7);
+  EXPECT_EQ(ring.front(), first);  // peeking again: the same slot, not consumed
   ring.popFront();
-  EXPECT_EQ(*ring.front(), 8);
+  const int* second = ring.front();
+  ASSERT_NE(second, nullptr);
+  EXPECT_EQ(*second, 8);
 }
 
 TEST(SpscRing, MovesMoveOnlyValues) {
