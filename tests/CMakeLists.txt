@@ -6,6 +6,11 @@ include(GoogleTest)
 add_library(ssl_test_support INTERFACE)
 target_include_directories(ssl_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
+# render_cases.hpp: the projected truth of rendered targets (detector, pose and quality tests).
+add_library(ssl_test_render_cases STATIC support/render_cases.cpp)
+target_link_libraries(ssl_test_render_cases PUBLIC ssl_test_support ssl::render ssl::ssl
+  Eigen3::Eigen PRIVATE ssl::warnings)
+
 # ssl_add_test(NAME SOURCES a.cpp b.cpp LIBS ssl::x LABELS unit)
 function(ssl_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})

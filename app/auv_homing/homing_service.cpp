@@ -321,7 +321,7 @@ bool HomingService::estimatePending() const {
   return estimate_seq_.load(std::memory_order_acquire) != last_estimate_generation_;
 }
 
-void HomingService::controlStep(std::int64_t now_ns) {
+void HomingService::controlStep(std::int64_t now_ns, std::uint64_t deadline_misses) {
   last_estimate_generation_ = estimate_seq_.load(std::memory_order_acquire);
   (void)sensors_for_control_.update();
   const SensorSnapshot& s = sensors_for_control_.read();
@@ -399,6 +399,8 @@ void HomingService::controlStep(std::int64_t now_ns) {
   r.confidence = e.estimate.confidence;
   r.landmarks = e.estimate.num_supported;
   r.latency_ms = last_latency_ms_.load(std::memory_order_relaxed);
+  r.deadline_misses = deadline_misses;
+  r.full_frame = e.full_frame;
   if (!records_.tryPush(r)) ++stats_.records_dropped;
 }
 

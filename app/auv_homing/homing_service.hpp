@@ -163,7 +163,8 @@ class HomingService {
   // was nothing to do.
   bool trackerStep();
   // Controller thread: one control step at now_ns on the latest estimate and sensors.
-  void controlStep(std::int64_t now_ns);
+  // `deadline_misses`: the control schedule's count so far, for the telemetry record.
+  void controlStep(std::int64_t now_ns, std::uint64_t deadline_misses);
   // Whether the tracker published an estimate the controller has not used yet (the control
   // thread steps at once on it, besides its fixed rate: the frame-to-command latency).
   [[nodiscard]] bool estimatePending() const;

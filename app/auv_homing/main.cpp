@@ -297,6 +297,7 @@ ssl::service::TelemetryRecord telemetryOf(const ssl::service::ControlRecord& r, 
   }
   t.latency_ms = r.latency_ms;
   t.deadline_misses = r.deadline_misses;
+  t.full_frame = r.full_frame;
   if (world != nullptr) {
     // Read in the telemetry thread while the world may be stepping: a sample, for plots.
     const ssl::sim::Truth truth = world->truth();

@@ -87,8 +87,9 @@ struct ControlRecord {
   double range_m = 0.0;
   double confidence = 0.0;
   int landmarks = 0;
-  double latency_ms = 0.0;  // last frame -> command latency seen by the CAN thread
-  std::uint64_t deadline_misses = 0;
+  double latency_ms = 0.0;            // last frame -> command latency seen by the CAN thread
+  std::uint64_t deadline_misses = 0;  // control cycles started a period or more late, so far
+  bool full_frame = true;  // the frame behind the estimate was searched in full (else ROIs)
 };
 
 }  // namespace ssl::service

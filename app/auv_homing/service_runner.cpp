@@ -6,6 +6,8 @@
 #include <chrono>
 #include <thread>
 
+#include "rt/loop_timer.hpp"
+
 namespace ssl::service {
 namespace {
 
@@ -20,33 +22,48 @@ void drainRecords(HomingService& service, const RunOptions& options) {
   }
 }
 
-// The control schedule shared by both runners: a fixed period, plus an immediate step when
-// a new estimate is waiting. Missed periods are skipped, not caught up (a burst of control
-// steps after a stall would only repeat the same command), and counted.
+// The control schedule shared by both runners: rt::LoopTimer's fixed grid, plus an immediate
+// step when a new estimate is waiting. Missed periods are skipped, not caught up (a burst of
+// control steps after a stall would only repeat the same command), and counted: a cycle
+// that starts a period or more late is one deadline miss.
 class ControlSchedule {
  public:
   ControlSchedule(double rate_hz, std::int64_t start_ns)
-      : period_ns_(static_cast<std::int64_t>(1e9 / rate_hz)), next_ns_(start_ns) {}
+      : timer_(makeTimer(static_cast<std::int64_t>(1e9 / rate_hz))) {
+    timer_.start(start_ns);
+  }
 
+  // True when the controller should step now: a grid cycle is due (it begins here) or an
+  // estimate is pending.
   bool due(std::int64_t now_ns, bool estimate_pending, RunSummary& summary) {
-    if (now_ns >= next_ns_) {
+    if (now_ns >= timer_.nextWakeNs()) {
+      const rt::CycleTiming c = timer_.beginCycle(now_ns);
       ++summary.control_cycles;
-      if (now_ns - next_ns_ > period_ns_) {
-        ++summary.control_deadline_misses;
-        next_ns_ = now_ns + period_ns_;
-      } else {
-        next_ns_ += period_ns_;
-      }
+      if (c.skipped > 0) ++summary.control_deadline_misses;
+      in_cycle_ = true;
       return true;
     }
     return estimate_pending;
   }
+  // The step that due() allowed has ended (the grid's execution and overrun statistics).
+  void stepped(std::int64_t now_ns) {
+    if (in_cycle_) (void)timer_.endCycle(now_ns);
+    in_cycle_ = false;
+  }
   // Time until the next period starts (<= 0: due).
-  [[nodiscard]] std::int64_t untilDueNs(std::int64_t now_ns) const { return next_ns_ - now_ns; }
+  [[nodiscard]] std::int64_t untilDueNs(std::int64_t now_ns) const {
+    return timer_.nextWakeNs() - now_ns;
+  }
 
  private:
-  std::int64_t period_ns_;
-  std::int64_t next_ns_;
+  // The rate is checked when the configuration loads (> 0): a period of at least 1 ns keeps
+  // the timer valid whatever it is given.
+  static rt::LoopTimer makeTimer(std::int64_t period_ns) {
+    return *rt::LoopTimer::create(std::max<std::int64_t>(period_ns, 1));
+  }
+
+  rt::LoopTimer timer_;
+  bool in_cycle_ = false;
 };
 
 }  // namespace
@@ -95,7 +112,8 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
       const std::uint32_t seen = wake.value();
       const std::int64_t now = clock.nowNs();
       if (schedule.due(now, service.estimatePending(), control_summary)) {
-        service.controlStep(now);
+        service.controlStep(now, control_summary.control_deadline_misses);
+        schedule.stepped(clock.nowNs());
       } else {
         // Until a new estimate or the next period, whichever comes first (at most 1 ms, so
         // that a stop request is seen).
@@ -154,7 +172,8 @@ RunSummary runLockstep(HomingService& service, const hal::Clock& clock,
     }
     if (runs(ServiceThread::kTracker)) (void)service.trackerStep();
     if (runs(ServiceThread::kControl) && schedule.due(now, service.estimatePending(), summary)) {
-      service.controlStep(now);
+      service.controlStep(now, summary.control_deadline_misses);
+      schedule.stepped(now);
     }
     if (can) service.canStep(now);
     drainRecords(service, options);

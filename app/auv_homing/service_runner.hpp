@@ -29,7 +29,7 @@ struct RunOptions {
 };
 
 struct RunSummary {
-  std::uint64_t control_deadline_misses = 0;  // control cycles started more than a period late
+  std::uint64_t control_deadline_misses = 0;  // control cycles started a period or more late
   std::uint64_t control_cycles = 0;
   std::int64_t ran_ns = 0;
 };

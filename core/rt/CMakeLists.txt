@@ -1,4 +1,4 @@
-# ssl::rt: lock-free handoffs (SPSC ring, triple buffer, seqlock) and loop timing. Pure: no
+# ssl::rt: lock-free handoffs (SPSC ring, triple buffer) and loop timing. Pure: no
 # threads are started and no clock is read here; the caller passes time in.
 add_library(ssl_rt
   latency_histogram.cpp

@@ -42,6 +42,7 @@ struct Rec {
   double heave_n = 0.0;  // the controller's demand (Z, > 0 down)
   double esc_max = 0.0;  // the largest |command| the ESCs apply
   double true_depth_m = 0.0;
+  std::uint64_t deadline_misses = 0;  // the control schedule's count, as telemetry logs it
 };
 
 class FailsafeSim : public ::testing::Test {
@@ -97,6 +98,7 @@ class FailsafeSim : public ::testing::Test {
       x.heave_n = r.out.wrench[2];
       for (double c : hal_->nodes().escCommands()) x.esc_max = std::max(x.esc_max, std::abs(c));
       x.true_depth_m = world_->truth().vehicle.p_world_m.z();
+      x.deadline_misses = r.deadline_misses;
       recs_.push_back(x);
     };
     std::atomic<bool> stop{false};
@@ -491,8 +493,8 @@ TEST_F(FailsafeSim, VisionStarvedHoldsThenStopsAndLatches) {
 // Tracker starved 2 s, with latch_sensor_silence: false (the failsafe clears when its input
 // is back): the observations pile up in the vision -> tracker ring (8) and the rest are
 // dropped and counted; the estimate ages as above (held, no surge or sway, from 0.5 s; SAFE
-// camera_silent at 1 s, thrusters off); when the tracker runs again the estimate is fresh, SAFE clears to SEARCH
-// and the target is acquired again: HOME before the end.
+// camera_silent at 1 s, thrusters off); when the tracker runs again the estimate is fresh, SAFE
+// clears to SEARCH and the target is acquired again: HOME before the end.
 TEST_F(FailsafeSim, TrackerStarvedStopsThenRecoversWhenNotLatched) {
   build(2.0, [](ServiceParams& p) { p.controller.failsafe.latch_sensor_silence = false; });
   const double end_s = kFaultS + kStarveS;
@@ -552,6 +554,10 @@ TEST_F(FailsafeSim, ControlStarvedZeroesTheThrustersThenStopsAndLatches) {
   EXPECT_LE(safe->t_s, end_s + 0.06);
   EXPECT_EQ(escMaxTicks(zero_from, 14.0), 0.0) << "thrusters running after the stall";
   EXPECT_EQ(recs_.back().state, HomingState::kSafe) << "deadline_misses did not latch";
+  // The schedule counted the stall once (one cycle started 40 periods late), and the records
+  // (the telemetry's deadline_misses column) carry the count from then on, never before.
+  EXPECT_EQ(recs_.front().deadline_misses, 0U);
+  EXPECT_EQ(recs_.back().deadline_misses, 1U);
   std::printf("[starve control] ESCs at zero from %.3f s (%llu stale setpoints), SAFE at %.2f s\n",
               zero_from,
               static_cast<unsigned long long>(service_->thrusters().counters().stale_setpoints),

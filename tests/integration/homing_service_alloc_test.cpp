@@ -59,7 +59,7 @@ TEST(HomingServiceAlloc, StepsAllocateNothingWhileRunning) {
     }
     (void)s.trackerStep();
     if (now >= next_control || s.estimatePending()) {
-      s.controlStep(now);
+      s.controlStep(now, 0);
       if (now >= next_control) next_control += kControlNs;
     }
     s.canStep(now);

@@ -72,8 +72,16 @@ TEST_F(HomingServiceSim, FindsTheTargetAndHoldsTheStandOff) {
   int held = 0;
   int samples = 0;
   double worst = 0.0;
+  int tracked_full = 0;
+  int tracked_roi = 0;
+  std::uint64_t misses = 0;
   run(120.0, [&](const ControlRecord& r) {
     const double t = 1e-9 * static_cast<double>(r.t_ns);
+    // What the telemetry's full_frame and deadline_misses columns log.
+    if (r.track_status == tracking::TrackStatus::kTracking) {
+      ++(r.full_frame ? tracked_full : tracked_roi);
+    }
+    misses = std::max(misses, r.deadline_misses);
     if (first_home_s < 0.0 && r.out.state == control::HomingState::kHome) first_home_s = t;
     // The last 25 s: the true distance from the vehicle's origin to the target centre.
     if (t > 95.0) {
@@ -99,6 +107,10 @@ TEST_F(HomingServiceSim, FindsTheTargetAndHoldsTheStandOff) {
   EXPECT_GT(st.roi_frames, 0.3 * static_cast<double>(st.frames))
       << "ROI scheduling never took over";
   EXPECT_EQ(st.detect_errors, 0U);
+  // The records say which estimates came from ROI frames: most while tracking, not all.
+  EXPECT_GT(tracked_roi, tracked_full);
+  EXPECT_GT(tracked_full, 0);
+  EXPECT_EQ(misses, 0U) << "lock-step runs every control period on time";
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 # tests/quality: detection acceptance figures on rendered targets and real photographs.
 ssl_add_test(ssl_detection_quality_test
   SOURCES detection_quality_test.cpp
-  LIBS ssl::ssl ssl::render
+  LIBS ssl::ssl ssl::render ssl_test_render_cases
   LABELS quality)
 ssl_add_test(ssl_negatives_test
   SOURCES negatives_test.cpp
@@ -11,5 +11,5 @@ ssl_add_test(ssl_negatives_test
 # above): its own label, kept out of the sanitizer run, where it takes ~8 minutes.
 ssl_add_test(ssl_ablation_test
   SOURCES ablation_test.cpp
-  LIBS ssl::ssl ssl::render
+  LIBS ssl::ssl ssl::render ssl_test_render_cases
   LABELS ablation)

@@ -1,4 +1,4 @@
-// Two-thread stress tests of SpscRing, TripleBuffer and Seqlock (label tsan: also run under
+// Two-thread stress tests of SpscRing and TripleBuffer (label tsan: also run under
 // ThreadSanitizer). They check what the types promise, not timing: every message arrives in
 // order exactly once or is counted as dropped; latest values never tear.
 #include <gtest/gtest.h>
@@ -10,7 +10,6 @@
 #include <thread>
 #include <vector>
 
-#include "rt/seqlock.hpp"
 #include "rt/spsc_ring.hpp"
 #include "rt/triple_buffer.hpp"
 
@@ -211,48 +210,6 @@ TEST(RtStress, TripleBufferNeverTearsAndCountsEveryGeneration) {
   EXPECT_GE(taken, kGenerations / kCheckpoint);
   std::printf("[rt-stress] triple buffer: %llu taken, %llu skipped\n",
               static_cast<unsigned long long>(taken), static_cast<unsigned long long>(skipped));
-}
-
-TEST(RtStress, SeqlockTwoReadersNeverSeeATornValue) {
-  Seqlock<Estimate> lock;
-  std::atomic<bool> done{false};
-  std::atomic<std::uint64_t> seen[2] = {0, 0};  // each reader's last generation
-  std::thread writer([&] {
-    for (std::uint64_t g = 1; g <= kGenerations; ++g) {
-      if (g % kCheckpoint == 0) {
-        waitFor(seen[0], g - 1);
-        waitFor(seen[1], g - 1);
-      }
-      lock.store(makeEstimate(g));
-    }
-    done.store(true, std::memory_order_release);
-  });
-  std::atomic<std::uint64_t> bad{0};
-  std::atomic<std::uint64_t> reads{0};
-  auto reader = [&](int id) {
-    std::uint64_t last = 0;
-    for (;;) {
-      const bool finished = done.load(std::memory_order_acquire);
-      std::uint64_t gen = 0;
-      const Estimate e = lock.load(&gen);
-      // The generation is the number of stores: the value's own field must agree.
-      if (!consistent(e) || e.generation != gen || gen < last) bad.fetch_add(1);
-      last = gen;
-      seen[id].store(gen, std::memory_order_release);
-      reads.fetch_add(1, std::memory_order_relaxed);
-      if (finished) {
-        if (gen != kGenerations) bad.fetch_add(1);
-        break;
-      }
-    }
-  };
-  std::thread r1(reader, 0);
-  std::thread r2(reader, 1);
-  writer.join();
-  r1.join();
-  r2.join();
-  EXPECT_EQ(bad.load(), 0U);
-  EXPECT_GE(reads.load(), 2 * (kGenerations / kCheckpoint));
 }
 
 }  // namespace

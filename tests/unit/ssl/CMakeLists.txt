@@ -3,23 +3,20 @@ ssl_add_test(ssl_kernel_test SOURCES match_kernel_test.cpp LIBS ssl::ssl LABELS 
 ssl_add_test(ssl_target_test SOURCES target_test.cpp LIBS ssl::ssl LABELS unit)
 ssl_add_test(ssl_kernel_paths_test SOURCES kernel_paths_test.cpp LIBS ssl::ssl LABELS unit)
 ssl_add_test(ssl_peaks_test SOURCES peaks_test.cpp LIBS ssl::ssl LABELS unit)
-# The tests below render targets and use the quality suite's projection helpers.
+# The tests below render targets and use the projection helpers of tests/support/render_cases.
 ssl_add_test(ssl_radius_estimator_test
   SOURCES radius_estimator_test.cpp
-  LIBS ssl::ssl ssl::render
+  LIBS ssl::ssl ssl::render ssl_test_render_cases
   LABELS unit)
 ssl_add_test(ssl_role_assigner_test
   SOURCES role_assigner_test.cpp
-  LIBS ssl::ssl ssl::render
+  LIBS ssl::ssl ssl::render ssl_test_render_cases
   LABELS unit)
-ssl_add_test(ssl_detector_test SOURCES detector_test.cpp LIBS ssl::ssl ssl::render Threads::Threads
+ssl_add_test(ssl_detector_test SOURCES detector_test.cpp
+  LIBS ssl::ssl ssl::render ssl_test_render_cases Threads::Threads
   LABELS unit)
 # Replaces the global operator new to count allocations: must be its own executable.
 ssl_add_test(ssl_detector_alloc_test
   SOURCES detector_alloc_test.cpp
-  LIBS ssl::ssl ssl::render
+  LIBS ssl::ssl ssl::render ssl_test_render_cases
   LABELS unit)
-foreach(t ssl_radius_estimator_test ssl_role_assigner_test ssl_detector_test
-          ssl_detector_alloc_test)
-  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/quality)
-endforeach()
