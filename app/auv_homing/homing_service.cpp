@@ -379,7 +379,7 @@ void HomingService::controlStep(std::int64_t now_ns, std::uint64_t deadline_miss
   }
   ThrusterDemand& d = demand_.writeBuffer();
   d.count = out.thruster_count;
-  for (int i = 0; i < 8; ++i) {
+  for (int i = 0; i < kMaxThrusters; ++i) {
     d.command[static_cast<std::size_t>(i)] =
         i < out.thruster_count ? static_cast<float>(out.thrusters[i]) : 0.0F;
   }

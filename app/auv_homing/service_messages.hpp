@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 
+#include "base/vehicle_limits.hpp"
 #include "control/homing_controller.hpp"
 #include "geometry/landmark_pose.hpp"
 #include "ssl/landmark.hpp"
@@ -68,7 +69,7 @@ struct TrackerOutput {
 struct ThrusterDemand {
   // noexcept: the rings construct every slot up front (their members cannot throw here).
   ThrusterDemand() noexcept = default;
-  std::array<float, 8> command{};  // [-1, 1]
+  std::array<float, kMaxThrusters> command{};  // [-1, 1]
   int count = 0;
   bool kill = false;            // thrusters off at once (disarm)
   std::int64_t frame_t_ns = 0;  // capture time of the frame behind it (0: none)

@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "base/result.hpp"
+#include "base/vehicle_limits.hpp"
 #include "control/homing_controller.hpp"
 #include "rt/spsc_ring.hpp"
 
@@ -44,7 +45,7 @@ struct TelemetryRecord {
   double confidence = 0.0;  // the tracker's confidence in [0, 1]
   std::int32_t collision_adc =
       0;  // the frontal collision sensor, ADC counts (paper: 300 = contact)
-  std::array<float, 8> thruster_cmd{};  // commands in [-1, 1], in thruster order
+  std::array<float, kMaxThrusters> thruster_cmd{};  // commands in [-1, 1], in thruster order
   double latency_ms = kNoValue;  // capture of the frame behind this command -> thruster command
   std::uint64_t deadline_misses = 0;  // control cycles started late, since the start
   // The simulator's truth (NaN on the vehicle): the target centre in the body frame, and its

@@ -5,11 +5,12 @@
 #include <array>
 
 #include "base/result.hpp"
+#include "base/vehicle_limits.hpp"
 #include "control/wrench.hpp"
 
 namespace ssl::control {
 
-inline constexpr int kMaxThrusters = 8;
+using ssl::kMaxThrusters;  // base/vehicle_limits.hpp
 
 // Commands of up to kMaxThrusters thrusters, each in [-1, 1]; entries past the vehicle's
 // thruster count are 0.

@@ -1,47 +1,31 @@
-// Rng: the tracker's own small PRNG (xoshiro256**) and Gaussian samples (ziggurat).
+// Rng: the tracker's random draws: base's xoshiro256** engine and Gaussian samples (ziggurat).
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 
+#include "base/xoshiro256.hpp"
+
 namespace ssl::tracking {
 
-// Why our own generator rather than std::mt19937_64 + std::normal_distribution: the standard
-// leaves the distribution's algorithm to the library, so a seed gives different particles on
-// libstdc++ and libc++; this one is fully specified here. Bit-for-bit reproducibility then
-// rests only on std::exp, std::log and std::sqrt (the ziggurat's tables and its rare slow
-// path): sqrt is correctly rounded everywhere (IEEE 754), exp and log are not required to
-// be, so two libms may differ in the last bit of a sample. On one platform (compiler, libm,
-// flags) a seed always gives the same sequence.
-//
-// xoshiro256** (Blackman and Vigna, 2018): 256 bits of state, period 2^256 - 1, passes
-// BigCrush; seeded through splitmix64 as its authors recommend, so any 64-bit seed (0
-// included) gives a well-mixed state. Allocates nothing; a value type the filter owns.
+// The engine is base's Xoshiro256 (why not <random>: see there). Bit-for-bit reproducibility
+// then rests only on std::exp, std::log and std::sqrt (the ziggurat's tables and its rare
+// slow path): sqrt is correctly rounded everywhere (IEEE 754), exp and log are not required
+// to be, so two libms may differ in the last bit of a sample. On one platform (compiler,
+// libm, flags) a seed always gives the same sequence. Allocates nothing; a value type the
+// filter owns.
 class Rng {
  public:
-  explicit Rng(std::uint64_t seed = 0) noexcept { reseed(seed); }
+  explicit Rng(std::uint64_t seed = 0) noexcept : engine_(seed) {}
 
-  void reseed(std::uint64_t seed) noexcept {
-    std::uint64_t x = seed;
-    for (std::uint64_t& s : s_) s = splitmix64(x);
-  }
+  void reseed(std::uint64_t seed) noexcept { engine_.reseed(seed); }
 
   // Next raw 64-bit output.
-  std::uint64_t next() noexcept {
-    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-    const std::uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0];
-    s_[3] ^= s_[1];
-    s_[1] ^= s_[2];
-    s_[0] ^= s_[3];
-    s_[2] ^= t;
-    s_[3] = rotl(s_[3], 45);
-    return result;
-  }
+  std::uint64_t next() noexcept { return engine_.next(); }
 
   // Uniform in [0, 1): the top 53 bits, so every value is an exact multiple of 2^-53.
-  double uniform() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform() noexcept { return engine_.uniform(); }
 
   // Standard normal N(0, 1), exact, by Marsaglia and Tsang's ziggurat (J. Stat. Softw. 5(8),
   // 2000) with 128 layers: ~99% of the draws cost one 64-bit output, a compare and a multiply;
@@ -108,17 +92,7 @@ class Rng {
     return z;
   }
 
-  static constexpr std::uint64_t rotl(std::uint64_t x, int k) noexcept {
-    return (x << k) | (x >> (64 - k));
-  }
-  static constexpr std::uint64_t splitmix64(std::uint64_t& x) noexcept {
-    std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-
-  std::uint64_t s_[4]{};
+  Xoshiro256 engine_;
 };
 
 }  // namespace ssl::tracking

@@ -1,49 +1,21 @@
-// xoshiro256** and SplitMix64 (public-domain reference algorithms), Gaussian draws.
+// The simulator's seed streams and Gaussian draws on base's xoshiro256** engine.
 #include "sim/random.hpp"
 
 #include <cmath>
 
 namespace ssl::sim {
-namespace {
-
-std::uint64_t splitMix64(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30U)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31U);
-}
-
-std::uint64_t rotl(std::uint64_t x, int k) {
-  return (x << static_cast<unsigned>(k)) | (x >> static_cast<unsigned>(64 - k));
-}
-
-}  // namespace
-
 std::uint64_t deriveSeed(std::uint64_t seed, std::uint64_t stream) {
   std::uint64_t state = seed;
-  const std::uint64_t a = splitMix64(state);
+  const std::uint64_t a = Xoshiro256::splitmix64(state);
   state = a ^ (stream * 0xD1B54A32D192ED03ULL);
-  return splitMix64(state);
+  return Xoshiro256::splitmix64(state);
 }
 
-Rng::Rng(std::uint64_t seed) {
-  std::uint64_t state = seed;
-  for (std::uint64_t& s : s_) s = splitMix64(state);
-}
+Rng::Rng(std::uint64_t seed) : engine_(seed) {}
 
-std::uint64_t Rng::next() {
-  const std::uint64_t result = rotl(s_[1] * 5U, 7) * 9U;
-  const std::uint64_t t = s_[1] << 17U;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = rotl(s_[3], 45);
-  return result;
-}
+std::uint64_t Rng::next() { return engine_.next(); }
 
-double Rng::uniform() { return static_cast<double>(next() >> 11U) * 0x1.0p-53; }
+double Rng::uniform() { return engine_.uniform(); }
 
 double Rng::gaussian() {
   if (has_spare_) {

@@ -3,6 +3,8 @@
 
 #include <cstdint>
 
+#include "base/xoshiro256.hpp"
+
 namespace ssl::sim {
 
 // A seed for stream `stream` of a run seeded with `seed` (SplitMix64 of both), so every
@@ -10,9 +12,9 @@ namespace ssl::sim {
 // stream and adding a source does not shift the others.
 std::uint64_t deriveSeed(std::uint64_t seed, std::uint64_t stream);
 
-// xoshiro256** (Blackman and Vigna): small, fast, and the same sequence on every platform and
-// standard library (std::normal_distribution is not specified bit for bit), which is what
-// "deterministic for a seed" needs.
+// base's Xoshiro256 (xoshiro256**): the same sequence on every platform and standard library
+// (std::normal_distribution is not specified bit for bit), which is what "deterministic for a
+// seed" needs; the Gaussian draws below are specified here for the same reason.
 class Rng {
  public:
   explicit Rng(std::uint64_t seed);
@@ -28,7 +30,7 @@ class Rng {
   float gaussianFast();
 
  private:
-  std::uint64_t s_[4];
+  Xoshiro256 engine_;
   double spare_ = 0.0;
   bool has_spare_ = false;
 };

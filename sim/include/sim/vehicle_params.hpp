@@ -6,12 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "base/vehicle_limits.hpp"
+
 namespace ssl::sim {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-// Largest number of thrusters a vehicle may have (state arrays are sized by it).
-inline constexpr int kMaxThrusters = 8;
+// State arrays are sized by ssl::kMaxThrusters (base/vehicle_limits.hpp).
+using ssl::kMaxThrusters;
 
 // The water and the planet. Fresh water by default (the paper's test tank).
 struct EnvironmentParams {

@@ -5,7 +5,7 @@ ssl_add_test(ssl_sim_vehicle_test
   LABELS unit)
 
 ssl_add_test(ssl_sim_sensors_test
-  SOURCES sensors_test.cpp
+  SOURCES sensors_test.cpp random_test.cpp
   LIBS ssl::sim
   LABELS unit)
 

@@ -26,6 +26,12 @@ TEST(Rng, SameSeedSameStreamOtherSeedOtherStream) {
   EXPECT_EQ(a.next(), d.next());
 }
 
+TEST(Rng, DrawsFromBasesEngine) {
+  Rng r(5);
+  Xoshiro256 e(5);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(r.next(), e.next());
+}
+
 TEST(Rng, ZeroSeedIsUsable) {
   Rng r(0);
   std::uint64_t acc = 0;

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "base/result.hpp"
+#include "base/vehicle_limits.hpp"
 #include "hal/dronecan/msg/esc_status.hpp"
 #include "hal/dronecan/node.hpp"
 #include "hal/rx_check.hpp"
@@ -30,8 +31,8 @@ struct ThrustersConfig {
   std::int64_t setpoint_timeout_ns = 200'000'000;
   // Output limiter, per thruster: |command| <= limit (0..1); reversed flips the sign
   // (propeller handedness, mounting).
-  std::array<float, 8> limit{1, 1, 1, 1, 1, 1, 1, 1};
-  std::array<bool, 8> reversed{};
+  std::array<float, ssl::kMaxThrusters> limit{1, 1, 1, 1, 1, 1, 1, 1};
+  std::array<bool, ssl::kMaxThrusters> reversed{};
   // esc.Status from each ESC (typically 10 Hz or more).
   RxCheckConfig status_check{100'000'000, 500'000'000, 1.5};
 };
@@ -52,7 +53,7 @@ struct ThrustersCounters {
 // live bus (most ESCs treat silence as "keep the last command" for a while).
 class Thrusters final : public dronecan::TransferHandler {
  public:
-  static constexpr std::size_t kMaxThrusters = 8;
+  static constexpr auto kMaxThrusters = static_cast<std::size_t>(ssl::kMaxThrusters);
 
   struct EscTelemetry {
     bool seen = false;
