@@ -9,7 +9,8 @@
 # -M virt with Debian's arm64 kernel (scripts/vm/, run-in-vm.sh --arch arm64; qemu-user does
 # not translate the V4L2 and GPIO ioctls), required to run (SSL_VM_REQUIRED=1: a skip fails).
 #
-# Bounded for CI's budget: only these targets (no quality, ablation or benchmark builds).
+# Bounded for CI's budget: the presets build only the programs and the unit and driver tests
+# (no quality, ablation or benchmark builds).
 # Left out, measured too slow under qemu for CI: the integration tests (the service
 # closed-loop on the simulator: more than 8 minutes for one of them under qemu-aarch64). Run
 # them by hand: cmake --build --preset aarch64 --target ssl_tests_integration &&
@@ -21,11 +22,19 @@ start_s=$(date +%s)
 scripts/install-deps.sh            # Eigen and yaml-cpp headers, dpkg-dev (no-op after test.sh)
 scripts/install-cross-deps.sh arm64
 cmake --preset aarch64
-cmake --build --preset aarch64 -j2 --target auv-homing ssl-detect ssl-target ssl_tests_unit
+cmake --build --preset aarch64 -j2  # the preset's targets: programs, unit and driver tests
 ctest --preset aarch64 -L 'unit|package'
 echo "ci-cross: aarch64 build and tests under qemu in $(($(date +%s) - start_s)) s"
 
 kernel_start_s=$(date +%s)
-cmake --build --preset aarch64 -j2 --target ssl_tests_kernel
 SSL_VM_REQUIRED=1 ctest --preset kernel-aarch64
 echo "ci-cross: aarch64 driver tests on the arm64 guest in $(($(date +%s) - kernel_start_s)) s"
+
+# armhf (32-bit ARM): the programs and the unit tests under qemu-arm. What it catches that
+# arm64 does not: 32-bit size_t, long and time_t, and alignment.
+armhf_start_s=$(date +%s)
+scripts/install-cross-deps.sh armhf
+cmake --preset armhf
+cmake --build --preset armhf -j2  # the preset's targets: the programs and the unit tests
+ctest --preset armhf -L unit
+echo "ci-cross: armhf build and unit tests under qemu-arm in $(($(date +%s) - armhf_start_s)) s"

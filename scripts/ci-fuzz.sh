@@ -15,7 +15,8 @@ read -r -a targets <<<"${SSL_FUZZ_TARGETS:-image_decode config_yaml calibration_
 dronecan_decode dronecan_transfer candump_log v4l2_frame}"
 
 cmake --preset fuzz
-cmake --build --preset fuzz --target "${targets[@]/%/_fuzzer}"
+# The fuzz build preset's targets are every fuzzer; SSL_FUZZ_TARGETS only picks which to run.
+cmake --build --preset fuzz
 
 run_dir=build/fuzz/fuzz-run
 rm -rf "$run_dir"

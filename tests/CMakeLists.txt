@@ -30,6 +30,7 @@ endfunction()
 
 add_subdirectory(unit/base)
 add_subdirectory(unit/core)
+add_subdirectory(unit/repo)
 add_subdirectory(unit/ssl)
 add_subdirectory(unit/render)
 add_subdirectory(unit/app)

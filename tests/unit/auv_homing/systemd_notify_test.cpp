@@ -6,6 +6,7 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -26,13 +27,16 @@ class FakeManager {
     socklen_t len = 0;
     if (abstract) {
       // Abstract names start with a NUL byte; the length says where they end.
-      std::memcpy(addr.sun_path + 1, name.data(), name.size());
-      len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + name.size());
+      // Bounded by sun_path (the name is ~25 bytes): also what keeps g++ -O3's
+      // -Wstringop-overflow from seeing an unbounded copy.
+      const std::size_t n = std::min(name.size(), sizeof(addr.sun_path) - 1);
+      std::memcpy(addr.sun_path + 1, name.data(), n);
+      len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + n);
       env_ = "@" + name;
     } else {
       path_ = (std::filesystem::temp_directory_path() / (name + ".sock")).string();
       std::filesystem::remove(path_);
-      std::memcpy(addr.sun_path, path_.c_str(), path_.size() + 1);
+      std::memcpy(addr.sun_path, path_.c_str(), std::min(path_.size() + 1, sizeof(addr.sun_path)));
       len = sizeof(addr);
       env_ = path_;
     }
