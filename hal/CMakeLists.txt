@@ -1,28 +1,22 @@
-# ssl::hal: hardware interfaces and value types, the DroneCAN protocol, vehicle devices, mocks.
-# Pure code: standard library only (and ssl::base), no OS headers, no threads.
+# hal/: what the core and the app see of the hardware, in three libraries (pure code: standard
+# library and ssl::base only, no OS headers, no threads; time passed in):
+#   ssl::hal      - the interfaces and value types (Camera, CanBus, Gpio*, Clock, CanFrame, ...),
+#                   the GPIO debouncer, RxCheck tables, candump -l logs;
+#   ssl::dronecan - the DroneCAN (UAVCAN v0) transport, node and messages (hal/dronecan/);
+#   ssl::vehicle  - the vehicle's devices on those: thrusters, IMU, depth, collision sensor,
+#                   kill switch, leak sensor, lights (hal/vehicle/);
+# and the mocks (hal/mock/). Split so that the interface layer reads in one sitting, and a
+# program that needs only the interfaces (a driver) does not link the protocol.
 add_library(ssl_hal
   src/candump_log.cpp
   src/gpio_debouncer.cpp
-  src/dronecan/bit_stream.cpp
-  src/dronecan/float16.cpp
-  src/dronecan/transfer_encoder.cpp
-  src/dronecan/transfer_receiver.cpp
-  src/dronecan/msg/ahrs.cpp
-  src/dronecan/msg/air_data.cpp
-  src/dronecan/msg/esc.cpp
-  src/dronecan/msg/protocol.cpp
-  src/dronecan/node.cpp
-  src/dronecan/node_monitor.cpp
   src/rx_check.cpp
-  src/vehicle/collision_sensor.cpp
-  src/vehicle/depth_sensor.cpp
-  src/vehicle/gpio_devices.cpp
-  src/vehicle/imu.cpp
-  src/vehicle/thrusters.cpp
 )
 add_library(ssl::hal ALIAS ssl_hal)
 target_include_directories(ssl_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ssl_hal PUBLIC ssl::base PRIVATE ssl::warnings)
 target_compile_features(ssl_hal PUBLIC cxx_std_20)
 
+add_subdirectory(dronecan)
+add_subdirectory(vehicle)
 add_subdirectory(mock)

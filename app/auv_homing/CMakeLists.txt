@@ -9,7 +9,7 @@ add_library(ssl_homing_service
 add_library(ssl::homing_service ALIAS ssl_homing_service)
 target_include_directories(ssl_homing_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ssl_homing_service
-  PUBLIC ssl::ssl ssl::geometry ssl::tracking ssl::control ssl::rt ssl::hal ssl::sim_hal ssl::sim
+  PUBLIC ssl::ssl ssl::geometry ssl::tracking ssl::control ssl::rt ssl::hal ssl::vehicle ssl::sim_hal ssl::sim
     ssl::os_support
   PRIVATE ssl::config Threads::Threads ssl::warnings)
 

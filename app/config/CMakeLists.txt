@@ -20,6 +20,6 @@ target_link_libraries(ssl_config PUBLIC ssl::ssl ssl::geometry ssl::base ssl::co
 add_library(ssl_service_config service_config.cpp)
 add_library(ssl::service_config ALIAS ssl_service_config)
 target_link_libraries(ssl_service_config
-  PUBLIC ssl::config ssl::control ssl::tracking ssl::geometry ssl::hal ssl::sim ssl::gpiod
+  PUBLIC ssl::config ssl::control ssl::tracking ssl::geometry ssl::hal ssl::vehicle ssl::sim ssl::gpiod
          ssl::socketcan ssl::v4l2 ssl::ssl ssl::base Eigen3::Eigen
   PRIVATE ssl::sim_io yaml-cpp ssl::warnings)

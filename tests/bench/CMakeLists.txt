@@ -18,18 +18,18 @@ target_link_libraries(rt-bench PRIVATE ssl::rt benchmark::benchmark Threads::Thr
 
 # can-bench: DroneCAN RawCommand encode + send (mock bus) and reassembly.
 add_executable(can-bench can_bench.cpp)
-target_link_libraries(can-bench PRIVATE ssl::hal ssl::hal_mock benchmark::benchmark ssl::warnings)
+target_link_libraries(can-bench PRIVATE ssl::vehicle ssl::hal_mock benchmark::benchmark ssl::warnings)
 
 # sim-bench: the simulator's camera frame (per supersampling), integration step, simulated second.
 add_executable(sim-bench sim_bench.cpp)
-target_link_libraries(sim-bench PRIVATE ssl::sim ssl::sim_io ssl::sim_hal ssl::hal benchmark::benchmark
+target_link_libraries(sim-bench PRIVATE ssl::sim ssl::sim_io ssl::sim_hal ssl::vehicle benchmark::benchmark
   ssl::warnings)
 target_compile_definitions(sim-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # ssl-driver-bench: V4L2 capture latency and CPU per frame, CAN RawCommand encode + send.
 # Needs vivid and vcan0: run it in the VM (scripts/vm/run-in-vm.sh), see the source.
 add_executable(ssl-driver-bench driver_bench.cpp)
 pkg_check_modules(TURBOJPEG_BENCH REQUIRED IMPORTED_TARGET libturbojpeg)
-target_link_libraries(ssl-driver-bench PRIVATE ssl::v4l2 ssl::socketcan ssl::hal
+target_link_libraries(ssl-driver-bench PRIVATE ssl::v4l2 ssl::socketcan ssl::dronecan
   PkgConfig::TURBOJPEG_BENCH benchmark::benchmark ssl::warnings)
 # service-support-bench: a telemetry row, loading the configuration files, an sd_notify ping.
 add_executable(service-support-bench service_support_bench.cpp)

@@ -15,8 +15,8 @@ ssl_add_fuzzer(image_decode_fuzzer SOURCES image_decode_fuzzer.cpp LIBS ssl::app
 ssl_add_fuzzer(config_yaml_fuzzer SOURCES config_yaml_fuzzer.cpp
   LIBS ssl::service_config ssl::config ssl::sim_io)
 ssl_add_fuzzer(calibration_yaml_fuzzer SOURCES calibration_yaml_fuzzer.cpp LIBS ssl::config)
-ssl_add_fuzzer(dronecan_decode_fuzzer SOURCES dronecan_decode_fuzzer.cpp LIBS ssl::hal)
-ssl_add_fuzzer(dronecan_transfer_fuzzer SOURCES dronecan_transfer_fuzzer.cpp LIBS ssl::hal)
+ssl_add_fuzzer(dronecan_decode_fuzzer SOURCES dronecan_decode_fuzzer.cpp LIBS ssl::dronecan)
+ssl_add_fuzzer(dronecan_transfer_fuzzer SOURCES dronecan_transfer_fuzzer.cpp LIBS ssl::dronecan)
 ssl_add_fuzzer(candump_log_fuzzer SOURCES candump_log_fuzzer.cpp LIBS ssl::hal)
 ssl_add_fuzzer(v4l2_frame_fuzzer SOURCES v4l2_frame_fuzzer.cpp LIBS ssl::v4l2)
 
@@ -26,4 +26,4 @@ ssl_add_fuzzer(v4l2_frame_fuzzer SOURCES v4l2_frame_fuzzer.cpp LIBS ssl::v4l2)
 # tests/fuzz/corpus`.
 pkg_check_modules(TURBOJPEG_SEEDS REQUIRED IMPORTED_TARGET libturbojpeg)
 add_executable(make_seeds EXCLUDE_FROM_ALL tools/make_seeds.cpp)
-target_link_libraries(make_seeds PRIVATE ssl::hal PkgConfig::TURBOJPEG_SEEDS ssl::warnings)
+target_link_libraries(make_seeds PRIVATE ssl::dronecan PkgConfig::TURBOJPEG_SEEDS ssl::warnings)

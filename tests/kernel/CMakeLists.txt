@@ -59,7 +59,7 @@ ssl_add_kernel_test(ssl_v4l2_kernel_test
 
 ssl_add_kernel_test(ssl_dronecan_vcan_kernel_test
   SOURCES dronecan_vcan_kernel_test.cpp
-  LIBS ssl::socketcan ssl::hal)
+  LIBS ssl::socketcan ssl::vehicle)
 
 # Replaces global operator new: its own executable.
 ssl_add_kernel_test(ssl_driver_alloc_kernel_test

@@ -38,7 +38,7 @@ ssl_add_test(ssl_sim_pacer_test
 # The simulator behind the HAL, read by hal/vehicle's devices.
 ssl_add_test(ssl_sim_hal_test
   SOURCES sim_hal_test.cpp
-  LIBS ssl::sim_hal ssl::hal
+  LIBS ssl::sim_hal ssl::vehicle
   LABELS unit)
 
 ssl_add_test(ssl_sim_purity_test
