@@ -9,7 +9,9 @@
 #include <span>
 
 #include "base/image_digest.hpp"
+#include "control/euler_attitude.hpp"
 #include "geometry/landmark_pose.hpp"
+#include "tracking/vehicle_motion.hpp"
 
 namespace ssl::service {
 namespace {
@@ -28,23 +30,6 @@ std::int64_t threadCpuNs() {
   timespec ts{};
   if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0;
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-control::Attitude attitudeOf(const hal::ImuSample& s, const Eigen::Quaterniond& q) {
-  control::Attitude a;
-  // ZYX Euler angles of body -> NED.
-  a.yaw_rad = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
-                         1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-  a.pitch_rad = std::asin(std::clamp(2.0 * (q.w() * q.y() - q.z() * q.x()), -1.0, 1.0));
-  a.roll_rad = std::atan2(2.0 * (q.w() * q.x() + q.y() * q.z()),
-                          1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
-  // Body rates as Euler rates: exact enough for the small roll and pitch of a hovering
-  // vehicle with its centre of buoyancy above its centre of gravity.
-  a.roll_rate_rad_s = s.angular_rate_body_rad_s[0];
-  a.pitch_rate_rad_s = s.angular_rate_body_rad_s[1];
-  a.yaw_rate_rad_s = s.angular_rate_body_rad_s[2];
-  a.t_ns = s.t_ns;
-  return a;
 }
 
 }  // namespace
@@ -112,30 +97,15 @@ Result<std::unique_ptr<HomingService>> HomingService::create(const ServiceParams
 }
 
 HomingService::HomingService(const ServiceParams& params, const ServiceIo& io)
-    : params_(params), io_(io) {}
+    : params_(params),
+      io_(io),
+      roi_schedule_{params.vision.full_frame_every, params.vision.roi_size_px,
+                    params.vision.roi_radius_scale, params.vision.min_roi_confidence},
+      identification_(params.identification) {}
 
 HomingService::~HomingService() {
   // The thrusters' destructor sends a last zero through the node: it must go first.
   thrusters_.reset();
-}
-
-int HomingService::scheduleRois(const TrackerOutput& hint, int width, int height) {
-  int n = 0;
-  for (const tracking::RoiHint& h : hint.estimate.roi) {
-    if (!h.in_image) continue;
-    const double side = std::max(static_cast<double>(params_.vision.roi_size_px),
-                                 params_.vision.roi_radius_scale * h.radius_px + 4.0 * h.sigma_px);
-    const int half = static_cast<int>(std::ceil(0.5 * side));
-    const int cx = static_cast<int>(std::lround(h.centre_px.x()));
-    const int cy = static_cast<int>(std::lround(h.centre_px.y()));
-    const int x0 = std::clamp(cx - half, 0, width);
-    const int y0 = std::clamp(cy - half, 0, height);
-    const int x1 = std::clamp(cx + half, 0, width);
-    const int y1 = std::clamp(cy + half, 0, height);
-    if (x1 - x0 < 8 || y1 - y0 < 8) continue;
-    rois_[static_cast<std::size_t>(n++)] = Rect{x0, y0, x1 - x0, y1 - y0};
-  }
-  return n;
 }
 
 bool HomingService::visionStep(std::int64_t timeout_ns, std::int64_t /*now_ns*/) {
@@ -165,18 +135,14 @@ bool HomingService::visionStep(std::int64_t timeout_ns, std::int64_t /*now_ns*/)
   }
   (void)estimate_for_vision_.update();
   const TrackerOutput& hint = estimate_for_vision_.read();
-  const tracking::TrackEstimate& e = hint.estimate;
-  bool full = frame_count_ % static_cast<std::uint64_t>(params_.vision.full_frame_every) == 0 ||
-              e.status != tracking::TrackStatus::kTracking ||
-              e.confidence < params_.vision.min_roi_confidence;
-  int n = full ? 0 : scheduleRois(hint, frame.image.width, frame.image.height);
-  if (n == 0) full = true;
+  const tracking::FrameSchedule schedule = tracking::scheduleFrame(
+      frame_count_, hint.estimate, roi_schedule_, frame.image.width, frame.image.height);
+  const bool full = schedule.full_frame;
   ++frame_count_;
   Observation& o = obs_scratch_;
   o.landmarks.clear();
   o.pose = geometry::PoseEstimate{};
-  const Status det =
-      detector_->detect(frame.image, std::span<const Rect>(rois_.data(), n), o.landmarks);
+  const Status det = detector_->detect(frame.image, schedule.activeRois(), o.landmarks);
   o.t_capture_ns = frame.t_capture_ns;
   o.sequence = frame.sequence;
   o.full_frame = full;
@@ -207,87 +173,11 @@ bool HomingService::visionStep(std::int64_t timeout_ns, std::int64_t /*now_ns*/)
   return true;
 }
 
-const AttitudeSample* HomingService::attitudeAt(std::int64_t t_ns) const {
-  const AttitudeSample* best = nullptr;
-  std::int64_t best_dt = 0;
-  for (std::size_t i = 0; i < attitude_count_; ++i) {
-    const AttitudeSample& a = attitude_history_[i];
-    const std::int64_t dt = a.t_ns > t_ns ? a.t_ns - t_ns : t_ns - a.t_ns;
-    if (best == nullptr || dt < best_dt) {
-      best = &a;
-      best_dt = dt;
-    }
-  }
-  return best;
-}
-
-bool HomingService::gyroRotationBetween(std::int64_t t0_ns, std::int64_t t1_ns,
-                                        Eigen::Quaterniond& q_prev_curr) const {
-  // The samples in time order: the oldest is attitude_count_ behind the head.
-  const std::size_t size = attitude_history_.size();
-  const std::size_t first = (attitude_head_ + size - attitude_count_) % size;
-  if (attitude_count_ == 0 || attitude_history_[first].t_ns > t0_ns) return false;
-  q_prev_curr = Eigen::Quaterniond::Identity();
-  for (std::size_t n = 0; n < attitude_count_; ++n) {
-    const AttitudeSample& a = attitude_history_[(first + n) % size];
-    const bool last = n + 1 == attitude_count_;
-    const AttitudeSample* next = last ? nullptr : &attitude_history_[(first + n + 1) % size];
-    // [a.t_ns, next's) at the mean of the two rates (trapezoid); after the newest sample,
-    // its rate held.
-    const std::int64_t end_ns = last ? t1_ns : next->t_ns;
-    const std::int64_t from = std::max(a.t_ns, t0_ns);
-    const std::int64_t to = std::min(end_ns, t1_ns);
-    if (to <= from) continue;
-    const Eigen::Vector3d w =
-        last ? a.rate_body_rad_s
-             : Eigen::Vector3d(0.5 * (a.rate_body_rad_s + next->rate_body_rad_s));
-    const Eigen::Vector3d angle = w * (1e-9 * static_cast<double>(to - from));
-    const double theta = angle.norm();
-    if (theta > 0.0) {
-      q_prev_curr = q_prev_curr * Eigen::Quaterniond(Eigen::AngleAxisd(theta, angle / theta));
-    }
-  }
-  q_prev_curr.normalize();
-  return true;
-}
-
-tracking::MotionDelta HomingService::motionBetween(std::int64_t t0_ns, std::int64_t t1_ns) const {
-  tracking::MotionDelta m;
-  m.dt_s = std::max(0.0, 1e-9 * static_cast<double>(t1_ns - t0_ns));
-  // The attitude change between the two frames from the gyro, integrated over the samples
-  // between them. The AHRS's attitude solution carries white noise per sample (the simulated
-  // one 0.46 degrees on the heading), so the difference of two solutions is off by ~0.65
-  // degrees, 5-6 px at f = 500 px, every frame; the integrated gyro by ~0.01 degrees over
-  // 50 ms (the simulator's gyro noise and bias). With the difference of solutions, the
-  // predicted landmark fell 5-14 px from where it was detected at 9 m, 2-4 times the rotation
-  // sigma (measured, auv-homing --lockstep), so that the tracker's support, which it measures
-  // under the prediction, came and went with the landmark in view, and the controller read
-  // the estimate as stale (frames with three landmarks in 100 s: 416 instead of 1123).
-  // Without gyro samples back to t0 (at the start), the difference of the two solutions.
-  if (gyroRotationBetween(t0_ns, t1_ns, m.q_prev_curr)) {
-    m.rotation_sigma_rad = 0.002 + 0.02 * m.dt_s;
-  } else {
-    const AttitudeSample* a0 = attitudeAt(t0_ns);
-    const AttitudeSample* a1 = attitudeAt(t1_ns);
-    if (a0 != nullptr && a1 != nullptr) {
-      m.q_prev_curr = (a0->q_world_body.conjugate() * a1->q_world_body).normalized();
-    }
-    m.rotation_sigma_rad = 0.005 + 0.02 * m.dt_s;
-  }
-  // The horizontal motion is not measured, so it is zero with the configured speed
-  // uncertainty.
-  const double sigma = params_.motion_speed_sigma_m_s * m.dt_s;
-  m.translation_sigma_m = Eigen::Vector3d(sigma, sigma, 0.5 * sigma);
-  return m;
-}
-
 bool HomingService::trackerStep() {
   bool did = false;
   AttitudeSample a;
   while (attitudes_.tryPop(&a)) {
-    attitude_history_[attitude_head_] = a;
-    attitude_head_ = (attitude_head_ + 1) % attitude_history_.size();
-    attitude_count_ = std::min(attitude_count_ + 1, attitude_history_.size());
+    attitude_history_.push(a);
     did = true;
   }
   for (Observation* o = observations_.front(); o != nullptr; o = observations_.front()) {
@@ -296,7 +186,9 @@ bool HomingService::trackerStep() {
     const std::int64_t cpu0 = threadCpuNs();
     const std::int64_t t = o->t_capture_ns;
     if (have_update_ && t >= last_update_ns_) {
-      if (!filter_->predict(motionBetween(last_update_ns_, t))) ++stats_.tracker_errors;
+      const tracking::MotionDelta motion = tracking::motionBetween(
+          attitude_history_, last_update_ns_, t, params_.motion_speed_sigma_m_s);
+      if (!filter_->predict(motion)) ++stats_.tracker_errors;
     }
     if (!filter_->update(t, o->landmarks, o->pose)) ++stats_.tracker_errors;
     last_update_ns_ = std::max(last_update_ns_, t);
@@ -329,26 +221,14 @@ void HomingService::controlStep(std::int64_t now_ns) {
   const TrackerOutput& e = estimate_for_control_.read();
   control::ControllerInputs in;
   in.now_ns = now_ns;
-  bool tracking = e.estimate.status == tracking::TrackStatus::kTracking;
-  // Identification (IdentificationConfig): latched per track, cleared when it is lost.
-  if (!tracking) {
-    identified_ = false;
-  } else if (e.estimate.num_supported >= 2) {
-    identified_ = true;
+  const bool tracked = e.estimate.status == tracking::TrackStatus::kTracking;
+  std::array<control::PatternPrediction, 3> predicted;
+  for (std::size_t i = 0; i < predicted.size(); ++i) {
+    const tracking::RoiHint& h = e.estimate.roi[i];
+    predicted[i] = {h.role == PatternRole::kSmall, h.in_image, h.radius_px};
   }
-  if (tracking && !identified_ && params_.identification.enabled) {
-    bool small_expected = false;
-    for (std::size_t i = 0; i < e.estimate.roi.size(); ++i) {
-      const tracking::RoiHint& h = e.estimate.roi[i];
-      small_expected =
-          small_expected || (h.role == PatternRole::kSmall && h.in_image &&
-                             h.radius_px >= params_.identification.min_small_radius_px);
-    }
-    if (small_expected) {
-      tracking = false;
-      ++stats_.unidentified_steps;
-    }
-  }
+  const bool tracking = identification_.admit(tracked, e.estimate.num_supported, predicted);
+  if (tracked && !tracking) ++stats_.unidentified_steps;  // withheld as not identified
   in.target.status = tracking ? control::TrackStatus::kTracking : control::TrackStatus::kNone;
   in.target.p_vehicle_target_m = e.estimate.t_vehicle_target_m;
   in.target.confidence = e.estimate.confidence;
@@ -409,14 +289,14 @@ void HomingService::canStep(std::int64_t now_ns) {
     if (!is.has_attitude) continue;
     const auto& q = is.q_ned_body_xyzw;
     const Eigen::Quaterniond qwb(q[3], q[0], q[1], q[2]);
-    sensors_.attitude = attitudeOf(is, qwb);
-    sensors_.q_world_body = qwb;
     AttitudeSample as;
     as.t_ns = is.t_ns;
     as.q_world_body = qwb;
     as.rate_body_rad_s =
         Eigen::Vector3d(is.angular_rate_body_rad_s[0], is.angular_rate_body_rad_s[1],
                         is.angular_rate_body_rad_s[2]);
+    sensors_.attitude = control::attitudeOf(qwb, as.rate_body_rad_s, is.t_ns);
+    sensors_.q_world_body = qwb;
     if (!attitudes_.tryPush(as)) ++stats_.attitude_dropped;
   }
   if (depth_->hasSample()) {

@@ -10,6 +10,7 @@
 
 #include "base/result.hpp"
 #include "control/homing_controller.hpp"
+#include "control/target_identification.hpp"
 #include "geometry/camera_model.hpp"
 #include "hal/camera.hpp"
 #include "hal/can_bus.hpp"
@@ -28,16 +29,18 @@
 #include "service_messages.hpp"
 #include "ssl/detector.hpp"
 #include "ssl/target.hpp"
+#include "tracking/attitude_history.hpp"
 #include "tracking/particle_filter.hpp"
+#include "tracking/roi_schedule.hpp"
 #include "tracking/tracker_config.hpp"
 #include "wakeup.hpp"
 
 namespace ssl::service {
 
-// ROI scheduling (issue 6): a full frame at least every full_frame_every frames and whenever
-// the tracker is not tracking with at least min_roi_confidence; otherwise one square ROI per
-// pattern the tracker predicts in the image, of side max(roi_size_px, roi_radius_scale x
-// predicted radius + 4 sigma), clipped to the frame.
+// ROI scheduling (issue 6, tracking/roi_schedule.hpp): a full frame at least every
+// full_frame_every frames and whenever the tracker is not tracking with at least
+// min_roi_confidence; otherwise one square ROI per pattern the tracker predicts in the image,
+// of side max(roi_size_px, roi_radius_scale x predicted radius + 4 sigma), clipped to the frame.
 // drop_repeated_frames: a frame bit-identical to the one before (base/image_digest.hpp) is
 // a frozen camera or pipeline, not a new view: it is dropped and counted (frozen_frames),
 // so a frozen camera reads as a silent one and the failsafe acts on it.
@@ -55,17 +58,8 @@ struct VisionConfig {
   int helper_threads = 0;
 };
 
-// Target identification (scenario E): a lone landmark is what the target looks like from
-// afar (only its large pattern is detectable there), and also what a single self-similar
-// circle looks like from anywhere. The controller is given a track as its target only once
-// two or more of its patterns have supported one update (the track is identified, until it is
-// lost), or while it is not: as long as its small patterns are predicted too small to be
-// detected (apparent radius below min_small_radius_px) or out of the image. A lone circle seen
-// from where the target's small patterns would show is not homed on.
-struct IdentificationConfig {
-  bool enabled = true;
-  double min_small_radius_px = 8.0;  // twice the tracker's marginal detectability (4 px)
-};
+// Target identification (scenario E): see control/target_identification.hpp.
+using IdentificationConfig = control::IdentificationConfig;
 
 // Everything the service is built from (the configuration file gives it; tests fill it).
 struct ServiceParams {
@@ -194,13 +188,6 @@ class HomingService {
 
  private:
   HomingService(const ServiceParams& params, const ServiceIo& io);
-  int scheduleRois(const TrackerOutput& hint, int width, int height);
-  tracking::MotionDelta motionBetween(std::int64_t t0_ns, std::int64_t t1_ns) const;
-  [[nodiscard]] const AttitudeSample* attitudeAt(std::int64_t t_ns) const;
-  // The body's rotation from t0 to t1 (body at t0 -> body at t1) by integrating the gyro
-  // samples of the history; false when the history does not reach back to t0.
-  [[nodiscard]] bool gyroRotationBetween(std::int64_t t0_ns, std::int64_t t1_ns,
-                                         Eigen::Quaterniond& q_prev_curr) const;
 
   ServiceParams params_;
   ServiceIo io_;
@@ -213,14 +200,12 @@ class HomingService {
   std::uint32_t last_sequence_ = 0;
   bool have_sequence_ = false;
   bool have_digest_ = false;
-  std::array<Rect, 3> rois_{};
+  tracking::RoiScheduleConfig roi_schedule_;  // params_.vision's scheduling part
   Observation obs_scratch_;
 
   // Tracker thread.
   std::optional<tracking::ParticleFilter> filter_;
-  std::array<AttitudeSample, 128> attitude_history_{};
-  std::size_t attitude_count_ = 0;
-  std::size_t attitude_head_ = 0;
+  tracking::AttitudeHistory attitude_history_;
   std::int64_t last_update_ns_ = 0;
   bool have_update_ = false;
   TrackerOutput tracker_scratch_;
@@ -229,7 +214,7 @@ class HomingService {
   std::optional<control::HomingController> controller_;
   std::uint64_t last_estimate_generation_ = 0;
   ControlRecord record_scratch_;
-  bool identified_ = false;  // the current track has had >= 2 patterns supported at once
+  control::TargetIdentification identification_;
 
   // CAN thread.
   std::unique_ptr<hal::dronecan::DroneCanNode> node_;

@@ -9,6 +9,7 @@
 #include "control/homing_controller.hpp"
 #include "geometry/landmark_pose.hpp"
 #include "ssl/landmark.hpp"
+#include "tracking/attitude_sample.hpp"
 #include "tracking/track_estimate.hpp"
 
 namespace ssl::service {
@@ -26,13 +27,7 @@ struct Observation {
 };
 
 // CAN thread -> tracker (SPSC ring): the vehicle's attitude at one IMU sample.
-struct AttitudeSample {
-  // noexcept: the rings construct every slot up front (their members cannot throw here).
-  AttitudeSample() noexcept = default;
-  std::int64_t t_ns = 0;
-  Eigen::Quaterniond q_world_body = Eigen::Quaterniond::Identity();  // body -> NED
-  Eigen::Vector3d rate_body_rad_s = Eigen::Vector3d::Zero();         // the gyro, body frame
-};
+using AttitudeSample = tracking::AttitudeSample;
 
 // CAN thread -> controller (triple buffer): the latest of every sensor, with its time
 // (control::kNeverNs if never received).

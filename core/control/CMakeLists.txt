@@ -1,4 +1,5 @@
-# ssl::control: the homing controller (states, PIDs, thruster allocation, failsafes). Pure:
+# ssl::control: the homing controller (states, PIDs, thruster allocation, failsafes), the target
+# identification gate in front of it and the IMU attitude as it reads it. Pure:
 # time is passed in, nothing is allocated per step.
 add_library(ssl_control
   pid.cpp
@@ -7,6 +8,8 @@ add_library(ssl_control
   depth_stuck_monitor.cpp
   controller_config.cpp
   homing_controller.cpp
+  target_identification.cpp
+  euler_attitude.cpp
 )
 add_library(ssl::control ALIAS ssl_control)
 target_include_directories(ssl_control PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -1,4 +1,5 @@
-# ssl::tracking: the target tracker (particle filter over the target pose in the vehicle frame).
+# ssl::tracking: the target tracker (particle filter over the target pose in the vehicle frame),
+# the vehicle's motion between frames from the IMU history, and the ROI schedule of the frames.
 add_library(ssl_tracking
   tracker_config.cpp
   track_estimate.cpp
@@ -6,6 +7,9 @@ add_library(ssl_tracking
   target_projector.cpp
   landmark_likelihood.cpp
   particle_filter.cpp
+  attitude_history.cpp
+  vehicle_motion.cpp
+  roi_schedule.cpp
 )
 add_library(ssl::tracking ALIAS ssl_tracking)
 target_include_directories(ssl_tracking PUBLIC ${PROJECT_SOURCE_DIR}/core)

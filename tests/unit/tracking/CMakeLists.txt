@@ -12,3 +12,11 @@ ssl_add_test(ssl_tracking_alloc_test
   SOURCES particle_filter_alloc_test.cpp LIBS ssl::tracking LABELS unit)
 ssl_add_test(ssl_tracker_sequences_test
   SOURCES tracker_sequences_test.cpp LIBS ssl::tracking LABELS integration)
+# The IMU history and the vehicle's motion between frames from it, and the ROI schedule (lifted
+# out of the homing service).
+ssl_add_test(ssl_tracking_attitude_history_test
+  SOURCES attitude_history_test.cpp LIBS ssl::tracking LABELS unit)
+ssl_add_test(ssl_tracking_vehicle_motion_test
+  SOURCES vehicle_motion_test.cpp LIBS ssl::tracking LABELS unit)
+ssl_add_test(ssl_tracking_roi_schedule_test
+  SOURCES roi_schedule_test.cpp LIBS ssl::tracking LABELS unit)
