@@ -7,6 +7,12 @@ add_library(ssl_tracking
   target_projector.cpp
   landmark_likelihood.cpp
   particle_filter.cpp
+  particle_filter_motion.cpp
+  particle_filter_weighing.cpp
+  particle_filter_resampling.cpp
+  particle_filter_initialisation.cpp
+  particle_filter_ambiguity.cpp
+  particle_filter_estimate.cpp
   attitude_history.cpp
   vehicle_motion.cpp
   roi_schedule.cpp
