@@ -10,4 +10,4 @@ add_library(ssl_sim_hal
 )
 add_library(ssl::sim_hal ALIAS ssl_sim_hal)
 target_include_directories(ssl_sim_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ssl_sim_hal PUBLIC ssl::sim ssl::hal ssl::dronecan ssl::base PRIVATE ssl::warnings)
+target_link_libraries(ssl_sim_hal PUBLIC ssl::sim ssl::hal ssl::dronecan ssl::rt ssl::base PRIVATE ssl::warnings)

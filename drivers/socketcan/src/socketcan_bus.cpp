@@ -60,11 +60,23 @@ hal::CanFrame fromSocketCan(const can_frame& cf, std::int64_t t_ns) {
   return f;
 }
 
+// A netlink structure at `p` inside a byte buffer aligned for it (alignas(nlmsghdr) on the
+// buffers, every offset NLMSG_ALIGN-ed to 4). Through void*: a cast from char* reads as an
+// alignment increase to -Wcast-align where int needs 4 bytes and char 1 (32-bit ARM).
+template <typename T>
+T* netlinkAt(char* p) {
+  return static_cast<T*>(static_cast<void*>(p));
+}
+template <typename T>
+const T* netlinkAt(const char* p) {
+  return static_cast<const T*>(static_cast<const void*>(p));
+}
+
 // Appends one rtattr to a netlink message in `buf` (NLMSG_ALIGN-ed). Returns its offset.
 std::size_t addAttr(std::array<char, 256>& buf, nlmsghdr* h, unsigned short type, const void* data,
                     std::size_t len) {
   const std::size_t at = NLMSG_ALIGN(h->nlmsg_len);
-  auto* rta = reinterpret_cast<rtattr*>(buf.data() + at);
+  auto* rta = netlinkAt<rtattr>(buf.data() + at);
   rta->rta_type = type;
   rta->rta_len = static_cast<unsigned short>(RTA_LENGTH(len));
   if (len > 0) std::memcpy(RTA_DATA(rta), data, len);
@@ -73,7 +85,7 @@ std::size_t addAttr(std::array<char, 256>& buf, nlmsghdr* h, unsigned short type
 }
 
 void closeNest(std::array<char, 256>& buf, const nlmsghdr* h, std::size_t at) {
-  auto* rta = reinterpret_cast<rtattr*>(buf.data() + at);
+  auto* rta = netlinkAt<rtattr>(buf.data() + at);
   rta->rta_len = static_cast<unsigned short>(h->nlmsg_len - at);
 }
 
@@ -262,13 +274,13 @@ void SocketCanBus::serviceBusOff(std::int64_t now_ns) {
   next_restart_ns_ = now_ns + config_.bus_off_restart_ns;
   // RTM_NEWLINK { ifinfomsg, IFLA_LINKINFO { IFLA_INFO_KIND "can", IFLA_INFO_DATA {
   // IFLA_CAN_RESTART = 1 } } }: what `ip link set can0 type can restart` sends.
-  std::array<char, 256> buf{};
-  auto* h = reinterpret_cast<nlmsghdr*>(buf.data());
+  alignas(nlmsghdr) std::array<char, 256> buf{};
+  auto* h = netlinkAt<nlmsghdr>(buf.data());
   h->nlmsg_len = NLMSG_LENGTH(sizeof(ifinfomsg));
   h->nlmsg_type = RTM_NEWLINK;
   h->nlmsg_flags = NLM_F_REQUEST | NLM_F_ACK;
   h->nlmsg_seq = ++netlink_seq_;
-  auto* ifi = reinterpret_cast<ifinfomsg*>(buf.data() + NLMSG_HDRLEN);
+  auto* ifi = netlinkAt<ifinfomsg>(buf.data() + NLMSG_HDRLEN);
   ifi->ifi_family = AF_UNSPEC;
   ifi->ifi_index = ifindex_;
   const std::size_t linkinfo = addAttr(buf, h, IFLA_LINKINFO, nullptr, 0);
@@ -298,12 +310,12 @@ void SocketCanBus::readRestartReplies() {
     std::size_t at = 0;
     const auto len = static_cast<std::size_t>(n);
     while (at + NLMSG_HDRLEN <= len) {
-      const auto* h = reinterpret_cast<const nlmsghdr*>(buf.data() + at);
+      const std::size_t at_h = at;
+      const auto* h = netlinkAt<nlmsghdr>(buf.data() + at_h);
       if (h->nlmsg_len < NLMSG_HDRLEN || at + h->nlmsg_len > len) break;
       at += NLMSG_ALIGN(h->nlmsg_len);
       if (h->nlmsg_type != NLMSG_ERROR || h->nlmsg_len < NLMSG_LENGTH(sizeof(nlmsgerr))) continue;
-      const auto* err =
-          reinterpret_cast<const nlmsgerr*>(reinterpret_cast<const char*>(h) + NLMSG_HDRLEN);
+      const auto* err = netlinkAt<nlmsgerr>(buf.data() + at_h + NLMSG_HDRLEN);
       if (err->error != 0) {  // 0 is the ACK of an accepted request
         ++stats_.restart_failures;
         stats_.last_restart_errno = -err->error;

@@ -14,7 +14,7 @@ SimCameraDevice::SimCameraDevice(const CameraParams& params, const hal::Clock& c
   format_.frame_rate_hz = params.fps;
   for (int i = 0; i < kBuffers; ++i) {
     buffers_[static_cast<std::size_t>(i)].reset(format_.width, format_.height);
-    (void)free_.push(i);
+    (void)free_.tryPush(i);
   }
   last_image_.reset(format_.width, format_.height);
 }
@@ -25,7 +25,7 @@ bool SimCameraDevice::deliver(const FrameEvent& frame, const SimWorld& world) {
     return false;
   }
   int index = -1;
-  if (!free_.pop(index)) {
+  if (!free_.tryPop(&index)) {
     dropped_no_buffer_.fetch_add(1, std::memory_order_relaxed);
     return false;
   }
@@ -35,7 +35,7 @@ bool SimCameraDevice::deliver(const FrameEvent& frame, const SimWorld& world) {
     for (int y = 0; y < buf.height(); ++y) {
       std::copy_n(last_image_.view().row(y), buf.width(), buf.view().row(y));
     }
-    (void)ready_.push(Ready{index, frame.sequence, t_capture_ns});
+    (void)ready_.tryPush(Ready{index, frame.sequence, t_capture_ns});
     return true;
   }
   const Image<std::uint8_t> img = world.renderFrame(frame);
@@ -46,7 +46,7 @@ bool SimCameraDevice::deliver(const FrameEvent& frame, const SimWorld& world) {
   if (img.width() != buf.width() || img.height() != buf.height()) {
     // Cannot happen with a valid configuration; counted like a driver's wrong-size frame.
     dropped_size_.fetch_add(1, std::memory_order_relaxed);
-    (void)free_.push(index);  // never fails: the buffer was just taken from it
+    (void)free_.tryPush(index);  // never fails: the buffer was just taken from it
     return false;
   }
   for (int y = 0; y < img.height(); ++y) {
@@ -54,7 +54,7 @@ bool SimCameraDevice::deliver(const FrameEvent& frame, const SimWorld& world) {
     std::copy_n(img.view().row(y), img.width(), last_image_.view().row(y));
   }
   have_last_ = true;
-  (void)ready_.push(Ready{index, frame.sequence, t_capture_ns});  // room for all buffers
+  (void)ready_.tryPush(Ready{index, frame.sequence, t_capture_ns});  // room for all buffers
   return true;
 }
 
@@ -65,10 +65,10 @@ constexpr std::int64_t kPollNs = 200'000;  // see the class comment
 hal::IoResult SimCameraDevice::acquire(std::int64_t timeout_ns, hal::CameraFrame& frame) {
   if (unplugged_.load(std::memory_order_relaxed)) return hal::IoResult::kError;
   Ready r;
-  if (!ready_.pop(r)) {
+  if (!ready_.tryPop(&r)) {
     if (!sleep_for_ || timeout_ns <= 0) return hal::IoResult::kWouldBlock;
     const std::int64_t deadline_ns = clock_.nowNs() + timeout_ns;
-    while (!ready_.pop(r)) {
+    while (!ready_.tryPop(&r)) {
       const std::int64_t left_ns = deadline_ns - clock_.nowNs();
       if (left_ns <= 0) return hal::IoResult::kWouldBlock;
       sleep_for_(std::min<std::int64_t>(left_ns, kPollNs));
@@ -90,7 +90,7 @@ void SimCameraDevice::release(const hal::CameraFrame& frame) {
     bad_releases_.fetch_add(1, std::memory_order_relaxed);
     return;
   }
-  (void)free_.push(frame.buffer_index);
+  (void)free_.tryPush(frame.buffer_index);
 }
 
 hal::CameraCounters SimCameraDevice::counters() const {

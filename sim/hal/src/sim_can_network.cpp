@@ -16,7 +16,7 @@ class SimCanNetwork::VehicleEnd final : public hal::CanBus {
     }
     hal::CanFrame f = frame;
     f.timestamp_ns = clock_.nowNs();
-    if (!to_sim_.push(f)) {
+    if (!to_sim_.tryPush(f)) {
       tx_rejected_.fetch_add(1, std::memory_order_relaxed);
       return hal::IoResult::kWouldBlock;
     }
@@ -25,7 +25,7 @@ class SimCanNetwork::VehicleEnd final : public hal::CanBus {
   }
 
   hal::IoResult receive(hal::CanFrame& frame) override {
-    if (!to_vehicle_.pop(frame)) return hal::IoResult::kWouldBlock;
+    if (!to_vehicle_.tryPop(&frame)) return hal::IoResult::kWouldBlock;
     rx_ok_.fetch_add(1, std::memory_order_relaxed);
     return hal::IoResult::kOk;
   }
@@ -46,9 +46,9 @@ class SimCanNetwork::VehicleEnd final : public hal::CanBus {
 
   // Simulator side.
   void deliver(const hal::CanFrame& frame) {
-    if (!to_vehicle_.push(frame)) rx_overflow_.fetch_add(1, std::memory_order_relaxed);
+    if (!to_vehicle_.tryPush(frame)) rx_overflow_.fetch_add(1, std::memory_order_relaxed);
   }
-  bool takeSent(hal::CanFrame& frame) { return to_sim_.pop(frame); }
+  bool takeSent(hal::CanFrame& frame) { return to_sim_.tryPop(&frame); }
   void setState(hal::CanBusState s) {
     if (s == hal::CanBusState::kBusOff && state_.load() != hal::CanBusState::kBusOff) {
       bus_off_count_.fetch_add(1, std::memory_order_relaxed);
@@ -58,8 +58,8 @@ class SimCanNetwork::VehicleEnd final : public hal::CanBus {
 
  private:
   const hal::Clock& clock_;
-  SpscRing<hal::CanFrame, kVehicleQueue> to_sim_;      // vehicle thread -> simulator
-  SpscRing<hal::CanFrame, kVehicleQueue> to_vehicle_;  // simulator -> vehicle thread
+  rt::SpscRing<hal::CanFrame, kVehicleQueue> to_sim_;      // vehicle thread -> simulator
+  rt::SpscRing<hal::CanFrame, kVehicleQueue> to_vehicle_;  // simulator -> vehicle thread
   std::atomic<hal::CanBusState> state_{hal::CanBusState::kErrorActive};
   std::atomic<std::uint64_t> tx_ok_{0}, tx_rejected_{0}, rx_ok_{0}, rx_overflow_{0},
       bus_off_count_{0};

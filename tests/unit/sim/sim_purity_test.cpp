@@ -63,7 +63,7 @@ TEST(SimPurity, TheWorldHasNoClockThreadsOrIo) {
 }
 
 TEST(SimPurity, TheHalAdaptersHaveNoOsHeaders) {
-  EXPECT_GT(scan({"hal", {"atomic", "functional"}, {"sim/", "base/", "hal/"}}), 8);
+  EXPECT_GT(scan({"hal", {"atomic", "functional"}, {"sim/", "base/", "hal/", "rt/"}}), 8);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include "base/image.hpp"
 #include "hal/camera.hpp"
 #include "hal/clock.hpp"
-#include "sim/hal/spsc_ring.hpp"
+#include "rt/spsc_ring.hpp"
 #include "sim/sim_world.hpp"
 
 namespace ssl::sim {
@@ -70,6 +70,11 @@ class SimCameraDevice final : public hal::Camera {
 
  private:
   struct Ready {
+    // noexcept: the ring constructs every slot up front, and a nested class's default
+    // member initialisers are not known as noexcept inside the enclosing class.
+    Ready() noexcept = default;
+    Ready(int i, std::uint32_t seq, std::int64_t t_ns) noexcept
+        : index(i), sequence(seq), t_capture_ns(t_ns) {}
     int index = -1;
     std::uint32_t sequence = 0;
     std::int64_t t_capture_ns = 0;
@@ -79,8 +84,8 @@ class SimCameraDevice final : public hal::Camera {
   SleepFn sleep_for_;
   hal::CameraFormat format_;
   std::array<Image<std::uint8_t>, kBuffers> buffers_;
-  SpscRing<Ready, 8> ready_;  // simulator -> consumer
-  SpscRing<int, 8> free_;     // consumer -> simulator
+  rt::SpscRing<Ready, 8> ready_;  // simulator -> consumer
+  rt::SpscRing<int, 8> free_;     // consumer -> simulator
   // Set from acquire() to release(): a second release of the same buffer is ignored
   // (counted), so a consumer's bug cannot queue one buffer twice.
   std::array<std::atomic<bool>, kBuffers> held_{};

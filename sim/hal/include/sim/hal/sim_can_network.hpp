@@ -9,7 +9,7 @@
 
 #include "hal/can_bus.hpp"
 #include "hal/clock.hpp"
-#include "sim/hal/spsc_ring.hpp"
+#include "rt/spsc_ring.hpp"
 
 namespace ssl::sim {
 
