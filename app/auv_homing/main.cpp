@@ -31,8 +31,8 @@
 #include "rt_setup.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
-#include "sim/io/real_time_pacer.hpp"
-#include "sim/io/sim_yaml.hpp"
+#include "sim_io/real_time_pacer.hpp"
+#include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
 #include "systemd_notify.hpp"
 #include "telemetry.hpp"
@@ -409,8 +409,8 @@ int run(const Options& o) {
   }
   if (sim && (!world_file.empty() || !vehicle_file.empty())) {
     ssl::Result<ssl::sim::SimConfig> s =
-        ssl::sim::io::loadSimConfig(vehicle_file.empty() ? cfg.sim.vehicle_path : vehicle_file,
-                                    world_file.empty() ? cfg.sim.world_path : world_file);
+        ssl::sim_io::loadSimConfig(vehicle_file.empty() ? cfg.sim.vehicle_path : vehicle_file,
+                                   world_file.empty() ? cfg.sim.world_path : world_file);
     if (!s) {
       std::cerr << "auv-homing: " << s.error().message << "\n";
       return 1;
@@ -727,7 +727,7 @@ int run(const Options& o) {
     // The world runs in its own thread, paced to the wall clock, in 2 ms slices.
     std::atomic<bool> sim_stop{false};
     std::thread sim_thread([&] {
-      ssl::sim::io::RealTimePacer pacer;
+      ssl::sim_io::RealTimePacer pacer;
       pacer.start(world->timeNs());
       while (!sim_stop.load(std::memory_order_relaxed)) {
         sim_hal->advance(2'000'000);

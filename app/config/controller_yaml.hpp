@@ -1,16 +1,10 @@
 // Loading the homing controller's configuration (gains, limits, thrusters, failsafes) from YAML.
 #pragma once
 
-#include <map>
-#include <optional>
 #include <string>
 
 #include "base/result.hpp"
 #include "control/controller_config.hpp"
-
-namespace YAML {
-class Node;
-}
 
 namespace ssl::config {
 
@@ -37,24 +31,4 @@ Result<control::ControllerConfig> parseControllerYaml(const std::string& text,
                                                       const std::string& name);
 Result<control::ControllerConfig> loadControllerYaml(const std::string& path);
 
-namespace detail {
-
-// The part of a larger file (e.g. the service's `controller:` section): reads the map `node`
-// into `*out` (fields under `path`, "" at a document root; `line` for a node without a
-// position) and records each field's line in `*lines` under its path relative to the
-// controller ("search.depths_m[1]"), so the caller can place validate()'s message (with
-// lineForMessage in yaml_support.hpp). Returns "line, message" on a parse error. Does not
-// validate. `require_allocation` false lets the caller supply the allocation (the service's
-// simulator mode takes it from the simulated vehicle): then an absent `allocation`, or an
-// empty or absent node, is not an error.
-struct ControllerFailure {
-  int line = 1;
-  std::string message;
-};
-std::optional<ControllerFailure> readController(const YAML::Node& node, const std::string& path,
-                                                int line, control::ControllerConfig* out,
-                                                std::map<std::string, int>* lines,
-                                                bool require_allocation = true);
-
-}  // namespace detail
 }  // namespace ssl::config

@@ -1,20 +1,19 @@
-// Reading camera extrinsics from a map inside a larger YAML file (internal to ssl_config).
+// Reading camera extrinsics from a map inside a larger YAML file (internal to the loaders).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Geometry>
-#include <optional>
 #include <string>
 
-#include "config/yaml_support.hpp"
+#include "yaml/failure.hpp"
 
 namespace ssl::config::detail {
 
 // The extrinsics (see extrinsics_yaml.hpp for the keys and frames) of the map `node` at field
 // path `path` ("" for the document root), `line` being where it starts when yaml-cpp has no
 // position for it.
-std::optional<Failure> readExtrinsics(const YAML::Node& node, const std::string& path, int line,
-                                      Eigen::Isometry3d* out);
+yaml::Fail readExtrinsics(const YAML::Node& node, const std::string& path, int line,
+                          Eigen::Isometry3d* out);
 
 }  // namespace ssl::config::detail

@@ -6,29 +6,24 @@
 #include <numbers>
 
 #include "config/extrinsics_reader.hpp"
+#include "yaml/document.hpp"
+#include "yaml/node_text.hpp"
+#include "yaml/read_file.hpp"
+#include "yaml/section.hpp"
 
 namespace ssl::config {
 namespace {
 
-using detail::describe;
-using detail::Entries;
-using detail::Failure;
-using detail::lineOf;
+using yaml::Fail;
+using yaml::Section;
 
-std::optional<Failure> vector3(const YAML::Node& node, const std::string& field, int fallback,
-                               std::array<double, 3>* out) {
-  const int line = lineOf(node, fallback);
-  if (!node.IsSequence() || node.size() != 3) {
-    return Failure{line, field + ": expected a list of 3 numbers, got " + describe(node)};
+// Three finite numbers: "expected a list of 3 numbers".
+Fail vector3(const yaml::Value& v, std::array<double, 3>* out) {
+  if (!v.isList() || v.size() != 3) {
+    return v.bad("expected a list of 3 numbers, got " + yaml::describe(v.node()));
   }
   for (std::size_t i = 0; i < 3; ++i) {
-    double v = 0.0;
-    if (!node[i].IsScalar() || !YAML::convert<double>::decode(node[i], v) || !std::isfinite(v)) {
-      return Failure{lineOf(node[i], line), field + "[" + std::to_string(i) +
-                                                "]: expected a finite number, got " +
-                                                describe(node[i])};
-    }
-    (*out)[i] = v;
+    if (auto f = v.item(i).real(&(*out)[i])) return f;
   }
   return std::nullopt;
 }
@@ -45,23 +40,19 @@ Eigen::Matrix3d nominalForwardCamera() {
 
 namespace detail {
 
-std::optional<Failure> readExtrinsics(const YAML::Node& node, const std::string& path, int line,
-                                      Eigen::Isometry3d* out) {
-  Entries e;
-  if (auto f = entries(node, path, line, {"translation_m", "mount_rpy_deg"}, &e)) return f;
-  const std::string prefix = path.empty() ? "" : path + ".";
-  if (auto f = requireKeys(e, path, {"translation_m"}, lineOf(node, line))) return f;
-  std::array<double, 3> t{};
-  if (auto f = vector3(e.nodes["translation_m"], prefix + "translation_m", e.lines["translation_m"],
-                       &t)) {
+yaml::Fail readExtrinsics(const YAML::Node& node, const std::string& path, int line,
+                          Eigen::Isometry3d* out) {
+  Section s;
+  if (auto f = Section::open(node, path, line, {"translation_m", "mount_rpy_deg"}, &s,
+                             yaml::Style{yaml::Style::At::kValue})) {
     return f;
   }
+  if (auto f = s.require({"translation_m"})) return f;
+  std::array<double, 3> t{};
+  if (auto f = vector3(s.value("translation_m"), &t)) return f;
   std::array<double, 3> rpy{};
-  if (e.nodes.count("mount_rpy_deg") != 0) {
-    if (auto f = vector3(e.nodes["mount_rpy_deg"], prefix + "mount_rpy_deg",
-                         e.lines["mount_rpy_deg"], &rpy)) {
-      return f;
-    }
+  if (s.has("mount_rpy_deg")) {
+    if (auto f = vector3(s.value("mount_rpy_deg"), &rpy)) return f;
   }
   constexpr double kDeg = std::numbers::pi / 180.0;
   const Eigen::Matrix3d mount = (Eigen::AngleAxisd(rpy[2] * kDeg, Eigen::Vector3d::UnitZ()) *
@@ -78,7 +69,7 @@ std::optional<Failure> readExtrinsics(const YAML::Node& node, const std::string&
 
 Result<Eigen::Isometry3d> parseExtrinsicsYaml(const std::string& text, const std::string& name) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  if (auto err = detail::parseDocument(text, name, [&](const YAML::Node& root) {
+  if (auto err = yaml::parseDocument(text, name, [&](const YAML::Node& root) {
         return detail::readExtrinsics(root, "", 1, &T);
       })) {
     return *err;
@@ -91,7 +82,7 @@ Result<Eigen::Isometry3d> parseExtrinsicsYaml(const std::string& text, const std
 namespace ssl::config {
 
 Result<Eigen::Isometry3d> loadExtrinsicsYaml(const std::string& path) {
-  Result<std::string> text = detail::readFile(path);
+  Result<std::string> text = yaml::readFile(path);
   if (!text) return text.error();
   return parseExtrinsicsYaml(*text, path);
 }

@@ -2,154 +2,103 @@
 // validateTarget.
 #include "config/target_yaml.hpp"
 
-#include <yaml-cpp/yaml.h>
-
-#include <cmath>
 #include <map>
-#include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
-#include "config/yaml_support.hpp"
+#include "yaml/document.hpp"
+#include "yaml/node_text.hpp"
+#include "yaml/read_file.hpp"
+#include "yaml/section.hpp"
 
 namespace ssl::config {
 namespace {
 
-using detail::describe;
-using detail::Entries;
-using detail::Failure;
-using detail::lineOf;
-using detail::located;
+using yaml::Fail;
+using yaml::Failure;
+using yaml::Section;
 
-class Parser {
- public:
-  // Field path ("patterns[1].radius_m") -> line, so validateTarget's messages get a line.
-  std::map<std::string, int> lines;
+constexpr yaml::Style kStyle{yaml::Style::At::kValue};
 
-  // Checks that `node` is a map with only `allowed` keys and all `required` ones present;
-  // returns its entries by key and records the line of each of its fields.
-  std::optional<Failure> entries(const YAML::Node& node, const std::string& path, int parent_line,
-                                 const std::vector<std::string>& allowed,
-                                 const std::vector<std::string>& required,
-                                 std::map<std::string, YAML::Node>* out) {
-    Entries e;
-    if (auto f = detail::entries(node, path, parent_line, allowed, &e)) return f;
-    for (const auto& [k, key_line] : e.lines) lines[path.empty() ? k : path + "." + k] = key_line;
-    if (auto f = detail::requireKeys(e, path, required, lineOf(node, parent_line))) return f;
-    *out = std::move(e.nodes);
-    return std::nullopt;
+// [x, y]: "expected a list of 2 numbers [x, y]".
+Fail point(const yaml::Value& v, Eigen::Vector2d* out) {
+  if (!v.isList() || v.size() != 2) {
+    return v.bad("expected a list of 2 numbers [x, y], got " +
+                 (v.isList() ? std::to_string(v.size()) + " elements" : yaml::describe(v.node())));
   }
-
-  std::optional<Failure> number(const YAML::Node& node, const std::string& field, int fallback,
-                                double* out) const {
-    double v = 0.0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, v) || !std::isfinite(v)) {
-      return Failure{lineOf(node, fallback),
-                     field + ": expected a finite number, got " + describe(node)};
-    }
-    *out = v;
-    return std::nullopt;
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (auto f = v.item(i).real(&(*out)[static_cast<Eigen::Index>(i)])) return f;
   }
+  return std::nullopt;
+}
 
-  std::optional<Failure> point(const YAML::Node& node, const std::string& field, int fallback,
-                               Eigen::Vector2d* out) const {
-    const int line = lineOf(node, fallback);
-    if (!node.IsSequence() || node.size() != 2) {
-      return Failure{line, field + ": expected a list of 2 numbers [x, y], got " +
-                               (node.IsSequence() ? std::to_string(node.size()) + " elements"
-                                                  : describe(node))};
-    }
-    for (std::size_t i = 0; i < 2; ++i) {
-      double v = 0.0;
-      if (auto f = number(node[i], field + "[" + std::to_string(i) + "]", line, &v)) return f;
-      (*out)[static_cast<Eigen::Index>(i)] = v;
-    }
-    return std::nullopt;
+// Fills `t`; `lines` gets each field's line, so validateTarget's messages get one.
+Fail readTarget(const YAML::Node& root, Section::Lines* lines, TargetGeometry* t) {
+  if (root.IsNull() || !root.IsDefined()) return Failure{1, "empty document"};
+  Section top;
+  if (auto f =
+          Section::open(root, "", 1, {"name", "p", "sheet", "patterns"}, &top, kStyle, lines)) {
+    return f;
   }
+  if (auto f = top.require({"p", "sheet", "patterns"})) return f;
+  if (auto f = top.string("name", &t->name)) return f;
+  if (auto f = top.real("p", &t->p)) return f;
 
-  std::optional<Failure> target(const YAML::Node& root, TargetGeometry* t) {
-    if (root.IsNull() || !root.IsDefined()) return Failure{1, "empty document"};
-    std::map<std::string, YAML::Node> top;
-    if (auto f = entries(root, "", 1, {"name", "p", "sheet", "patterns"},
-                         {"p", "sheet", "patterns"}, &top)) {
+  Section sheet;
+  const std::vector<std::string> sheet_keys = {"width_m", "height_m", "centre_m"};
+  if (auto f = top.open("sheet", sheet_keys, &sheet)) return f;
+  if (auto f = sheet.require(sheet_keys)) return f;
+  if (auto f = sheet.real("width_m", &t->sheet.width_m)) return f;
+  if (auto f = sheet.real("height_m", &t->sheet.height_m)) return f;
+  if (auto f = point(sheet.value("centre_m"), &t->sheet.centre_m)) return f;
+
+  const yaml::Value pats = top.value("patterns");
+  if (!pats.isList()) {
+    return top.bad("patterns", "expected a list of patterns, got " + yaml::describe(pats.node()));
+  }
+  t->patterns.clear();
+  const std::vector<std::string> pattern_keys = {"role", "radius_m", "centre_m"};
+  for (std::size_t i = 0; i < pats.size(); ++i) {
+    const yaml::Value item = pats.item(i);
+    (*lines)[item.field()] = item.line();
+    Section s;
+    if (auto f = Section::open(item.node(), item.field(), item.line(), pattern_keys, &s, kStyle,
+                               lines)) {
       return f;
     }
-    if (top.count("name") != 0) {
-      const YAML::Node& n = top["name"];
-      if (!n.IsScalar())
-        return Failure{lineOf(n, 1), "name: expected a string, got " + describe(n)};
-      t->name = n.Scalar();
+    if (auto f = s.require(pattern_keys)) return f;
+    Pattern p;
+    if (auto f = s.choice<PatternRole>(
+            "role", {{"large", PatternRole::kLarge}, {"small", PatternRole::kSmall}}, &p.role)) {
+      // The file's own wording for its one enumeration.
+      return s.value("role").bad("must be 'large' or 'small', got " +
+                                 yaml::describe(s.node("role")));
     }
-    if (auto f = number(top["p"], "p", 1, &t->p)) return f;
-
-    const YAML::Node& sheet_node = top["sheet"];
-    std::map<std::string, YAML::Node> sheet;
-    const int sheet_line = lines["sheet"];
-    if (auto f = entries(sheet_node, "sheet", sheet_line, {"width_m", "height_m", "centre_m"},
-                         {"width_m", "height_m", "centre_m"}, &sheet)) {
-      return f;
-    }
-    if (auto f = number(sheet["width_m"], "sheet.width_m", sheet_line, &t->sheet.width_m)) return f;
-    if (auto f = number(sheet["height_m"], "sheet.height_m", sheet_line, &t->sheet.height_m)) {
-      return f;
-    }
-    if (auto f = point(sheet["centre_m"], "sheet.centre_m", sheet_line, &t->sheet.centre_m)) {
-      return f;
-    }
-
-    const YAML::Node& pats = top["patterns"];
-    const int pats_line = lines["patterns"];
-    if (!pats.IsSequence()) {
-      return Failure{pats_line, "patterns: expected a list of patterns, got " + describe(pats)};
-    }
-    t->patterns.clear();
-    for (std::size_t i = 0; i < pats.size(); ++i) {
-      const std::string path = "patterns[" + std::to_string(i) + "]";
-      const YAML::Node pat_node = pats[i];
-      const int pat_line = lineOf(pat_node, pats_line);
-      lines[path] = pat_line;
-      std::map<std::string, YAML::Node> pat;
-      if (auto f = entries(pat_node, path, pat_line, {"role", "radius_m", "centre_m"},
-                           {"role", "radius_m", "centre_m"}, &pat)) {
-        return f;
-      }
-      Pattern p;
-      const YAML::Node& role = pat["role"];
-      const std::string role_text = role.IsScalar() ? role.Scalar() : std::string();
-      if (role_text == "large") {
-        p.role = PatternRole::kLarge;
-      } else if (role_text == "small") {
-        p.role = PatternRole::kSmall;
-      } else {
-        return Failure{lineOf(role, pat_line),
-                       path + ".role: must be 'large' or 'small', got " + describe(role)};
-      }
-      if (auto f = number(pat["radius_m"], path + ".radius_m", pat_line, &p.radius_m)) return f;
-      if (auto f = point(pat["centre_m"], path + ".centre_m", pat_line, &p.centre_m)) return f;
-      t->patterns.push_back(p);
-    }
-    return std::nullopt;
+    if (auto f = s.real("radius_m", &p.radius_m)) return f;
+    if (auto f = point(s.value("centre_m"), &p.centre_m)) return f;
+    t->patterns.push_back(p);
   }
-};
+  return std::nullopt;
+}
 
 }  // namespace
 
 Result<TargetGeometry> parseTargetYaml(const std::string& text, const std::string& name) {
-  Parser parser;
+  Section::Lines lines;
   TargetGeometry t;
   t.name.clear();
-  if (auto err = detail::parseDocument(
-          text, name, [&](const YAML::Node& root) { return parser.target(root, &t); })) {
+  if (auto err = yaml::parseDocument(
+          text, name, [&](const YAML::Node& root) { return readTarget(root, &lines, &t); })) {
     return *err;
   }
-  if (auto err = validateTarget(t))
-    return located(name, detail::lineForMessage(parser.lines, *err, 1), *err);
+  if (auto err = validateTarget(t)) {
+    return yaml::located(name, yaml::lineForMessage(lines, *err, 1), *err);
+  }
   return t;
 }
 
 Result<TargetGeometry> loadTargetYaml(const std::string& path) {
-  Result<std::string> text = detail::readFile(path);
+  Result<std::string> text = yaml::readFile(path);
   if (!text) return text.error();
   return parseTargetYaml(*text, path);
 }

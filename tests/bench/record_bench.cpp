@@ -13,8 +13,8 @@
 
 #include "common/image_io.hpp"
 #include "recording/recorder.hpp"
-#include "sim/io/sim_yaml.hpp"
 #include "sim/sim_world.hpp"
+#include "sim_io/sim_yaml.hpp"
 
 namespace {
 
@@ -23,8 +23,8 @@ namespace fs = std::filesystem;
 // The facing world's first frame: the target 4 m ahead, the camera's noise and backscatter.
 const ssl::Image<std::uint8_t>& simFrame() {
   static const ssl::Image<std::uint8_t> frame = [] {
-    auto c = ssl::sim::io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
-                                         SSL_SOURCE_DIR "/tests/integration/worlds/facing.yaml");
+    auto c = ssl::sim_io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
+                                        SSL_SOURCE_DIR "/tests/integration/worlds/facing.yaml");
     if (!c) std::abort();
     auto w = ssl::sim::SimWorld::create(*c, 1);
     if (!w) std::abort();

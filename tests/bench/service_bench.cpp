@@ -25,8 +25,8 @@
 #include "homing_service.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
-#include "sim/io/real_time_pacer.hpp"
-#include "sim/io/sim_yaml.hpp"
+#include "sim_io/real_time_pacer.hpp"
+#include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
 
 namespace {
@@ -64,8 +64,8 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice) {
   const int helpers = static_cast<int>(state.range(1));
   for (auto _ : state) {
     resetPeakRss();
-    auto cfg = ssl::sim::io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
-                                           std::string(SSL_SOURCE_DIR "/") + world_file);
+    auto cfg = ssl::sim_io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
+                                          std::string(SSL_SOURCE_DIR "/") + world_file);
     if (!cfg) {
       state.SkipWithError(cfg.error().message.c_str());
       return;
@@ -110,7 +110,7 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice) {
     std::thread sim_thread([&] {
       // Linux: the nice value is per thread, so this lowers the simulator only.
       if (sim_nice != 0) (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), sim_nice);
-      ssl::sim::io::RealTimePacer pacer;
+      ssl::sim_io::RealTimePacer pacer;
       pacer.start(world.timeNs());
       while (!sim_stop.load(std::memory_order_relaxed)) {
         hal.advance(2'000'000);

@@ -9,8 +9,8 @@
 
 #include "hal/can_bus.hpp"
 #include "sim/hal/sim_hal.hpp"
-#include "sim/io/sim_yaml.hpp"
 #include "sim/sim_world.hpp"
+#include "sim_io/sim_yaml.hpp"
 
 namespace {
 
@@ -22,7 +22,7 @@ const std::string kConfigDir = SSL_SOURCE_DIR "/sim/config";
 
 SimConfig starbugInTank() {
   ssl::Result<SimConfig> c =
-      ssl::sim::io::loadSimConfig(kConfigDir + "/starbug.yaml", kConfigDir + "/tank.yaml");
+      ssl::sim_io::loadSimConfig(kConfigDir + "/starbug.yaml", kConfigDir + "/tank.yaml");
   if (!c) {
     std::fprintf(stderr, "%s\n", c.error().message.c_str());
     std::abort();

@@ -7,7 +7,7 @@
 #include "config/service_config.hpp"
 #include "config/target_yaml.hpp"
 #include "fuzz_check.hpp"
-#include "sim/io/sim_yaml.hpp"
+#include "sim_io/sim_yaml.hpp"
 
 namespace {
 
@@ -31,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   checkError(ssl::config::parseServiceConfig(text, kName, SSL_SOURCE_DIR "/config"));
   checkError(ssl::config::parseControllerYaml(text, kName));
   checkError(ssl::config::parseTargetYaml(text, kName));
-  checkError(ssl::sim::io::parseVehicleYaml(text, kName));
-  checkError(ssl::sim::io::parseWorldYaml(text, kName, SSL_SOURCE_DIR "/sim/config"));
+  checkError(ssl::sim_io::parseVehicleYaml(text, kName));
+  checkError(ssl::sim_io::parseWorldYaml(text, kName, SSL_SOURCE_DIR "/sim/config"));
   return 0;
 }

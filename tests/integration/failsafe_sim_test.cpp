@@ -20,7 +20,7 @@
 #include "homing_service.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
-#include "sim/io/sim_yaml.hpp"
+#include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
 
 namespace ssl::service {
@@ -50,8 +50,8 @@ class FailsafeSim : public ::testing::Test {
   // vehicle and world before they are.
   void build(double standoff_m = 2.0, const std::function<void(ServiceParams&)>& tune = {},
              const std::function<void(sim::SimConfig&)>& tune_sim = {}) {
-    auto cfg = sim::io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
-                                      SSL_SOURCE_DIR "/tests/integration/worlds/facing.yaml");
+    auto cfg = sim_io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
+                                     SSL_SOURCE_DIR "/tests/integration/worlds/facing.yaml");
     ASSERT_TRUE(cfg) << cfg.error().message;
     sim_config_ = *cfg;
     if (tune_sim) tune_sim(sim_config_);

@@ -9,7 +9,7 @@
 #include "hal/mock/mock_gpio.hpp"
 #include "homing_service.hpp"
 #include "sim/hal/sim_hal.hpp"
-#include "sim/io/sim_yaml.hpp"
+#include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
 
 namespace ssl::service {
@@ -24,8 +24,8 @@ TEST(HomingServiceAlloc, CountingHookSeesAllocations) {
 }
 
 TEST(HomingServiceAlloc, StepsAllocateNothingWhileRunning) {
-  auto cfg = sim::io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
-                                    SSL_SOURCE_DIR "/tests/integration/worlds/facing.yaml");
+  auto cfg = sim_io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
+                                   SSL_SOURCE_DIR "/tests/integration/worlds/facing.yaml");
   ASSERT_TRUE(cfg) << cfg.error().message;
   auto w = sim::SimWorld::create(*cfg, 3);
   ASSERT_TRUE(w) << w.error().message;

@@ -15,7 +15,7 @@
 #include "hal/mock/mock_gpio.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
-#include "sim/io/sim_yaml.hpp"
+#include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
 
 namespace ssl::service {
@@ -24,8 +24,8 @@ namespace {
 class HomingServiceSim : public ::testing::Test {
  protected:
   void build(const std::string& world_file, std::uint64_t seed = 1) {
-    auto cfg = sim::io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
-                                      SSL_SOURCE_DIR "/sim/config/" + world_file);
+    auto cfg = sim_io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
+                                     SSL_SOURCE_DIR "/sim/config/" + world_file);
     ASSERT_TRUE(cfg) << cfg.error().message;
     sim_config_ = *cfg;
     auto w = sim::SimWorld::create(sim_config_, seed);

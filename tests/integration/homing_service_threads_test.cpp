@@ -12,16 +12,16 @@
 #include "homing_service.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
-#include "sim/io/real_time_pacer.hpp"
-#include "sim/io/sim_yaml.hpp"
+#include "sim_io/real_time_pacer.hpp"
+#include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
 
 namespace ssl::service {
 namespace {
 
 TEST(HomingServiceThreads, RunsEndToEndAndStopsTheThrusters) {
-  auto cfg = sim::io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
-                                    SSL_SOURCE_DIR "/tests/integration/worlds/facing.yaml");
+  auto cfg = sim_io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
+                                   SSL_SOURCE_DIR "/tests/integration/worlds/facing.yaml");
   ASSERT_TRUE(cfg) << cfg.error().message;
   auto w = sim::SimWorld::create(*cfg, 5);
   ASSERT_TRUE(w) << w.error().message;
@@ -48,7 +48,7 @@ TEST(HomingServiceThreads, RunsEndToEndAndStopsTheThrusters) {
   ASSERT_TRUE(svc) << svc.error().message;
   std::atomic<bool> sim_stop{false};
   std::thread sim_thread([&] {
-    sim::io::RealTimePacer pacer;
+    sim_io::RealTimePacer pacer;
     pacer.start(world.timeNs());
     while (!sim_stop.load()) {
       hal.advance(2'000'000);

@@ -21,7 +21,7 @@
 #include "recording/replay_hal.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
-#include "sim/io/sim_yaml.hpp"
+#include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
 
 namespace ssl::recording {
@@ -87,7 +87,7 @@ class RecordReplay : public ::testing::Test {
   static constexpr const char* kWorld = SSL_SOURCE_DIR "/tests/integration/worlds/facing.yaml";
 
   void SetUp() override {
-    auto cfg = sim::io::loadSimConfig(kVehicle, kWorld);
+    auto cfg = sim_io::loadSimConfig(kVehicle, kWorld);
     ASSERT_TRUE(cfg) << cfg.error().message;
     sim_config_ = *cfg;
     ASSERT_TRUE(service::applySimVehicle(sim_config_, nodes_, params_));

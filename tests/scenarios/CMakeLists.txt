@@ -7,7 +7,7 @@ add_library(ssl::scenario_runner ALIAS ssl_scenario_runner)
 target_include_directories(ssl_scenario_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ssl_scenario_runner
   PUBLIC ssl::homing_service ssl::base
-  PRIVATE ssl::telemetry ssl::hal_mock ssl::sim_io ssl::config yaml-cpp ssl::warnings)
+  PRIVATE ssl::telemetry ssl::hal_mock ssl::sim_io ssl::config ssl::yaml ssl::warnings)
 
 # scenario-run NAME [SEED]: one scenario's timeline, for looking into it (not a test).
 add_executable(scenario-run scenario_run.cpp)

@@ -72,7 +72,7 @@ Draw draw(const Family& f, std::uint64_t seed) {
 // search at another depth is a test of the camera's vertical field of view, not of homing).
 constexpr double kTargetDepthM = 2.0;
 
-// The world file (sim/io's format): the target at (20, 0), kTargetDepthM deep, its face
+// The world file (app/sim_io's format): the target at (20, 0), kTargetDepthM deep, its face
 // looking south (heading 0); the vehicle in front of it.
 std::string worldYaml(const Draw& d) {
   const double tx = 20.0, ty = 0.0, tz = kTargetDepthM;

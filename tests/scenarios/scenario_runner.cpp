@@ -15,20 +15,23 @@
 #include <utility>
 
 #include "auv_homing/telemetry.hpp"
-#include "config/yaml_support.hpp"
 #include "hal/mock/mock_gpio.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
-#include "sim/io/sim_yaml.hpp"
+#include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
+#include "yaml/document.hpp"
+#include "yaml/entries.hpp"
+#include "yaml/node_text.hpp"
+#include "yaml/read_file.hpp"
 
 namespace ssl::scenarios {
 namespace {
 
-using config::detail::describe;
-using config::detail::Entries;
-using config::detail::Failure;
-using config::detail::lineOf;
+using yaml::describe;
+using yaml::Entries;
+using yaml::Failure;
+using yaml::lineOf;
 
 std::optional<Failure> readNumber(const Entries& e, const std::string& key, const std::string& path,
                                   double lo, double* out) {
@@ -103,16 +106,16 @@ service::TelemetryRecord telemetryOf(const service::ControlRecord& r, const Samp
 }  // namespace
 
 Result<std::vector<ScenarioSpec>> loadScenarioList(const std::string& path) {
-  Result<std::string> text = config::detail::readFile(path);
+  Result<std::string> text = yaml::readFile(path);
   if (!text) return text.error();
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   const std::string default_vehicle = resolve(base, "../config/starbug.yaml");
   std::vector<ScenarioSpec> list;
-  const std::optional<Error> err = config::detail::parseDocument(
-      *text, path, [&](const YAML::Node& root) -> std::optional<Failure> {
+  const std::optional<Error> err =
+      yaml::parseDocument(*text, path, [&](const YAML::Node& root) -> std::optional<Failure> {
         Entries top;
-        if (auto f = config::detail::entries(root, "", 1, {"scenarios"}, &top)) return f;
-        if (auto f = config::detail::requireKeys(top, "", {"scenarios"}, 1)) return f;
+        if (auto f = yaml::entries(root, "", 1, {"scenarios"}, &top)) return f;
+        if (auto f = yaml::requireKeys(top, "", {"scenarios"}, 1)) return f;
         const YAML::Node& map = top.nodes.at("scenarios");
         if (!map.IsMap()) {
           return Failure{top.lines.at("scenarios"),
@@ -123,13 +126,13 @@ Result<std::vector<ScenarioSpec>> loadScenarioList(const std::string& path) {
           s.name = kv.first.as<std::string>();
           const std::string p = "scenarios." + s.name;
           Entries e;
-          if (auto f = config::detail::entries(
-                  kv.second, p, lineOf(kv.first, 1),
-                  {"world", "vehicle", "standoff_m", "duration_s", "search"}, &e)) {
+          if (auto f =
+                  yaml::entries(kv.second, p, lineOf(kv.first, 1),
+                                {"world", "vehicle", "standoff_m", "duration_s", "search"}, &e)) {
             return f;
           }
-          if (auto f = config::detail::requireKeys(e, p, {"world", "standoff_m", "duration_s"},
-                                                   lineOf(kv.second, 1))) {
+          if (auto f = yaml::requireKeys(e, p, {"world", "standoff_m", "duration_s"},
+                                         lineOf(kv.second, 1))) {
             return f;
           }
           std::string world;
@@ -189,7 +192,7 @@ void applyStarbugTuning(service::ServiceParams& params) {
 
 Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, const RunOutput& output,
                               const ParamsHook& hook) {
-  Result<sim::SimConfig> cfg = sim::io::loadSimConfig(spec.vehicle_path, spec.world_path);
+  Result<sim::SimConfig> cfg = sim_io::loadSimConfig(spec.vehicle_path, spec.world_path);
   if (!cfg) return cfg.error();
   const sim::SimConfig& sim_config = *cfg;
   Result<sim::SimWorld> w = sim::SimWorld::create(sim_config, seed);

@@ -20,7 +20,7 @@ namespace ssl::scenarios {
 // service. The pass criteria are the tests' (tests/scenarios/scenario_test.cpp).
 struct ScenarioSpec {
   std::string name;          // "a_standoff"
-  std::string world_path;    // the world file (sim/io's format), resolved against the list
+  std::string world_path;    // the world file (app/sim_io's format), resolved against the list
   std::string vehicle_path;  // the vehicle file, likewise (default: sim/config/starbug.yaml)
   double standoff_m = 2.0;   // controller.home.standoff_m (0: dock)
   control::SearchPattern search = control::SearchPattern::kSpin;  // controller.search.pattern

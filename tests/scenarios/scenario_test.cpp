@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "scenario_runner.hpp"
-#include "sim/io/sim_yaml.hpp"
+#include "sim_io/sim_yaml.hpp"
 
 namespace ssl::scenarios {
 namespace {
@@ -54,7 +54,7 @@ struct Schedule {
 
 Schedule scheduleOf(const ScenarioSpec& spec) {
   Schedule s;
-  Result<sim::WorldConfig> w = sim::io::loadWorldYaml(spec.world_path);
+  Result<sim::WorldConfig> w = sim_io::loadWorldYaml(spec.world_path);
   if (!w) return s;
   for (const sim::TargetEvent& e : w->placement.schedule) {
     (e.kind == sim::TargetEventKind::kRemove    ? s.remove_s

@@ -36,7 +36,7 @@
 #include "scenario_runner.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
-#include "sim/io/sim_yaml.hpp"
+#include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
 
 namespace {
@@ -205,7 +205,7 @@ int main(int argc, char** argv) {
   }
   window_s = std::min(window_s, 0.5 * (duration_s - warmup_s));
 
-  auto cfg = ssl::sim::io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml", world_path);
+  auto cfg = ssl::sim_io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml", world_path);
   if (!cfg) {
     std::fprintf(stderr, "soak-run: %s\n", cfg.error().message.c_str());
     return 1;

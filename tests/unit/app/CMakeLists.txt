@@ -1,4 +1,5 @@
-# tests/unit/app: image I/O, the YAML loaders, ssl-target and ssl-detect (libraries and binaries).
+# tests/unit/app: image I/O, the YAML loaders (the simulator's too) and the real-time pacer,
+# ssl-target and ssl-detect (libraries and binaries).
 ssl_add_test(ssl_image_io_test
   SOURCES image_io_test.cpp
   LIBS ssl::appcommon
@@ -67,6 +68,16 @@ ssl_add_test(ssl_service_config_test
 # regular files of at most 1 MiB.
 ssl_add_test(ssl_config_files_test
   SOURCES config_files_test.cpp
-  LIBS ssl::service_config ssl::config
+  LIBS ssl::service_config ssl::config ssl::yaml
   LABELS unit)
-target_link_libraries(ssl_config_files_test PRIVATE yaml-cpp)
+
+# The simulator's vehicle and world files (app/sim_io).
+ssl_add_test(ssl_sim_yaml_test
+  SOURCES sim_yaml_test.cpp
+  LIBS ssl::sim_io
+  LABELS unit)
+
+ssl_add_test(ssl_sim_pacer_test
+  SOURCES real_time_pacer_test.cpp
+  LIBS ssl::sim_io
+  LABELS unit)

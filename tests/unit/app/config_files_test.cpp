@@ -10,7 +10,7 @@
 
 #include "config/file_security.hpp"
 #include "config/service_config.hpp"
-#include "config/yaml_support.hpp"
+#include "yaml/read_file.hpp"
 
 namespace ssl::config {
 namespace {
@@ -197,18 +197,18 @@ TEST(InputFiles, ListsEveryFileTheConfigurationWasReadFrom) {
   EXPECT_TRUE(world);
 }
 
-// ---- detail::readFile ----------------------------------------------------------------------
+// ---- yaml::readFile ----------------------------------------------------------------------
 
 TEST(ReadFile, ReadsARegularFile) {
   TempFile f("a.yaml", 0644, 5000);
-  const Result<std::string> r = detail::readFile(f.path());
+  const Result<std::string> r = yaml::readFile(f.path());
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(*r, std::string(5000, '#'));
 }
 
 TEST(ReadFile, RefusesADirectory) {
   TempFile f("a.yaml", 0644);
-  const Result<std::string> r = detail::readFile(f.dir().string());
+  const Result<std::string> r = yaml::readFile(f.dir().string());
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, f.dir().string() + ": not a regular file (a directory)");
 }
@@ -218,30 +218,30 @@ TEST(ReadFile, RefusesAFifoWithoutBlocking) {
   TempFile f("a.yaml", 0644);
   const std::string fifo = (f.dir() / "fifo.yaml").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
-  const Result<std::string> r = detail::readFile(fifo);
+  const Result<std::string> r = yaml::readFile(fifo);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, fifo + ": not a regular file (a FIFO)");
 }
 
 TEST(ReadFile, RefusesACharacterDevice) {
-  const Result<std::string> r = detail::readFile("/dev/zero");
+  const Result<std::string> r = yaml::readFile("/dev/zero");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, "/dev/zero: not a regular file (a character device)");
 }
 
 TEST(ReadFile, RefusesAFileOverTheLimit) {
-  TempFile f("big.yaml", 0644, detail::kMaxConfigFileBytes + 1);
-  const Result<std::string> r = detail::readFile(f.path());
+  TempFile f("big.yaml", 0644, yaml::kMaxConfigFileBytes + 1);
+  const Result<std::string> r = yaml::readFile(f.path());
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message,
             f.path() +
                 ": larger than 1048576 bytes: not a configuration file (or give a smaller "
                 "one)");
   // At the limit exactly, it is read.
-  TempFile g("limit.yaml", 0644, detail::kMaxConfigFileBytes);
-  const Result<std::string> ok = detail::readFile(g.path());
+  TempFile g("limit.yaml", 0644, yaml::kMaxConfigFileBytes);
+  const Result<std::string> ok = yaml::readFile(g.path());
   ASSERT_TRUE(ok.ok()) << ok.error().message;
-  EXPECT_EQ(ok->size(), detail::kMaxConfigFileBytes);
+  EXPECT_EQ(ok->size(), yaml::kMaxConfigFileBytes);
 }
 
 TEST(ReadFile, TheLoadersRefuseThroughIt) {
@@ -252,7 +252,7 @@ TEST(ReadFile, TheLoadersRefuseThroughIt) {
 }
 
 TEST(ReadFile, AMissingFileIsNamed) {
-  const Result<std::string> r = detail::readFile("/nonexistent/a.yaml");
+  const Result<std::string> r = yaml::readFile("/nonexistent/a.yaml");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, "/nonexistent/a.yaml: cannot open");
 }

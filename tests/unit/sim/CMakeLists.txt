@@ -25,16 +25,6 @@ ssl_add_test(ssl_sim_world_test
   LIBS ssl::sim
   LABELS unit)
 
-ssl_add_test(ssl_sim_yaml_test
-  SOURCES sim_yaml_test.cpp
-  LIBS ssl::sim_io
-  LABELS unit)
-
-ssl_add_test(ssl_sim_pacer_test
-  SOURCES real_time_pacer_test.cpp
-  LIBS ssl::sim_io
-  LABELS unit)
-
 # The simulator behind the HAL, read by hal/vehicle's devices.
 ssl_add_test(ssl_sim_hal_test
   SOURCES sim_hal_test.cpp

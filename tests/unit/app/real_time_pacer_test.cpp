@@ -1,11 +1,11 @@
 // Tests of the real-time pacer's logic with a fake clock (no timing in tests).
-#include "sim/io/real_time_pacer.hpp"
+#include "sim_io/real_time_pacer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-namespace ssl::sim::io {
+namespace ssl::sim_io {
 namespace {
 
 struct FakeClock {
@@ -63,4 +63,4 @@ TEST(RealTimePacer, ReportsLatenessAndReanchorsAfterAStall) {
 }
 
 }  // namespace
-}  // namespace ssl::sim::io
+}  // namespace ssl::sim_io

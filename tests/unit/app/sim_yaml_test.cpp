@@ -1,5 +1,5 @@
 // Tests of the simulator's YAML loaders: the shipped files, and the ways a file can be wrong.
-#include "sim/io/sim_yaml.hpp"
+#include "sim_io/sim_yaml.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,16 @@
 #include <numbers>
 #include <string>
 
-namespace ssl::sim::io {
+namespace ssl::sim_io {
 namespace {
+
+using sim::DepthParams;
+using sim::DistractorKind;
+using sim::SimConfig;
+using sim::SimWorld;
+using sim::TargetEventKind;
+using sim::VehicleConfig;
+using sim::WorldConfig;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 const std::string kConfigDir = SSL_SOURCE_DIR "/sim/config";
@@ -211,4 +219,4 @@ TEST(SimYaml, CrossFileChecksNameTheWorldFile) {
 }
 
 }  // namespace
-}  // namespace ssl::sim::io
+}  // namespace ssl::sim_io

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <functional>
 
-namespace ssl::sim::io {
+namespace ssl::sim_io {
 
 // Ties simulated time to a monotonic clock: start(t_sim) anchors it, then waitUntil(t_sim)
 // sleeps until the wall clock reaches anchor + (t_sim - t_sim_at_start) / speed. When the
@@ -46,4 +46,4 @@ class RealTimePacer {
   Stats stats_;
 };
 
-}  // namespace ssl::sim::io
+}  // namespace ssl::sim_io

@@ -1,12 +1,12 @@
 // RealTimePacer: wall-clock pacing of simulated time with bounded catch-up.
-#include "sim/io/real_time_pacer.hpp"
+#include "sim_io/real_time_pacer.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <thread>
 #include <utility>
 
-namespace ssl::sim::io {
+namespace ssl::sim_io {
 namespace {
 
 std::int64_t steadyNowNs() {
@@ -57,4 +57,4 @@ std::int64_t RealTimePacer::waitUntil(std::int64_t t_sim_ns) {
   return lag_ns;
 }
 
-}  // namespace ssl::sim::io
+}  // namespace ssl::sim_io
