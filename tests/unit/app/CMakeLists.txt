@@ -71,6 +71,11 @@ ssl_add_test(ssl_config_files_test
   LIBS ssl::service_config ssl::config ssl::yaml
   LABELS unit)
 
+# yaml-cpp stays behind the loaders' public headers.
+ssl_add_test(ssl_config_headers_test
+  SOURCES config_headers_test.cpp
+  LABELS unit)
+
 # The simulator's vehicle and world files (app/sim_io).
 ssl_add_test(ssl_sim_yaml_test
   SOURCES sim_yaml_test.cpp

@@ -1,6 +1,7 @@
-// sim/ is pure where it must be: the world (sim/include, sim/src) includes only C++ standard
-// headers without clocks, threads or I/O, Eigen, and core's headers; the HAL adapters
-// (sim/hal) also hal/'s, and atomics, but no OS headers. sim/io is where I/O and the clock live.
+// sim/ is pure: the world (sim/include, sim/src) includes only C++ standard headers without
+// clocks, threads or I/O, Eigen, and core's headers; the HAL adapters (sim/hal) also hal/'s, and
+// atomics, but no OS headers; and sim/ has no other sources. Reading the simulator's files and
+// the wall clock live in the application (app/sim_io); sim/CMakeLists.txt checks the link edges.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -64,6 +65,20 @@ TEST(SimPurity, TheWorldHasNoClockThreadsOrIo) {
 
 TEST(SimPurity, TheHalAdaptersHaveNoOsHeaders) {
   EXPECT_GT(scan({"hal", {"atomic", "functional"}, {"sim/", "base/", "hal/"}}), 8);
+}
+
+// Every source under sim/ is in a folder the tests above scan: a new folder (as sim/io, with
+// the file loaders and the clock, once was) would escape them.
+TEST(SimPurity, EverySourceIsScanned) {
+  const std::filesystem::path root = std::filesystem::path(SSL_SOURCE_DIR) / "sim";
+  const std::set<std::string> scanned = {"include", "src", "hal"};
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".hpp" && ext != ".cpp" && ext != ".h" && ext != ".cc") continue;
+    const std::string top = entry.path().lexically_relative(root).begin()->string();
+    EXPECT_EQ(scanned.count(top), 1U) << entry.path().string() << " is outside sim/include, "
+                                      << "sim/src and sim/hal: the purity rules do not see it";
+  }
 }
 
 }  // namespace
