@@ -3,7 +3,7 @@
 # (heave and roll), one lateral thruster, a forward camera and a bumper on the nose.
 # The values are plausible for such a vehicle, not identified from the real one.
 # Frames: body x forward, y right (starboard), z down, origin at the centre of gravity.
-# Loaded by ssl::sim::io::loadVehicleYaml (sim/io/include/sim/io/sim_yaml.hpp).
+# Loaded by ssl::sim_io::loadVehicleYaml (app/sim_io/sim_yaml.hpp).
 name: starbug-like
 
 body:

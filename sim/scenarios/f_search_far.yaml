@@ -4,7 +4,7 @@
 # on the heading where the first spin ended, brings it within reach.
 # World frame NED (x north, y east, z down, origin at the surface). A target with heading h
 # shows its printed face to a vehicle with the same heading in front of it.
-# Loaded by ssl::sim::io::loadWorldYaml (sim/io/include/sim/io/sim_yaml.hpp).
+# Loaded by ssl::sim_io::loadWorldYaml (app/sim_io/sim_yaml.hpp).
 step_ms: 2
 
 environment: {water_density_kg_m3: 1000.0, gravity_m_s2: 9.81, surface_pressure_pa: 101325}

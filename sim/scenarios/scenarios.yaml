@@ -1,4 +1,4 @@
-# The closed-loop scenarios (issue 7): for each, its world file (sim/io's format, in this
+# The closed-loop scenarios (issue 7): for each, its world file (app/sim_io's format, in this
 # folder), the service's stand-off (controller.home.standoff_m; 0 = dock) and how long it
 # runs; `search:` spin (the default) or expanding_square (controller.search.pattern). The
 # vehicle is sim/config/starbug.yaml unless `vehicle:` says otherwise. The pass
