@@ -48,7 +48,7 @@ controller:               # app/config/controller_yaml.hpp; the allocation comes
   search: {yaw_rate_rad_s: 0.2, depths_m: [1.0]}
   home:
     standoff_m: 2.0         # the paper's experiment A
-    # The simulated Starbug's tuning (docs/architecture.md, Scenarios; the scenario tests use
+    # The simulated Starbug's tuning (docs/measurements.md, Closed-loop scenarios; the tests use
     # the same values, tests/scenarios/scenario_runner.cpp applyStarbugTuning):
     dock_min_surge_n: 5.0   # 10 N pitches the hull past the camera's view (Munk moment)
     dock_blind_range_m: 1.1 # the patterns leave the view ~0.45 m from the board

@@ -69,7 +69,7 @@ camera:                                      # forward camera; OpenCV frame (x r
   pitch_deg: 0.0
   roll_deg: 0.0
   fps: 20
-  supersample: 2                             # see docs/architecture.md, Simulator
+  supersample: 2                             # see docs/measurements.md, Simulator
   paper_dn: 230
   ink_dn: 25
   background_dn: 60

@@ -2,7 +2,7 @@
 # folder), the service's stand-off (controller.home.standoff_m; 0 = dock) and how long it
 # runs; `search:` spin (the default) or expanding_square (controller.search.pattern). The
 # vehicle is sim/config/starbug.yaml unless `vehicle:` says otherwise. The pass
-# criteria are in tests/scenarios/scenario_test.cpp (and docs/architecture.md, Scenarios).
+# criteria are in tests/scenarios/scenario_test.cpp (and docs/measurements.md, Closed-loop scenarios).
 # Loaded by ssl::scenarios::loadScenarioList (tests/scenarios/scenario_runner.hpp).
 scenarios:
   a_standoff:            {world: a_standoff.yaml, standoff_m: 2.0, duration_s: 300}

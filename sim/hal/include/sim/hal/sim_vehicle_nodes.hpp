@@ -15,7 +15,7 @@
 namespace ssl::sim {
 
 // Node ids, priorities and what each node sends, as on the vehicle (docs/architecture.md,
-// "Message dictionary"). Defaults match hal/vehicle's defaults where those have any.
+// "HAL and CAN protocol"). Defaults match hal/vehicle's defaults where those have any.
 struct SimNodesConfig {
   std::uint8_t ahrs_node_id = 10;       // ahrs.Solution (and RawIMU if enabled)
   std::uint8_t pressure_node_id = 11;   // air_data.StaticPressure, StaticTemperature
