@@ -7,7 +7,7 @@
 # controller.lost.timeout_s, 10 s: LOST -> SEARCH, then reacquired once it is back), drifts
 # back 0.4 m left at +95 s.
 # World frame NED (x north, y east, z down, origin at the surface).
-# Loaded by ssl::sim::io::loadWorldYaml (sim/io/include/sim/io/sim_yaml.hpp).
+# Loaded by ssl::sim_io::loadWorldYaml (app/sim_io/sim_yaml.hpp).
 step_ms: 2
 
 environment: {water_density_kg_m3: 1000.0, gravity_m_s2: 9.81, surface_pressure_pa: 101325}
