@@ -3,14 +3,16 @@
 find_package(Threads REQUIRED)
 add_library(ssl_homing_service
   homing_service.cpp
+  service_params.cpp
   service_runner.cpp
   sim_params.cpp
 )
 add_library(ssl::homing_service ALIAS ssl_homing_service)
 target_include_directories(ssl_homing_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# ServiceParams holds the configuration's sections (ssl::service_config's types).
 target_link_libraries(ssl_homing_service
   PUBLIC ssl::ssl ssl::geometry ssl::tracking ssl::control ssl::rt ssl::hal ssl::sim_hal ssl::sim
-    ssl::os_support
+    ssl::os_support ssl::service_config
   PRIVATE ssl::config Threads::Threads ssl::warnings)
 
 add_executable(auv-homing main.cpp)

@@ -52,7 +52,7 @@ control::Attitude attitudeOf(const hal::ImuSample& s, const Eigen::Quaterniond& 
 Result<std::unique_ptr<HomingService>> HomingService::create(const ServiceParams& params,
                                                              const ServiceIo& io,
                                                              std::int64_t now_ns) {
-  if (!params.camera) return Error{"service: no camera model"};
+  if (!params.camera.model) return Error{"service: no camera model"};
   if (io.camera == nullptr || io.can == nullptr) return Error{"service: camera and CAN bus needed"};
   if (params.vision.full_frame_every < 1) {
     return Error{"vision.full_frame_every: must be >= 1, got " +
@@ -67,17 +67,17 @@ Result<std::unique_ptr<HomingService>> HomingService::create(const ServiceParams
                  std::to_string(HelperPool::kMaxHelpers) + "], got " +
                  std::to_string(params.vision.helper_threads)};
   }
-  if (Status s = hal::Thrusters::validate(params.thrusters); !s) return s.error();
-  if (Status s = hal::DepthSensor::validate(params.depth); !s) return s.error();
-  if (Status s = hal::CollisionSensor::validate(params.collision); !s) return s.error();
-  if (static_cast<int>(params.thrusters.count) != params.controller.allocation.thruster_count) {
-    return Error{"can.thrusters.count (" + std::to_string(params.thrusters.count) +
+  if (Status s = hal::Thrusters::validate(params.can.thrusters); !s) return s.error();
+  if (Status s = hal::DepthSensor::validate(params.can.depth); !s) return s.error();
+  if (Status s = hal::CollisionSensor::validate(params.can.collision); !s) return s.error();
+  if (static_cast<int>(params.can.thrusters.count) != params.controller.allocation.thruster_count) {
+    return Error{"can.thrusters.count (" + std::to_string(params.can.thrusters.count) +
                  ") must equal controller.allocation.thruster_count (" +
                  std::to_string(params.controller.allocation.thruster_count) + ")"};
   }
   std::unique_ptr<HomingService> s(new HomingService(params, io));
   const hal::CameraFormat fmt = io.camera->format();
-  const geometry::CameraIntrinsics& in = params.camera->intrinsics();
+  const geometry::CameraIntrinsics& in = params.camera.model->intrinsics();
   if (fmt.width != in.width || fmt.height != in.height) {
     return Error{"camera: the camera delivers " + std::to_string(fmt.width) + "x" +
                  std::to_string(fmt.height) + " but the calibration is for " +
@@ -88,20 +88,20 @@ Result<std::unique_ptr<HomingService>> HomingService::create(const ServiceParams
   s->detector_.emplace(std::move(det).value());
   if (params.vision.helper_threads > 0) s->detector_->setParallel(&s->helpers_);
   Result<tracking::ParticleFilter> pf = tracking::ParticleFilter::create(
-      params.tracker, *params.camera, params.target, params.T_vehicle_cam);
+      params.tracker, *params.camera.model, params.target, params.camera.T_vehicle_cam);
   if (!pf) return pf.error().withContext("tracker");
   s->filter_.emplace(std::move(pf).value());
   Result<control::HomingController> ctl = control::HomingController::create(params.controller);
   if (!ctl) return ctl.error().withContext("controller");
   s->controller_.emplace(std::move(ctl).value());
-  s->node_ = std::make_unique<hal::dronecan::DroneCanNode>(*io.can, params.node);
+  s->node_ = std::make_unique<hal::dronecan::DroneCanNode>(*io.can, params.can.node);
   if (!s->node_->valid()) {
-    return Error{"can.node_id: must be 1..125, got " + std::to_string(params.node.node_id)};
+    return Error{"can.node_id: must be 1..125, got " + std::to_string(params.can.node.node_id)};
   }
-  s->thrusters_ = std::make_unique<hal::Thrusters>(*s->node_, params.thrusters);
-  s->imu_ = std::make_unique<hal::Imu>(*s->node_, params.imu);
-  s->depth_ = std::make_unique<hal::DepthSensor>(*s->node_, params.depth);
-  s->collision_ = std::make_unique<hal::CollisionSensor>(*s->node_, params.collision);
+  s->thrusters_ = std::make_unique<hal::Thrusters>(*s->node_, params.can.thrusters);
+  s->imu_ = std::make_unique<hal::Imu>(*s->node_, params.can.imu);
+  s->depth_ = std::make_unique<hal::DepthSensor>(*s->node_, params.can.depth);
+  s->collision_ = std::make_unique<hal::CollisionSensor>(*s->node_, params.can.collision);
   if (io.kill_switch != nullptr) {
     s->kill_ = std::make_unique<hal::KillSwitch>(*io.kill_switch, params.kill_switch, now_ns);
   }
@@ -168,7 +168,7 @@ bool HomingService::visionStep(std::int64_t timeout_ns, std::int64_t /*now_ns*/)
   const tracking::TrackEstimate& e = hint.estimate;
   bool full = frame_count_ % static_cast<std::uint64_t>(params_.vision.full_frame_every) == 0 ||
               e.status != tracking::TrackStatus::kTracking ||
-              e.confidence < params_.vision.min_roi_confidence;
+              e.confidence < params_.vision.min_confidence_for_roi;
   int n = full ? 0 : scheduleRois(hint, frame.image.width, frame.image.height);
   if (n == 0) full = true;
   ++frame_count_;
@@ -187,7 +187,7 @@ bool HomingService::visionStep(std::int64_t timeout_ns, std::int64_t /*now_ns*/)
     ++stats_.detect_errors;
     return true;
   }
-  if (!geometry::estimatePose(*params_.camera, params_.target, o.landmarks, o.pose)) {
+  if (!geometry::estimatePose(*params_.camera.model, params_.target, o.landmarks, o.pose)) {
     ++stats_.pose_errors;
     o.pose = geometry::PoseEstimate{};
   }
@@ -425,7 +425,7 @@ void HomingService::canStep(std::int64_t now_ns) {
   }
   if (collision_->lastNs() > 0) {
     sensors_.collision_adc = static_cast<int>(
-        std::lround(double{collision_->voltage()} * params_.collision_counts_per_volt));
+        std::lround(double{collision_->voltage()} * params_.can.collision_counts_per_volt));
     sensors_.collision_t_ns = collision_->lastNs();
   }
   if (kill_) {
@@ -440,7 +440,7 @@ void HomingService::canStep(std::int64_t now_ns) {
   }
   sensors_.can_bus_off = io_.can->state() == hal::CanBusState::kBusOff;
   std::int64_t oldest_esc_ns = std::numeric_limits<std::int64_t>::max();
-  for (std::size_t i = 0; i < params_.thrusters.count; ++i) {
+  for (std::size_t i = 0; i < params_.can.thrusters.count; ++i) {
     const hal::Thrusters::EscTelemetry& esc = thrusters_->esc(i);
     if (!esc.seen) {
       oldest_esc_ns = control::kNeverNs;  // an ESC never heard from counts from start-up

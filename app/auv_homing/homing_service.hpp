@@ -26,6 +26,7 @@
 #include "rt/spsc_ring.hpp"
 #include "rt/triple_buffer.hpp"
 #include "service_messages.hpp"
+#include "service_params.hpp"
 #include "ssl/detector.hpp"
 #include "ssl/target.hpp"
 #include "tracking/particle_filter.hpp"
@@ -33,63 +34,6 @@
 #include "wakeup.hpp"
 
 namespace ssl::service {
-
-// ROI scheduling (issue 6): a full frame at least every full_frame_every frames and whenever
-// the tracker is not tracking with at least min_roi_confidence; otherwise one square ROI per
-// pattern the tracker predicts in the image, of side max(roi_size_px, roi_radius_scale x
-// predicted radius + 4 sigma), clipped to the frame.
-// drop_repeated_frames: a frame bit-identical to the one before (base/image_digest.hpp) is
-// a frozen camera or pipeline, not a new view: it is dropped and counted (frozen_frames),
-// so a frozen camera reads as a silent one and the failsafe acts on it.
-struct VisionConfig {
-  int full_frame_every = 10;
-  int roi_size_px = 100;
-  double roi_radius_scale = 3.0;
-  double min_roi_confidence = 0.3;
-  bool drop_repeated_frames = true;
-  // Helper threads for a full frame's coarse response (HelperPool; runThreads starts them,
-  // the lock-step runner does not: it computes the same rows itself). 0: none. Off by
-  // default: a helper needs a core of its own (ssl-bench: a full frame in 0.73 of the time
-  // with an idle second core), and on the 2-core desktop, where the simulator takes the other
-  // core, service-bench measured no gain in latency.
-  int helper_threads = 0;
-};
-
-// Target identification (scenario E): a lone landmark is what the target looks like from
-// afar (only its large pattern is detectable there), and also what a single self-similar
-// circle looks like from anywhere. The controller is given a track as its target only once
-// two or more of its patterns have supported one update (the track is identified, until it is
-// lost), or while it is not: as long as its small patterns are predicted too small to be
-// detected (apparent radius below min_small_radius_px) or out of the image. A lone circle seen
-// from where the target's small patterns would show is not homed on.
-struct IdentificationConfig {
-  bool enabled = true;
-  double min_small_radius_px = 8.0;  // twice the tracker's marginal detectability (4 px)
-};
-
-// Everything the service is built from (the configuration file gives it; tests fill it).
-struct ServiceParams {
-  std::optional<geometry::CameraModel> camera;  // required
-  TargetGeometry target = TargetGeometry::defaultA3();
-  Eigen::Isometry3d T_vehicle_cam = Eigen::Isometry3d::Identity();
-  DetectorConfig detector;
-  VisionConfig vision;
-  IdentificationConfig identification;
-  tracking::TrackerConfig tracker;
-  control::ControllerConfig controller;
-  hal::dronecan::NodeConfig node;
-  hal::ThrustersConfig thrusters;
-  hal::ImuConfig imu;
-  hal::DepthConfig depth;
-  hal::CollisionConfig collision;
-  hal::KillSwitchConfig kill_switch;
-  // The collision node reports volts (hal/vehicle/collision_sensor.hpp); the controller's
-  // threshold is in ADC counts: counts = volts x this (10-bit ADC on 3.3 V: 1023 / 3.3).
-  double collision_counts_per_volt = 1023.0 / 3.3;
-  // Horizontal motion the tracker assumes between frames when it has no velocity estimate:
-  // zero, with this 1-sigma speed (m/s) on each horizontal axis.
-  double motion_speed_sigma_m_s = 0.3;
-};
 
 // The hardware, as the HAL sees it. The service does not own these; they outlive it.
 // kill_switch and leak may be null only where the HAL has none (then they read as "never

@@ -247,30 +247,6 @@ void printSummary(const ssl::service::HomingService& s, const ssl::service::RunS
               }());
 }
 
-// The service parameters of a loaded configuration.
-ssl::service::ServiceParams paramsOf(const ssl::config::ServiceConfig& c) {
-  ssl::service::ServiceParams p;
-  p.camera = c.camera.model;
-  p.T_vehicle_cam = c.camera.T_vehicle_cam;
-  p.target = c.target;
-  p.vision.full_frame_every = c.vision.full_frame_every;
-  p.vision.roi_size_px = c.vision.roi_size_px;
-  p.vision.roi_radius_scale = c.vision.roi_radius_scale;
-  p.vision.min_roi_confidence = c.vision.min_confidence_for_roi;
-  p.vision.drop_repeated_frames = c.vision.drop_repeated_frames;
-  p.vision.helper_threads = c.vision.helper_threads;
-  p.tracker = c.tracker;
-  p.controller = c.controller;
-  p.node = c.can.node;
-  p.thrusters = c.can.thrusters;
-  p.imu = c.can.imu;
-  p.depth = c.can.depth;
-  p.collision = c.can.collision;
-  p.collision_counts_per_volt = c.can.collision_counts_per_volt;
-  if (c.gpio.kill_switch) p.kill_switch = c.gpio.kill_switch->behaviour;
-  return p;
-}
-
 ssl::service::TelemetryRecord telemetryOf(const ssl::service::ControlRecord& r, std::int64_t t0_ns,
                                           const ssl::sim::SimWorld* world) {
   ssl::service::TelemetryRecord t;
@@ -440,7 +416,7 @@ int run(const Options& o) {
   if (o.seed >= 0.0) cfg.sim.seed = static_cast<std::uint64_t>(o.seed);
   if (!o.telemetry.empty()) cfg.telemetry.path = o.telemetry == "none" ? "" : o.telemetry;
 
-  ssl::service::ServiceParams params = paramsOf(cfg);
+  ssl::service::ServiceParams params = ssl::service::serviceParamsOf(cfg);
   const ssl::sim::SimNodesConfig nodes;
   if (sim) {
     if (ssl::Status s = ssl::service::applySimVehicle(*cfg.sim.config, nodes, params); !s) {
@@ -452,9 +428,9 @@ int run(const Options& o) {
     std::printf(
         "auv-homing: %s: OK (hal: %s, camera %dx%d, %zu thrusters, %d particles, "
         "control %.0f Hz%s%s)\n",
-        cfg.path.c_str(), ssl::config::halName(cfg.hal), params.camera->intrinsics().width,
-        params.camera->intrinsics().height, params.thrusters.count, params.tracker.num_particles,
-        1.0 / params.controller.period_s, sim ? ", world " : "",
+        cfg.path.c_str(), ssl::config::halName(cfg.hal), params.camera.model->intrinsics().width,
+        params.camera.model->intrinsics().height, params.can.thrusters.count,
+        params.tracker.num_particles, 1.0 / params.controller.period_s, sim ? ", world " : "",
         sim ? cfg.sim.world_path.c_str() : "");
     return 0;
   }
@@ -624,7 +600,7 @@ int run(const Options& o) {
   if (!cfg.telemetry.path.empty()) {
     const std::string path = ssl::service::expandLogPath(cfg.telemetry.path, std::time(nullptr));
     ssl::service::TelemetryWriter::Options topt;
-    topt.thruster_count = static_cast<int>(params.thrusters.count);
+    topt.thruster_count = static_cast<int>(params.can.thrusters.count);
     topt.rate_hz = cfg.telemetry.rate_hz;
     auto w = ssl::service::TelemetryWriter::open(path, topt);
     if (!w) {

@@ -16,15 +16,16 @@ Status applySimVehicle(const sim::SimConfig& sim, const sim::SimNodesConfig& nod
   Result<geometry::CameraModel> model =
       geometry::CameraModel::create(in, geometry::DistortionModel::kNone, {});
   if (!model) return model.error().withContext("sim camera");
-  params.camera.emplace(std::move(model).value());
+  params.camera.model.emplace(std::move(model).value());
   // The same mounting convention as the configuration's extrinsics (extrinsics_yaml.hpp).
-  params.T_vehicle_cam.setIdentity();
-  params.T_vehicle_cam.linear() = (Eigen::AngleAxisd(cam.heading_rad, Eigen::Vector3d::UnitZ()) *
-                                   Eigen::AngleAxisd(cam.pitch_rad, Eigen::Vector3d::UnitY()) *
-                                   Eigen::AngleAxisd(cam.roll_rad, Eigen::Vector3d::UnitX()))
-                                      .toRotationMatrix() *
-                                  config::nominalForwardCamera();
-  params.T_vehicle_cam.translation() = cam.position_m;
+  params.camera.T_vehicle_cam.setIdentity();
+  params.camera.T_vehicle_cam.linear() =
+      (Eigen::AngleAxisd(cam.heading_rad, Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(cam.pitch_rad, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(cam.roll_rad, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix() *
+      config::nominalForwardCamera();
+  params.camera.T_vehicle_cam.translation() = cam.position_m;
   params.target = sim.world.target;
 
   const auto& th = sim.vehicle.vehicle.thrusters;
@@ -37,14 +38,14 @@ Status applySimVehicle(const sim::SimConfig& sim, const sim::SimNodesConfig& nod
     a.matrix.col(static_cast<Eigen::Index>(i)).head<3>() = f;
     a.matrix.col(static_cast<Eigen::Index>(i)).tail<3>() = th[i].position_m.cross(f);
   }
-  params.thrusters.count = th.size();
-  params.imu.node_id = nodes.ahrs_node_id;
-  params.depth.node_id = nodes.pressure_node_id;
-  params.depth.water_density_kg_m3 = sim.world.environment.water_density_kg_m3;
-  params.depth.surface_pressure_pa = sim.world.environment.surface_pressure_pa;
-  params.depth.gravity_m_s2 = sim.world.environment.gravity_m_s2;
-  params.collision.node_id = nodes.collision_node_id;
-  params.collision_counts_per_volt = 1023.0 / nodes.adc_reference_v;
+  params.can.thrusters.count = th.size();
+  params.can.imu.node_id = nodes.ahrs_node_id;
+  params.can.depth.node_id = nodes.pressure_node_id;
+  params.can.depth.water_density_kg_m3 = sim.world.environment.water_density_kg_m3;
+  params.can.depth.surface_pressure_pa = sim.world.environment.surface_pressure_pa;
+  params.can.depth.gravity_m_s2 = sim.world.environment.gravity_m_s2;
+  params.can.collision.node_id = nodes.collision_node_id;
+  params.can.collision_counts_per_volt = 1023.0 / nodes.adc_reference_v;
   return Status::okStatus();
 }
 

@@ -1,7 +1,7 @@
 // The service parameters that follow from the simulated vehicle (camera, thrusters, node ids).
 #pragma once
 
-#include "homing_service.hpp"
+#include "service_params.hpp"
 #include "sim/hal/sim_vehicle_nodes.hpp"
 #include "sim/sim_world.hpp"
 

@@ -86,12 +86,12 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice) {
       state.SkipWithError(s.error().message.c_str());
       return;
     }
-    params.node.node_id = 1;
+    params.can.node.node_id = 1;
     params.controller.home.standoff_m = 2.0;
     params.tracker.num_particles = 1000;
     // As config/auv-homing-vehicle.yaml: a new demand goes out at once (off in the simulated
     // runs' defaults, see hal::ThrustersConfig).
-    params.thrusters.send_on_new_setpoint = true;
+    params.can.thrusters.send_on_new_setpoint = true;
     params.vision.helper_threads = helpers;
     ssl::hal::mock::MockGpioInput kill(0, false);
     ssl::hal::mock::MockGpioInput leak(0, false);
@@ -102,8 +102,8 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice) {
       return;
     }
     ssl::service::HomingService& service = **created;
-    const int width = params.camera->intrinsics().width;
-    const int height = params.camera->intrinsics().height;
+    const int width = params.camera.model->intrinsics().width;
+    const int height = params.camera.model->intrinsics().height;
     const double fps = cfg->vehicle.camera.fps;
 
     std::atomic<bool> sim_stop{false};

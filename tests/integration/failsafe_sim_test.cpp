@@ -61,7 +61,7 @@ class FailsafeSim : public ::testing::Test {
     clock_ = std::make_unique<sim::SimTimeClock>(*world_);
     hal_ = std::make_unique<sim::SimHal>(*world_, *clock_, nodes_);
     ASSERT_TRUE(applySimVehicle(sim_config_, nodes_, params_));
-    params_.node.node_id = 1;
+    params_.can.node.node_id = 1;
     params_.controller.home.standoff_m = standoff_m;
     params_.controller.failsafe.esc_timeout_s = 1.0;  // as config/auv-homing.yaml
     if (tune) tune(params_);
@@ -542,7 +542,7 @@ TEST_F(FailsafeSim, ControlStarvedZeroesTheThrustersThenStopsAndLatches) {
       });
   expectHomingBeforeFault();
   EXPECT_EQ(recordsIn(kFaultS + 0.06, end_s), 0U) << "the controller ran while starved";
-  const double timeout_s = 1e-9 * static_cast<double>(params_.thrusters.setpoint_timeout_ns);
+  const double timeout_s = 1e-9 * static_cast<double>(params_.can.thrusters.setpoint_timeout_ns);
   const double zero_from = escZeroFrom(kFaultS, end_s);
   ASSERT_GT(zero_from, 0.0) << "the ESCs never stopped while the controller was starved";
   EXPECT_LE(zero_from, kFaultS + timeout_s + 0.05) << "the ESCs ran on a stale demand";

@@ -35,7 +35,7 @@ TEST(HomingServiceAlloc, StepsAllocateNothingWhileRunning) {
   sim::SimHal hal(world, clock, nodes);
   ServiceParams params;
   ASSERT_TRUE(applySimVehicle(*cfg, nodes, params));
-  params.node.node_id = 1;
+  params.can.node.node_id = 1;
   hal::mock::MockGpioInput kill(0, false);
   hal::mock::MockGpioInput leak(0, false);
   auto svc = HomingService::create(

@@ -34,7 +34,7 @@ class HomingServiceSim : public ::testing::Test {
     clock_ = std::make_unique<sim::SimTimeClock>(*world_);
     hal_ = std::make_unique<sim::SimHal>(*world_, *clock_, nodes_);
     ASSERT_TRUE(applySimVehicle(sim_config_, nodes_, params_));
-    params_.node.node_id = 1;
+    params_.can.node.node_id = 1;
     params_.controller.home.standoff_m = 2.0;
     io_ = ServiceIo{&hal_->camera(), &hal_->canBus(), &kill_, &leak_, nullptr};
     auto s = HomingService::create(params_, io_, clock_->nowNs());

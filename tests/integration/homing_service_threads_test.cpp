@@ -33,7 +33,7 @@ TEST(HomingServiceThreads, RunsEndToEndAndStopsTheThrusters) {
   });
   ServiceParams params;
   ASSERT_TRUE(applySimVehicle(*cfg, nodes, params));
-  params.node.node_id = 1;
+  params.can.node.node_id = 1;
   // Sanitizers slow everything down: generous sensor timeouts keep the failsafe out of it.
   params.controller.failsafe.imu_timeout_s = 5.0;
   params.controller.failsafe.depth_timeout_s = 5.0;

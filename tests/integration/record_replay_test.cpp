@@ -91,7 +91,7 @@ class RecordReplay : public ::testing::Test {
     ASSERT_TRUE(cfg) << cfg.error().message;
     sim_config_ = *cfg;
     ASSERT_TRUE(service::applySimVehicle(sim_config_, nodes_, params_));
-    params_.node.node_id = 1;
+    params_.can.node.node_id = 1;
     params_.controller.home.standoff_m = 2.0;
   }
 

@@ -203,7 +203,7 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
 
   service::ServiceParams params;
   if (Status s = service::applySimVehicle(sim_config, nodes, params); !s) return s.error();
-  params.node.node_id = 1;
+  params.can.node.node_id = 1;
   applyStarbugTuning(params);
   params.controller.home.standoff_m = spec.standoff_m;
   params.controller.search.pattern = spec.search;
@@ -227,7 +227,7 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
     std::filesystem::create_directories(output.dir, ec);
     run.csv_path = output.dir + "/" + spec.name + "-seed" + std::to_string(seed) + ".csv";
     service::TelemetryWriter::Options wo;
-    wo.thruster_count = static_cast<int>(params.thrusters.count);
+    wo.thruster_count = static_cast<int>(params.can.thrusters.count);
     Result<service::TelemetryWriter> tw = service::TelemetryWriter::open(run.csv_path, wo);
     if (!tw) return tw.error();
     writer.emplace(std::move(tw).value());

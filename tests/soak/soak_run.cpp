@@ -229,7 +229,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "soak-run: %s\n", s.error().message.c_str());
     return 1;
   }
-  params.node.node_id = 1;
+  params.can.node.node_id = 1;
   ssl::scenarios::applyStarbugTuning(params);
   params.controller.home.standoff_m = 2.0;
   params.controller.failsafe.esc_timeout_s = 1.0;  // as config/auv-homing.yaml

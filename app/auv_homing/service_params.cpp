@@ -1,0 +1,18 @@
+// ServiceParams from a loaded configuration.
+#include "service_params.hpp"
+
+namespace ssl::service {
+
+ServiceParams serviceParamsOf(const config::ServiceConfig& config) {
+  ServiceParams p;
+  p.camera = config.camera;
+  p.target = config.target;
+  p.vision = config.vision;
+  p.tracker = config.tracker;
+  p.controller = config.controller;
+  p.can = config.can;
+  if (config.gpio.kill_switch) p.kill_switch = config.gpio.kill_switch->behaviour;
+  return p;
+}
+
+}  // namespace ssl::service
