@@ -15,7 +15,19 @@ target_link_libraries(ssl_homing_service
     ssl::os_support ssl::service_config
   PRIVATE ssl::config Threads::Threads ssl::warnings)
 
-add_executable(auv-homing main.cpp)
+# The program, one file per start-up step (main.cpp lists them in order).
+add_executable(auv-homing
+  main.cpp
+  command_line.cpp
+  startup.cpp
+  sim_hal_assembly.cpp
+  replay_hal_assembly.cpp
+  linux_hal_assembly.cpp
+  attach_recording.cpp
+  run_mode.cpp
+  console_report.cpp
+  telemetry_row.cpp
+)
 target_link_libraries(auv-homing PRIVATE ssl::homing_service ssl::service_config ssl::telemetry
   ssl::os_support ssl::v4l2 ssl::socketcan ssl::gpiod ssl::hal_mock ssl::sim_io ssl::recording
   Threads::Threads

@@ -1,0 +1,48 @@
+// The telemetry row of a controller record (with the simulator's truth when there is one).
+#include "telemetry_row.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace ssl::auv_homing {
+
+service::TelemetryRecord telemetryOf(const service::ControlRecord& r, std::int64_t t0_ns,
+                                     const sim::SimWorld* world) {
+  service::TelemetryRecord t;
+  t.t_s = 1e-9 * static_cast<double>(r.t_ns - t0_ns);
+  t.state = r.out.state;
+  t.landmarks = static_cast<std::uint8_t>(std::clamp(r.landmarks, 0, 255));
+  t.failsafe_reasons = r.out.failsafe.active;
+  t.yaw_rad = r.sensors.attitude.yaw_rad;
+  t.yaw_demand_rad = r.out.yaw_demand_rad;
+  t.depth_m = r.sensors.depth_m;
+  t.depth_demand_m = r.out.depth_demand_m;
+  const bool seen = r.track_status == tracking::TrackStatus::kTracking;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  t.range_m = seen ? r.range_m : nan;
+  t.target_x_m = seen ? r.target_vehicle_m.x() : nan;
+  t.target_y_m = seen ? r.target_vehicle_m.y() : nan;
+  t.target_z_m = seen ? r.target_vehicle_m.z() : nan;
+  t.confidence = r.confidence;
+  t.collision_adc = r.sensors.collision_adc;
+  for (std::size_t i = 0; i < t.thruster_cmd.size(); ++i) {
+    t.thruster_cmd[i] = i < static_cast<std::size_t>(r.out.thruster_count)
+                            ? static_cast<float>(r.out.thrusters[static_cast<Eigen::Index>(i)])
+                            : 0.0F;
+  }
+  t.latency_ms = r.latency_ms;
+  t.deadline_misses = r.deadline_misses;
+  if (world != nullptr) {
+    // Read in the telemetry thread while the world may be stepping: a sample, for plots.
+    const sim::Truth truth = world->truth();
+    t.true_target_x_m = truth.target_in_body_m.x();
+    t.true_target_y_m = truth.target_in_body_m.y();
+    t.true_target_z_m = truth.target_in_body_m.z();
+    t.true_range_m = truth.target_in_body_m.norm();
+  } else {
+    t.true_target_x_m = t.true_target_y_m = t.true_target_z_m = t.true_range_m = nan;
+  }
+  return t;
+}
+
+}  // namespace ssl::auv_homing
