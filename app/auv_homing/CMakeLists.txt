@@ -3,17 +3,31 @@
 find_package(Threads REQUIRED)
 add_library(ssl_homing_service
   homing_service.cpp
+  service_params.cpp
   service_runner.cpp
   sim_params.cpp
 )
 add_library(ssl::homing_service ALIAS ssl_homing_service)
 target_include_directories(ssl_homing_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# ServiceParams holds the configuration's sections (ssl::service_config's types).
 target_link_libraries(ssl_homing_service
   PUBLIC ssl::ssl ssl::geometry ssl::tracking ssl::control ssl::rt ssl::hal ssl::vehicle ssl::sim_hal ssl::sim
-    ssl::os_support
+    ssl::os_support ssl::service_config
   PRIVATE ssl::config Threads::Threads ssl::warnings)
 
-add_executable(auv-homing main.cpp)
+# The program, one file per start-up step (main.cpp lists them in order).
+add_executable(auv-homing
+  main.cpp
+  command_line.cpp
+  startup.cpp
+  sim_hal_assembly.cpp
+  replay_hal_assembly.cpp
+  linux_hal_assembly.cpp
+  attach_recording.cpp
+  run_mode.cpp
+  console_report.cpp
+  telemetry_row.cpp
+)
 target_link_libraries(auv-homing PRIVATE ssl::homing_service ssl::service_config ssl::telemetry
   ssl::os_support ssl::v4l2 ssl::socketcan ssl::gpiod ssl::hal_mock ssl::sim_io ssl::recording
   Threads::Threads
