@@ -7,7 +7,7 @@ namespace ssl::auv_homing {
 
 void printConfigCheck(const Startup& s) {
   const config::ServiceConfig& cfg = s.config;
-  const service::ServiceParams& params = s.params;
+  const auv_homing::ServiceParams& params = s.params;
   std::printf(
       "auv-homing: %s: OK (hal: %s, camera %dx%d, %zu thrusters, %d particles, "
       "control %.0f Hz%s%s)\n",
@@ -34,7 +34,7 @@ void printStart(const Options& o, const Startup& s, const HalBundle& bundle,
   if (recorder != nullptr) std::printf("auv-homing: recording into %s\n", recorder->dir().c_str());
 }
 
-void printStateChange(const service::ControlRecord& r, control::HomingState& last,
+void printStateChange(const auv_homing::ControlRecord& r, control::HomingState& last,
                       std::int64_t t0_ns) {
   if (r.out.state == last) return;
   std::printf("[%8.2f s] %s -> %s", 1e-9 * static_cast<double>(r.t_ns - t0_ns),
@@ -49,8 +49,8 @@ void printStateChange(const service::ControlRecord& r, control::HomingState& las
   last = r.out.state;
 }
 
-void printSummary(const service::HomingService& s, const service::RunSummary& run) {
-  const service::ServiceStats& st = s.stats();
+void printSummary(const auv_homing::HomingService& s, const auv_homing::RunSummary& run) {
+  const auv_homing::ServiceStats& st = s.stats();
   auto ms = [](std::int64_t ns) { return 1e-6 * static_cast<double>(ns); };
   std::printf(
       "auv-homing: ran %.1f s: %llu frames (%llu full, %llu ROI, %llu with 3 landmarks), "
@@ -102,7 +102,7 @@ void printSummary(const service::HomingService& s, const service::RunSummary& ru
               }());
 }
 
-void printTelemetrySummary(const service::TelemetryWriter& telemetry) {
+void printTelemetrySummary(const auv_homing::TelemetryWriter& telemetry) {
   std::printf(
       "auv-homing: telemetry: %llu rows in %s (plot: scripts/plot-telemetry.py %s "
       "OUTDIR)\n",

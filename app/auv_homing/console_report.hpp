@@ -27,13 +27,13 @@ void printStart(const Options& options, const Startup& startup, const HalBundle&
 
 // "[   16.50 s] SEARCH -> ALIGN  (target at 9.11 m, bearing 25.8 deg)" when the record's state
 // differs from `last` (which it then updates); t0_ns is the run's start.
-void printStateChange(const service::ControlRecord& record, control::HomingState& last,
+void printStateChange(const auv_homing::ControlRecord& record, control::HomingState& last,
                       std::int64_t t0_ns);
 
 // The exit summary: frames, latency, processing times, deadline misses, thrusters.
-void printSummary(const service::HomingService& service, const service::RunSummary& run);
+void printSummary(const auv_homing::HomingService& service, const auv_homing::RunSummary& run);
 // The telemetry log's rows and how to plot them.
-void printTelemetrySummary(const service::TelemetryWriter& telemetry);
+void printTelemetrySummary(const auv_homing::TelemetryWriter& telemetry);
 // --record: what the recorder wrote and dropped.
 void printRecorderSummary(const recording::Recorder& recorder);
 // --replay: what the recording delivered, and (lock-step) how the service's sends compare

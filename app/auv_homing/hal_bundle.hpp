@@ -31,7 +31,7 @@ struct HalStorage {
 // The HAL behind the service's interfaces, whichever kind it is, and what the run needs of
 // it. Declared before the service (and the recording taps), which must not outlive it.
 struct HalBundle {
-  service::ServiceIo io;              // the camera, the CAN bus, the GPIO lines
+  auv_homing::ServiceIo io;           // the camera, the CAN bus, the GPIO lines
   const hal::Clock* clock = nullptr;  // the service's time
   std::string can_interface;          // the bus's name in a recording ("sim0", "replay0", "can0")
   std::int64_t lockstep_tick_ns = kLockstepTickNs;

@@ -3,7 +3,7 @@
 
 #include <chrono>
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 constexpr std::uint64_t kIndexMask = 0xFFFF;
@@ -110,4 +110,4 @@ void HelperPool::serve(const std::atomic<bool>& stop) noexcept {
   serving_.fetch_sub(1, std::memory_order_relaxed);
 }
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -7,7 +7,7 @@
 #include "ssl/parallel_for.hpp"
 #include "wakeup.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 // The threads are the runner's (runThreads starts them, each calling serve()); the pool only
 // hands them work. run() never waits for a helper to start: the calling thread claims the
@@ -60,4 +60,4 @@ class HelperPool final : public ParallelFor {
   std::atomic<std::uint64_t> helped_{0};
 };
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

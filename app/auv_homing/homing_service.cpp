@@ -13,7 +13,7 @@
 #include "geometry/landmark_pose.hpp"
 #include "tracking/vehicle_motion.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 // Processing time on this machine, for the statistics only (never for control decisions:
@@ -361,4 +361,4 @@ void HomingService::stopThrusters(std::int64_t now_ns) { (void)thrusters_->stop(
 
 bool HomingService::popRecord(ControlRecord& out) { return records_.tryPop(&out); }
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -36,7 +36,7 @@
 #include "tracking/tracker_config.hpp"
 #include "wakeup.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 // The hardware, as the HAL sees it. The service does not own these; they outlive it.
 // kill_switch and leak may be null only where the HAL has none (then they read as "never
@@ -202,4 +202,4 @@ class HomingService {
   ServiceStats stats_;
 };
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -44,8 +44,8 @@ Result<HalBundle> assembleLinuxHal(const config::ServiceConfig& config) {
     s->lights = std::move(l).value();
   }
   HalBundle b;
-  b.io = service::ServiceIo{s->camera.get(), s->can.get(), s->kill.get(), s->leak.get(),
-                            s->lights.get()};
+  b.io = auv_homing::ServiceIo{s->camera.get(), s->can.get(), s->kill.get(), s->leak.get(),
+                               s->lights.get()};
   b.clock = &s->steady;
   b.can_interface = config.can.bus.interface;
   b.storage = std::move(s);

@@ -49,7 +49,7 @@ int fail(const Error& e) {
 // mlockall when the configuration asks; false if it failed and real time is required.
 bool lockMemoryAsConfigured(const config::ThreadsSection& threads) {
   if (!threads.lock_memory) return true;
-  if (Status s = service::lockMemory(); !s) {
+  if (Status s = auv_homing::lockMemory(); !s) {
     std::cerr << "auv-homing: " << s.error().message << "\n";
     if (threads.require_rt) return false;
   }
@@ -67,8 +67,8 @@ Result<HalBundle> assembleHal(const Options& o, Startup& s) {
 }
 
 // The configured policy of the service thread `name` ("vision", "tracker", ...).
-const service::ThreadPolicy& threadPolicyOf(const config::ThreadsSection& t,
-                                            const std::string& name) {
+const auv_homing::ThreadPolicy& threadPolicyOf(const config::ThreadsSection& t,
+                                               const std::string& name) {
   return name == "vision"          ? t.vision
          : name == "vision_helper" ? t.vision_helper
          : name == "tracker"       ? t.tracker
@@ -100,18 +100,18 @@ int run(const Options& o) {
     taps = std::move(t).value();
   }
   recording::Recorder* recorder = taps ? taps->recorder.get() : nullptr;
-  Result<std::unique_ptr<service::HomingService>> created =
-      service::HomingService::create(startup.params, bundle.io, clock.nowNs());
+  Result<std::unique_ptr<auv_homing::HomingService>> created =
+      auv_homing::HomingService::create(startup.params, bundle.io, clock.nowNs());
   if (!created) return fail(created.error());
-  service::HomingService& homing = **created;
+  auv_homing::HomingService& homing = **created;
 
-  std::optional<service::TelemetryWriter> telemetry;
+  std::optional<auv_homing::TelemetryWriter> telemetry;
   if (!cfg.telemetry.path.empty()) {
-    const std::string path = service::expandLogPath(cfg.telemetry.path, std::time(nullptr));
-    service::TelemetryWriter::Options topt;
+    const std::string path = auv_homing::expandLogPath(cfg.telemetry.path, std::time(nullptr));
+    auv_homing::TelemetryWriter::Options topt;
     topt.thruster_count = static_cast<int>(startup.params.can.thrusters.count);
     topt.rate_hz = cfg.telemetry.rate_hz;
-    auto w = service::TelemetryWriter::open(path, topt);
+    auto w = auv_homing::TelemetryWriter::open(path, topt);
     if (!w) return fail(w.error().withContext("telemetry"));
     telemetry.emplace(std::move(w).value());
   }
@@ -126,7 +126,7 @@ int run(const Options& o) {
   std::atomic<bool> rt_failed{false};
   const hal::SteadyClock steady;
   std::int64_t last_watchdog_ns = 0;
-  service::RunOptions ro;
+  auv_homing::RunOptions ro;
   ro.control_rate_hz = 1.0 / startup.params.controller.period_s;
   ro.duration_ns = static_cast<std::int64_t>(cfg.sim.duration_s * 1e9);
   if (bundle.replay != nullptr) {
@@ -134,7 +134,7 @@ int run(const Options& o) {
     ro.duration_ns = o.duration_s >= 0.0 ? static_cast<std::int64_t>(o.duration_s * 1e9)
                                          : bundle.replay->endNs() - bundle.replay->startNs();
   }
-  ro.on_record = [&](const service::ControlRecord& r) {
+  ro.on_record = [&](const auv_homing::ControlRecord& r) {
     if (!o.quiet) printStateChange(r, last, t0);
     if (telemetry) {
       if (Status st = telemetry->write(telemetryOf(r, t0, bundle.world())); !st) {
@@ -145,12 +145,12 @@ int run(const Options& o) {
     // The watchdog is fed while the controller produces records: a stalled loop stops it.
     const std::int64_t now = steady.nowNs();
     if (now - last_watchdog_ns > 500'000'000) {
-      (void)service::systemd::watchdog();
+      (void)auv_homing::systemd::watchdog();
       last_watchdog_ns = now;
     }
   };
   ro.on_thread_start = [&](const char* name) {
-    if (Status st = service::applyThreadPolicy(threadPolicyOf(cfg.threads, name)); !st) {
+    if (Status st = auv_homing::applyThreadPolicy(threadPolicyOf(cfg.threads, name)); !st) {
       std::cerr << "auv-homing: " << st.error().message << "\n";
       if (cfg.threads.require_rt) {
         rt_failed.store(true);
@@ -159,10 +159,10 @@ int run(const Options& o) {
     }
   };
   if (!o.quiet) printStart(o, startup, bundle, ro.duration_ns, recorder);
-  (void)service::systemd::ready();
-  const service::RunSummary summary =
+  (void)auv_homing::systemd::ready();
+  const auv_homing::RunSummary summary =
       runMode(homing, bundle, startup.lockstep, ro, g_stop, recorder);
-  (void)service::systemd::stopping();
+  (void)auv_homing::systemd::stopping();
 
   // The exit summary.
   if (recorder != nullptr) {

@@ -41,8 +41,8 @@ Result<HalBundle> assembleReplayHal(const std::string& dir, recording::Manifest 
   if (!r) return r.error().withContext("replay");
   s->replay = std::move(r).value();
   HalBundle b;
-  b.io =
-      service::ServiceIo{&s->replay->camera(), &s->replay->canBus(), &s->kill, &s->leak, nullptr};
+  b.io = auv_homing::ServiceIo{&s->replay->camera(), &s->replay->canBus(), &s->kill, &s->leak,
+                               nullptr};
   b.clock = &s->replay->clock();
   b.can_interface = "replay0";
   // A replay keeps the tick it was recorded with.

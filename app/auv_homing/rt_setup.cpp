@@ -17,7 +17,7 @@
 
 #include "drivers/sys_error.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 namespace {
 
@@ -187,4 +187,4 @@ Status unlockMemory() {
   return Error{"munlockall failed: " + drivers::errnoText(errno)};
 }
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

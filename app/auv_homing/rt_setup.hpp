@@ -4,7 +4,7 @@
 #include "auv_homing/thread_policy.hpp"
 #include "base/result.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 // Applies `policy` to the calling thread: its name (pthread_setname_np), then its CPU
 // affinity (pthread_setaffinity_np; -1 leaves it alone), then its scheduling policy and
@@ -28,4 +28,4 @@ Status lockMemory();
 // munlockall() (tests; a service keeps its memory locked until it exits).
 Status unlockMemory();
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

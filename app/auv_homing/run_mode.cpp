@@ -9,14 +9,14 @@
 
 namespace ssl::auv_homing {
 
-service::RunSummary runMode(service::HomingService& homing, HalBundle& bundle, bool lockstep,
-                            const service::RunOptions& options, const std::atomic<bool>& stop,
-                            recording::Recorder* recorder) {
+auv_homing::RunSummary runMode(auv_homing::HomingService& homing, HalBundle& bundle, bool lockstep,
+                               const auv_homing::RunOptions& options, const std::atomic<bool>& stop,
+                               recording::Recorder* recorder) {
   const hal::Clock& clock = *bundle.clock;
   if (recorder != nullptr && !lockstep) recorder->start();
   if (lockstep) {
     // Lock-step: the recorder writes between ticks, in this thread (nothing is dropped).
-    return service::runLockstep(
+    return auv_homing::runLockstep(
         homing, clock,
         [&](std::int64_t dt) {
           if (bundle.replay != nullptr) {
@@ -28,7 +28,7 @@ service::RunSummary runMode(service::HomingService& homing, HalBundle& bundle, b
         },
         options, stop, bundle.lockstep_tick_ns);
   }
-  service::RunSummary summary;
+  auv_homing::RunSummary summary;
   if (bundle.replay != nullptr) {
     // The feeder hands frames and CAN lines over as the paced clock reaches them.
     bundle.paced_clock->start();
@@ -39,7 +39,7 @@ service::RunSummary runMode(service::HomingService& homing, HalBundle& bundle, b
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
       }
     });
-    summary = service::runThreads(homing, clock, options, stop);
+    summary = auv_homing::runThreads(homing, clock, options, stop);
     feed_stop.store(true);
     feeder.join();
   } else if (bundle.sim != nullptr) {
@@ -53,11 +53,11 @@ service::RunSummary runMode(service::HomingService& homing, HalBundle& bundle, b
         (void)pacer.waitUntil(bundle.sim->world().timeNs());
       }
     });
-    summary = service::runThreads(homing, clock, options, stop);
+    summary = auv_homing::runThreads(homing, clock, options, stop);
     sim_stop.store(true);
     sim_thread.join();
   } else {
-    summary = service::runThreads(homing, clock, options, stop);
+    summary = auv_homing::runThreads(homing, clock, options, stop);
   }
   return summary;
 }

@@ -22,8 +22,8 @@ namespace ssl::auv_homing {
 //   the vehicle: the service's threads (the drivers deliver by themselves).
 // `recorder` (--record; else null) writes between the ticks in lock-step (nothing is
 // dropped), in its own thread otherwise.
-service::RunSummary runMode(service::HomingService& homing, HalBundle& bundle, bool lockstep,
-                            const service::RunOptions& options, const std::atomic<bool>& stop,
-                            recording::Recorder* recorder);
+auv_homing::RunSummary runMode(auv_homing::HomingService& homing, HalBundle& bundle, bool lockstep,
+                               const auv_homing::RunOptions& options, const std::atomic<bool>& stop,
+                               recording::Recorder* recorder);
 
 }  // namespace ssl::auv_homing

@@ -13,7 +13,7 @@
 #include "tracking/attitude_sample.hpp"
 #include "tracking/track_estimate.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 // Vision -> tracker (SPSC ring): one processed frame.
 struct Observation {
@@ -88,4 +88,4 @@ struct ControlRecord {
   bool full_frame = true;  // the frame behind the estimate was searched in full (else ROIs)
 };
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -1,7 +1,7 @@
 // ServiceParams from a loaded configuration.
 #include "service_params.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 ServiceParams serviceParamsOf(const config::ServiceConfig& config) {
   ServiceParams p;
@@ -15,4 +15,4 @@ ServiceParams serviceParamsOf(const config::ServiceConfig& config) {
   return p;
 }
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -9,7 +9,7 @@
 #include "ssl/target.hpp"
 #include "tracking/tracker_config.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 // Target identification (scenario E): see control/target_identification.hpp.
 using IdentificationConfig = control::IdentificationConfig;
@@ -55,4 +55,4 @@ struct ServiceParams {
 // (detector, identification, motion_speed_sigma_m_s) keeps its default.
 ServiceParams serviceParamsOf(const config::ServiceConfig& config);
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -8,7 +8,7 @@
 
 #include "rt/loop_timer.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 constexpr std::int64_t kIdleSleepNs = 1'000'000;  // idle threads look again after 1 ms
@@ -184,4 +184,4 @@ RunSummary runLockstep(HomingService& service, const hal::Clock& clock,
   return summary;
 }
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

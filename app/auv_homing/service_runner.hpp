@@ -9,7 +9,7 @@
 #include "homing_service.hpp"
 #include "rt/loop_timer.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 // The service's threads, as a starvation hook names them.
 enum class ServiceThread : std::uint8_t { kVision, kTracker, kControl, kCan };
@@ -52,4 +52,4 @@ RunSummary runLockstep(HomingService& service, const hal::Clock& clock,
                        const RunOptions& options, const std::atomic<bool>& stop,
                        std::int64_t tick_ns = 2'000'000);
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

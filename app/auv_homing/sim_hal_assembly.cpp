@@ -38,8 +38,8 @@ Result<HalBundle> assembleSimHal(const config::ServiceConfig& config, bool locks
   if (!w) return w.error();
   auto s = std::make_unique<SimStorage>(std::move(w).value(), lockstep);
   HalBundle b;
-  b.io =
-      service::ServiceIo{&s->sim_hal.camera(), &s->sim_hal.canBus(), &s->kill, &s->leak, nullptr};
+  b.io = auv_homing::ServiceIo{&s->sim_hal.camera(), &s->sim_hal.canBus(), &s->kill, &s->leak,
+                               nullptr};
   b.clock = lockstep ? static_cast<const hal::Clock*>(&s->world_clock) : &s->steady;
   b.can_interface = "sim0";
   b.sim = &s->sim_hal;

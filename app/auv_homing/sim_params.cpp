@@ -5,7 +5,7 @@
 
 #include "config/extrinsics_yaml.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 Status applySimVehicle(const sim::SimConfig& sim, const sim::SimNodesConfig& nodes,
                        ServiceParams& params) {
@@ -49,4 +49,4 @@ Status applySimVehicle(const sim::SimConfig& sim, const sim::SimNodesConfig& nod
   return Status::okStatus();
 }
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

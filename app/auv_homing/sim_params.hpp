@@ -5,7 +5,7 @@
 #include "sim/hal/sim_vehicle_nodes.hpp"
 #include "sim/sim_world.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 // Overwrites in `params` what the simulator defines: the camera model and extrinsics of the
 // simulated camera, the target, the allocation matrix of its thrusters (column i: the
@@ -15,4 +15,4 @@ namespace ssl::service {
 Status applySimVehicle(const sim::SimConfig& sim, const sim::SimNodesConfig& nodes,
                        ServiceParams& params);
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -61,7 +61,7 @@ Result<Startup> loadStartup(const Options& o) {
   if (s.sim && (!world_file.empty() || !vehicle_file.empty())) {
     Result<sim::SimConfig> sc =
         sim_io::loadSimConfig(vehicle_file.empty() ? cfg.sim.vehicle_path : vehicle_file,
-                               world_file.empty() ? cfg.sim.world_path : world_file);
+                              world_file.empty() ? cfg.sim.world_path : world_file);
     if (!sc) return sc.error();
     cfg.sim.config = *sc;
     if (!world_file.empty()) cfg.sim.world_path = world_file;
@@ -90,10 +90,10 @@ Result<Startup> loadStartup(const Options& o) {
   if (o.seed >= 0.0) cfg.sim.seed = static_cast<std::uint64_t>(o.seed);
   if (!o.telemetry.empty()) cfg.telemetry.path = o.telemetry == "none" ? "" : o.telemetry;
 
-  s.params = service::serviceParamsOf(cfg);
+  s.params = auv_homing::serviceParamsOf(cfg);
   if (s.sim) {
     // The simulated nodes' ids: SimHal's defaults (assembleSimHal builds it with them).
-    if (Status st = service::applySimVehicle(*cfg.sim.config, sim::SimNodesConfig{}, s.params);
+    if (Status st = auv_homing::applySimVehicle(*cfg.sim.config, sim::SimNodesConfig{}, s.params);
         !st) {
       return st.error().withContext(o.config);
     }

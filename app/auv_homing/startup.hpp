@@ -16,7 +16,7 @@ struct Startup {
   // --duration, --seed, --telemetry) and, for a replay, the recording's simulator files.
   config::ServiceConfig config;
   // The service's parameters: the configuration's, with hal: sim the simulated vehicle's.
-  service::ServiceParams params;
+  auv_homing::ServiceParams params;
   // --replay: the recording's manifest (assembleReplayHal takes it over).
   std::optional<recording::Manifest> manifest;
   bool sim = false;        // hal: sim (also when replaying a recording of the simulator)

@@ -7,7 +7,7 @@
 
 #include "drivers/sys_error.hpp"
 
-namespace ssl::service::systemd {
+namespace ssl::auv_homing::systemd {
 namespace {
 
 Result<bool> send(const std::string& message) {
@@ -41,4 +41,4 @@ std::optional<std::int64_t> watchdogIntervalNs() {
   return static_cast<std::int64_t>(usec) * 1000;
 }
 
-}  // namespace ssl::service::systemd
+}  // namespace ssl::auv_homing::systemd

@@ -7,7 +7,7 @@
 
 #include "base/result.hpp"
 
-namespace ssl::service::systemd {
+namespace ssl::auv_homing::systemd {
 
 // Each call sends one datagram to $NOTIFY_SOCKET (libsystemd's sd_notify) and returns true
 // when it was sent, false when NOTIFY_SOCKET is unset (not started by systemd with
@@ -35,4 +35,4 @@ Result<bool> stopping();
 // for another process.
 std::optional<std::int64_t> watchdogIntervalNs();
 
-}  // namespace ssl::service::systemd
+}  // namespace ssl::auv_homing::systemd

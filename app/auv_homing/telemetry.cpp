@@ -7,7 +7,7 @@
 
 #include "drivers/sys_error.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 constexpr std::size_t kFileBuffer = std::size_t{64} * 1024;
@@ -141,4 +141,4 @@ Status TelemetryWriter::close() {
   return Status::okStatus();
 }
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -16,7 +16,7 @@
 #include "control/homing_controller.hpp"
 #include "rt/spsc_ring.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
@@ -136,4 +136,4 @@ Result<std::size_t> drain(rt::SpscRing<TelemetryRecord, N>& ring, TelemetryWrite
   return n;
 }
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -6,9 +6,9 @@
 
 namespace ssl::auv_homing {
 
-service::TelemetryRecord telemetryOf(const service::ControlRecord& r, std::int64_t t0_ns,
-                                     const sim::SimWorld* world) {
-  service::TelemetryRecord t;
+auv_homing::TelemetryRecord telemetryOf(const auv_homing::ControlRecord& r, std::int64_t t0_ns,
+                                        const sim::SimWorld* world) {
+  auv_homing::TelemetryRecord t;
   t.t_s = 1e-9 * static_cast<double>(r.t_ns - t0_ns);
   t.state = r.out.state;
   t.landmarks = static_cast<std::uint8_t>(std::clamp(r.landmarks, 0, 255));

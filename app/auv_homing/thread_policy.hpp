@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 enum class SchedPolicy : std::uint8_t {
   kOther,  // SCHED_OTHER: the normal time-sharing scheduler (priority must be 0)
@@ -26,4 +26,4 @@ struct ThreadPolicy {
   int cpu = -1;      // pin to this CPU (0-based); -1: any CPU the process may use
 };
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -8,7 +8,7 @@
 #include <cerrno>
 #include <ctime>
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 // The futex word is the atomic's value: std::atomic<std::uint32_t> is lock-free and has the
@@ -48,4 +48,4 @@ bool Wakeup::waitFor(std::uint32_t seen, std::int64_t timeout_ns) noexcept {
   return !timed_out;
 }
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -4,7 +4,7 @@
 #include <atomic>
 #include <cstdint>
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 
 // The service's threads hand data over through lock-free rings and triple buffers; a
 // Wakeup only tells the consumer that something is there, so that it does not have to poll
@@ -36,4 +36,4 @@ class Wakeup {
   std::atomic<std::uint32_t> waiters_{0};
 };
 
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -257,7 +257,9 @@ Result<Image<std::uint8_t>> readImage(const std::string& path) {
   }
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
   in.seekg(0);
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size)) {
+  // size <= kMaxFileBytes: it fits a 32-bit std::streamsize (armhf) as well.
+  if (size > 0 &&
+      !in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size))) {
     return fail(path, "read error");
   }
   return decodeImage(bytes.data(), bytes.size(), path);

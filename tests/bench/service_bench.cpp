@@ -81,8 +81,8 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice) {
     ssl::sim::SimHal hal(world, clock, nodes, [](std::int64_t ns) {
       std::this_thread::sleep_for(std::chrono::nanoseconds(ns));
     });
-    ssl::service::ServiceParams params;
-    if (ssl::Status s = ssl::service::applySimVehicle(*cfg, nodes, params); !s) {
+    ssl::auv_homing::ServiceParams params;
+    if (ssl::Status s = ssl::auv_homing::applySimVehicle(*cfg, nodes, params); !s) {
       state.SkipWithError(s.error().message.c_str());
       return;
     }
@@ -95,13 +95,13 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice) {
     params.vision.helper_threads = helpers;
     ssl::hal::mock::MockGpioInput kill(0, false);
     ssl::hal::mock::MockGpioInput leak(0, false);
-    const ssl::service::ServiceIo io{&hal.camera(), &hal.canBus(), &kill, &leak, nullptr};
-    auto created = ssl::service::HomingService::create(params, io, clock.nowNs());
+    const ssl::auv_homing::ServiceIo io{&hal.camera(), &hal.canBus(), &kill, &leak, nullptr};
+    auto created = ssl::auv_homing::HomingService::create(params, io, clock.nowNs());
     if (!created) {
       state.SkipWithError(created.error().message.c_str());
       return;
     }
-    ssl::service::HomingService& service = **created;
+    ssl::auv_homing::HomingService& service = **created;
     const int width = params.camera.model->intrinsics().width;
     const int height = params.camera.model->intrinsics().height;
     const double fps = cfg->vehicle.camera.fps;
@@ -117,16 +117,16 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice) {
         (void)pacer.waitUntil(world.timeNs());
       }
     });
-    ssl::service::RunOptions ro;
+    ssl::auv_homing::RunOptions ro;
     ro.control_rate_hz = 1.0 / params.controller.period_s;
     // The frames asked for, and half a second for the last ones to reach the thrusters.
     ro.duration_ns = static_cast<std::int64_t>((frames / fps + 0.5) * 1e9);
     const std::atomic<bool> stop{false};
-    const ssl::service::RunSummary run = ssl::service::runThreads(service, clock, ro, stop);
+    const ssl::auv_homing::RunSummary run = ssl::auv_homing::runThreads(service, clock, ro, stop);
     sim_stop.store(true);
     sim_thread.join();
 
-    const ssl::service::ServiceStats& st = service.stats();
+    const ssl::auv_homing::ServiceStats& st = service.stats();
     const long hwm_kb = statusKb("VmHWM");
     ssl::rt::LatencyHistogram all = st.latency_full_ns;
     all.merge(st.latency_roi_ns);

@@ -15,8 +15,8 @@
 
 namespace {
 
-using ssl::service::TelemetryRecord;
-using ssl::service::TelemetryWriter;
+using ssl::auv_homing::TelemetryRecord;
+using ssl::auv_homing::TelemetryWriter;
 
 TelemetryRecord record(double t_s) {
   TelemetryRecord r;
@@ -90,7 +90,7 @@ void BM_WatchdogPing(benchmark::State& state) {
   ::setenv("NOTIFY_SOCKET", ("@" + name).c_str(), 1);
   char buf[64];
   for (auto _ : state) {
-    auto r = ssl::service::systemd::watchdog();
+    auto r = ssl::auv_homing::systemd::watchdog();
     if (!r.ok() || !*r) state.SkipWithError("not sent");
     benchmark::DoNotOptimize(::recv(fd, buf, sizeof(buf), MSG_DONTWAIT));
   }

@@ -113,7 +113,7 @@ void detect(benchmark::State& state, bool rois, bool helper = false) {
     state.SkipWithError(det.error().message.c_str());
     return;
   }
-  ssl::service::HelperPool pool;
+  ssl::auv_homing::HelperPool pool;
   std::atomic<bool> stop{false};
   std::thread helper_thread;
   if (helper) {

@@ -23,7 +23,7 @@
 #include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 using control::HomingState;
@@ -593,4 +593,4 @@ TEST_F(FailsafeSim, ProcessStarvedTheEscsOwnTimeoutStopsThem) {
 }
 
 }  // namespace
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -12,7 +12,7 @@
 #include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 TEST(HomingServiceAlloc, CountingHookSeesAllocations) {
@@ -73,4 +73,4 @@ TEST(HomingServiceAlloc, StepsAllocateNothingWhileRunning) {
 }
 
 }  // namespace
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

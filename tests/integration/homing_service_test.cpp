@@ -18,7 +18,7 @@
 #include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 class HomingServiceSim : public ::testing::Test {
@@ -114,4 +114,4 @@ TEST_F(HomingServiceSim, FindsTheTargetAndHoldsTheStandOff) {
 }
 
 }  // namespace
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -16,7 +16,7 @@
 #include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 TEST(HomingServiceThreads, RunsEndToEndAndStopsTheThrusters) {
@@ -79,4 +79,4 @@ TEST(HomingServiceThreads, RunsEndToEndAndStopsTheThrusters) {
 }
 
 }  // namespace
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -68,7 +68,7 @@ class FrameLogCamera final : public hal::Camera {
 
 // One run's outputs.
 struct Trace {
-  std::vector<service::ControlRecord> records;
+  std::vector<auv_homing::ControlRecord> records;
   std::vector<FrameSeen> frames;
   std::uint64_t frames_processed = 0, full_frames = 0, roi_frames = 0, frames_with_three = 0,
                 detect_errors = 0, pose_errors = 0, commands_sent = 0;
@@ -90,22 +90,22 @@ class RecordReplay : public ::testing::Test {
     auto cfg = sim_io::loadSimConfig(kVehicle, kWorld);
     ASSERT_TRUE(cfg) << cfg.error().message;
     sim_config_ = *cfg;
-    ASSERT_TRUE(service::applySimVehicle(sim_config_, nodes_, params_));
+    ASSERT_TRUE(auv_homing::applySimVehicle(sim_config_, nodes_, params_));
     params_.can.node.node_id = 1;
     params_.controller.home.standoff_m = 2.0;
   }
 
   // The service's own copy of its outputs, the same way in both runs.
-  static void collect(service::HomingService& s, const hal::Clock& clock,
+  static void collect(auv_homing::HomingService& s, const hal::Clock& clock,
                       const std::function<void(std::int64_t)>& advance, std::int64_t duration_ns,
                       Trace& out) {
-    service::RunOptions ro;
+    auv_homing::RunOptions ro;
     ro.control_rate_hz = 20.0;
     ro.duration_ns = duration_ns;
-    ro.on_record = [&](const service::ControlRecord& r) { out.records.push_back(r); };
+    ro.on_record = [&](const auv_homing::ControlRecord& r) { out.records.push_back(r); };
     std::atomic<bool> stop{false};
-    (void)service::runLockstep(s, clock, advance, ro, stop, kTickNs);
-    const service::ServiceStats& st = s.stats();
+    (void)auv_homing::runLockstep(s, clock, advance, ro, stop, kTickNs);
+    const auv_homing::ServiceStats& st = s.stats();
     out.frames_processed = st.frames;
     out.full_frames = st.full_frames;
     out.roi_frames = st.roi_frames;
@@ -140,8 +140,8 @@ class RecordReplay : public ::testing::Test {
     RecordingCamera rec_camera(hal.camera(), recorder);
     FrameLogCamera log_camera(rec_camera);
     RecordingCanBus rec_can(hal.canBus(), recorder, clock);
-    service::ServiceIo io{&log_camera, &rec_can, &kill_, &leak_, nullptr};
-    auto s = service::HomingService::create(params_, io, clock.nowNs());
+    auv_homing::ServiceIo io{&log_camera, &rec_can, &kill_, &leak_, nullptr};
+    auto s = auv_homing::HomingService::create(params_, io, clock.nowNs());
     ASSERT_TRUE(s) << s.error().message;
     collect(
         **s, clock,
@@ -171,8 +171,8 @@ class RecordReplay : public ::testing::Test {
     ReplayHal& rh = **r;
     EXPECT_EQ(rh.manifest().header.tick_ns, kTickNs);
     FrameLogCamera log_camera(rh.camera());
-    service::ServiceIo io{&log_camera, &rh.canBus(), &kill_, &leak_, nullptr};
-    auto s = service::HomingService::create(params_, io, rh.clock().nowNs());
+    auv_homing::ServiceIo io{&log_camera, &rh.canBus(), &kill_, &leak_, nullptr};
+    auto s = auv_homing::HomingService::create(params_, io, rh.clock().nowNs());
     ASSERT_TRUE(s) << s.error().message;
     collect(
         **s, rh.clock(), [&](std::int64_t dt) { rh.advance(dt); }, rh.endNs() - rh.startNs(), out);
@@ -183,13 +183,14 @@ class RecordReplay : public ::testing::Test {
 
   sim::SimConfig sim_config_;
   sim::SimNodesConfig nodes_;
-  service::ServiceParams params_;
+  auv_homing::ServiceParams params_;
   hal::mock::MockGpioInput kill_{0, false};
   hal::mock::MockGpioInput leak_{0, false};
 };
 
 // The first field where two control records differ, or "" (exact comparison: see below).
-std::string firstDifference(const service::ControlRecord& a, const service::ControlRecord& b) {
+std::string firstDifference(const auv_homing::ControlRecord& a,
+                            const auv_homing::ControlRecord& b) {
   if (a.t_ns != b.t_ns) return "t_ns";
   if (a.out.state != b.out.state) return "state";
   if (a.out.thruster_count != b.out.thruster_count) return "thruster_count";

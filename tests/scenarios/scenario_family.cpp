@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
     std::ofstream(spec.world_path) << worldYaml(d);
     const ssl::Result<RunResult> run = ssl::scenarios::runScenario(
         spec, seed, {},
-        [](ssl::service::ServiceParams& p) { p.controller.search.depths_m = {kTargetDepthM}; });
+        [](ssl::auv_homing::ServiceParams& p) { p.controller.search.depths_m = {kTargetDepthM}; });
     if (!run) {
       std::printf("%s seed %llu: error: %s\n", name.c_str(), static_cast<unsigned long long>(seed),
                   run.error().message.c_str());

@@ -19,10 +19,10 @@
 
 namespace {
 
-using Setter = std::function<void(ssl::service::ServiceParams&, double)>;
+using Setter = std::function<void(ssl::auv_homing::ServiceParams&, double)>;
 
 const std::map<std::string, Setter>& setters() {
-  using P = ssl::service::ServiceParams;
+  using P = ssl::auv_homing::ServiceParams;
   static const std::map<std::string, Setter> m{
       {"surge.kp", [](P& p, double v) { p.controller.surge_pid.kp = v; }},
       {"surge.ki", [](P& p, double v) { p.controller.surge_pid.ki = v; }},
@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   Result<scenarios::RunResult> run =
-      scenarios::runScenario(*spec, seed, out, [&](service::ServiceParams& p) {
+      scenarios::runScenario(*spec, seed, out, [&](auv_homing::ServiceParams& p) {
         for (const auto& [f, v] : sets) f(p, v);
       });
   if (!run) {
@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
       std::printf("summary: the stand-off band was never reached in HOME\n");
     }
   }
-  const service::ServiceStats& st = run->stats;
+  const auv_homing::ServiceStats& st = run->stats;
   std::printf("frames %llu (full %llu, ROI %llu, three %llu), detect errors %llu\n",
               static_cast<unsigned long long>(st.frames),
               static_cast<unsigned long long>(st.full_frames),

@@ -70,9 +70,9 @@ double heading(const Eigen::Quaterniond& q_world_body) {
   return std::atan2(x.y(), x.x());
 }
 
-service::TelemetryRecord telemetryOf(const service::ControlRecord& r, const Sample& s,
-                                     double t0_s) {
-  service::TelemetryRecord t;
+auv_homing::TelemetryRecord telemetryOf(const auv_homing::ControlRecord& r, const Sample& s,
+                                        double t0_s) {
+  auv_homing::TelemetryRecord t;
   t.t_s = 1e-9 * static_cast<double>(r.t_ns) - t0_s;
   t.state = r.out.state;
   t.landmarks = static_cast<std::uint8_t>(std::clamp(r.landmarks, 0, 255));
@@ -92,7 +92,7 @@ service::TelemetryRecord telemetryOf(const service::ControlRecord& r, const Samp
   for (int i = 0; i < r.out.thruster_count && i < 8; ++i) {
     t.thruster_cmd[static_cast<std::size_t>(i)] = static_cast<float>(r.out.thrusters[i]);
   }
-  t.latency_ms = r.latency_ms > 0.0 ? r.latency_ms : service::kNoValue;
+  t.latency_ms = r.latency_ms > 0.0 ? r.latency_ms : auv_homing::kNoValue;
   t.deadline_misses = r.deadline_misses;
   if (s.target_present) {
     t.true_target_x_m = s.true_target_body_m.x();
@@ -173,7 +173,7 @@ Result<ScenarioSpec> loadScenario(const std::string& path, const std::string& na
   return Error{path + ": no scenario '" + name + "' (have: " + have + ")"};
 }
 
-void applyStarbugTuning(service::ServiceParams& params) {
+void applyStarbugTuning(auv_homing::ServiceParams& params) {
   control::ControllerConfig& c = params.controller;
   c.surge_pid.output_min = -8.0;
   c.surge_pid.output_max = 8.0;
@@ -204,8 +204,8 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
   hal::mock::MockGpioInput kill(0, false);
   hal::mock::MockGpioInput leak(0, false);
 
-  service::ServiceParams params;
-  if (Status s = service::applySimVehicle(sim_config, nodes, params); !s) return s.error();
+  auv_homing::ServiceParams params;
+  if (Status s = auv_homing::applySimVehicle(sim_config, nodes, params); !s) return s.error();
   params.can.node.node_id = 1;
   applyStarbugTuning(params);
   params.controller.home.standoff_m = spec.standoff_m;
@@ -213,25 +213,25 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
   // The tracker's own random stream follows the scenario's seed, so seeds differ there too.
   params.tracker.seed = seed;
   if (hook) hook(params);
-  const service::ServiceIo io{&hal.camera(), &hal.canBus(), &kill, &leak, nullptr};
-  Result<std::unique_ptr<service::HomingService>> created =
-      service::HomingService::create(params, io, clock.nowNs());
+  const auv_homing::ServiceIo io{&hal.camera(), &hal.canBus(), &kill, &leak, nullptr};
+  Result<std::unique_ptr<auv_homing::HomingService>> created =
+      auv_homing::HomingService::create(params, io, clock.nowNs());
   if (!created) return created.error().withContext(spec.name);
-  service::HomingService& svc = **created;
+  auv_homing::HomingService& svc = **created;
 
   RunResult run;
   run.name = spec.name;
   run.seed = seed;
   run.samples.reserve(static_cast<std::size_t>(spec.duration_s * 25.0) + 16);
 
-  std::optional<service::TelemetryWriter> writer;
+  std::optional<auv_homing::TelemetryWriter> writer;
   if (!output.dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(output.dir, ec);
     run.csv_path = output.dir + "/" + spec.name + "-seed" + std::to_string(seed) + ".csv";
-    service::TelemetryWriter::Options wo;
+    auv_homing::TelemetryWriter::Options wo;
     wo.thruster_count = static_cast<int>(params.can.thrusters.count);
-    Result<service::TelemetryWriter> tw = service::TelemetryWriter::open(run.csv_path, wo);
+    Result<auv_homing::TelemetryWriter> tw = auv_homing::TelemetryWriter::open(run.csv_path, wo);
     if (!tw) return tw.error();
     writer.emplace(std::move(tw).value());
   }
@@ -243,10 +243,10 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
   control::HomingState last_state = control::HomingState::kSearch;
   bool first = true;
 
-  service::RunOptions ro;
+  auv_homing::RunOptions ro;
   ro.control_rate_hz = 20.0;
   ro.duration_ns = std::llround(spec.duration_s * 1e9);
-  ro.on_record = [&](const service::ControlRecord& r) {
+  ro.on_record = [&](const auv_homing::ControlRecord& r) {
     const sim::Truth truth = world->truth();
     Sample s;
     s.t_s = 1e-9 * static_cast<double>(r.t_ns) - t0_s;
@@ -304,7 +304,7 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
     }
   };
   std::atomic<bool> stop{false};
-  service::runLockstep(
+  auv_homing::runLockstep(
       svc, clock, [&](std::int64_t dt) { hal.advance(dt); }, ro, stop);
   run.stats = svc.stats();
   if (writer) {

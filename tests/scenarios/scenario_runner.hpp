@@ -86,7 +86,7 @@ struct RunResult {
   std::uint64_t seed = 0;
   std::vector<Sample> samples;
   std::vector<StateChange> changes;
-  service::ServiceStats stats;
+  auv_homing::ServiceStats stats;
   std::string csv_path;  // telemetry log, empty if none was asked for
   std::string plot_dir;  // plots, empty if none
   int plot_status = -1;  // exit status of scripts/plot-telemetry.py (-1: not run)
@@ -99,7 +99,7 @@ struct RunOutput {
 };
 
 // Changes to the service's parameters before the service is built (tuning experiments).
-using ParamsHook = std::function<void(service::ServiceParams&)>;
+using ParamsHook = std::function<void(auv_homing::ServiceParams&)>;
 
 // The controller settings the simulated Starbug (sim/config/starbug.yaml) needs over the
 // defaults of core/control (tuned on the unit tests' 4-DOF plant). Each is measured in
@@ -114,7 +114,7 @@ using ParamsHook = std::function<void(service::ServiceParams&)>;
 //   yaw_pid kp 20, ki 2, kd 12 (was 8, 0.8, 6): stiffness against the current's push and the
 //     hull's Munk yaw moment (with the defaults D docked 0.163 m off, B's bearing reached 3.8
 //     degrees instead of 2.1).
-void applyStarbugTuning(service::ServiceParams& params);
+void applyStarbugTuning(auv_homing::ServiceParams& params);
 
 // Builds the simulated world (seed), the SimHal and the service (the simulated vehicle's
 // parameters, node id 1, applyStarbugTuning, the scenario's stand-off, then `hook`),

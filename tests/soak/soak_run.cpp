@@ -41,9 +41,9 @@
 
 namespace {
 
+using ssl::auv_homing::ServiceStats;
 using ssl::control::HomingState;
 using ssl::rt::LatencyHistogram;
-using ssl::service::ServiceStats;
 
 constexpr double kCycleS = 120.0;
 
@@ -224,8 +224,8 @@ int main(int argc, char** argv) {
   ssl::sim::SimHal hal(*world, clock, nodes);
   ssl::hal::mock::MockGpioInput kill(0, false);
   ssl::hal::mock::MockGpioInput leak(0, false);
-  ssl::service::ServiceParams params;
-  if (ssl::Status s = ssl::service::applySimVehicle(sim_config, nodes, params); !s) {
+  ssl::auv_homing::ServiceParams params;
+  if (ssl::Status s = ssl::auv_homing::applySimVehicle(sim_config, nodes, params); !s) {
     std::fprintf(stderr, "soak-run: %s\n", s.error().message.c_str());
     return 1;
   }
@@ -234,13 +234,13 @@ int main(int argc, char** argv) {
   params.controller.home.standoff_m = 2.0;
   params.controller.failsafe.esc_timeout_s = 1.0;  // as config/auv-homing.yaml
   params.tracker.seed = useed;
-  const ssl::service::ServiceIo io{&hal.camera(), &hal.canBus(), &kill, &leak, nullptr};
-  auto created = ssl::service::HomingService::create(params, io, clock.nowNs());
+  const ssl::auv_homing::ServiceIo io{&hal.camera(), &hal.canBus(), &kill, &leak, nullptr};
+  auto created = ssl::auv_homing::HomingService::create(params, io, clock.nowNs());
   if (!created) {
     std::fprintf(stderr, "soak-run: %s\n", created.error().message.c_str());
     return 1;
   }
-  ssl::service::HomingService& service = **created;
+  ssl::auv_homing::HomingService& service = **created;
 
   // Snapshots: after the warm-up, the end of the first window, the start of the last one.
   auto snaps = std::make_unique<Snapshot[]>(4);
@@ -265,10 +265,10 @@ int main(int argc, char** argv) {
   double last_home_s = 0.0;
   bool acquired = false;
   HomingState last = HomingState::kSearch;
-  ssl::service::RunOptions ro;
+  ssl::auv_homing::RunOptions ro;
   ro.control_rate_hz = 1.0 / params.controller.period_s;
   ro.duration_ns = static_cast<std::int64_t>(duration_s * 1e9);
-  ro.on_record = [&](const ssl::service::ControlRecord& r) {
+  ro.on_record = [&](const ssl::auv_homing::ControlRecord& r) {
     ++records;
     if (r.out.state == last) return;
     const double t = 1e-9 * static_cast<double>(r.t_ns) - t0_s;
@@ -312,7 +312,7 @@ int main(int argc, char** argv) {
   double next_progress_s = progress_s;
   double next_truth_s = 0.0;
   std::atomic<bool> stop{false};
-  const ssl::service::RunSummary summary = ssl::service::runLockstep(
+  const ssl::auv_homing::RunSummary summary = ssl::auv_homing::runLockstep(
       service, clock,
       [&](std::int64_t dt) {
         const double t = 1e-9 * static_cast<double>(clock.nowNs()) - t0_s;

@@ -13,18 +13,18 @@ yaml::Fail readThreads(const yaml::Section& root, ThreadsSection* out) {
   }
   if (auto f = s.boolean("lock_memory", &out->lock_memory)) return f;
   if (auto f = s.boolean("require_rt", &out->require_rt)) return f;
-  for (service::ThreadPolicy* p : {&out->vision, &out->vision_helper, &out->tracker, &out->control,
-                                   &out->can, &out->telemetry}) {
+  for (auv_homing::ThreadPolicy* p : {&out->vision, &out->vision_helper, &out->tracker,
+                                      &out->control, &out->can, &out->telemetry}) {
     if (!s.has(p->name)) continue;
     yaml::Section m;
     if (auto f = s.open(p->name, {"sched", "priority", "cpu"}, &m)) return f;
-    if (auto f = m.choice<service::SchedPolicy>(
+    if (auto f = m.choice<auv_homing::SchedPolicy>(
             "sched",
-            {{"other", service::SchedPolicy::kOther}, {"fifo", service::SchedPolicy::kFifo}},
+            {{"other", auv_homing::SchedPolicy::kOther}, {"fifo", auv_homing::SchedPolicy::kFifo}},
             &p->sched)) {
       return f;
     }
-    if (p->sched == service::SchedPolicy::kFifo) {
+    if (p->sched == auv_homing::SchedPolicy::kFifo) {
       if (!m.has("priority")) {
         return yaml::Failure{m.line(),
                              m.field("priority") + ": missing required field (sched: fifo)"};

@@ -6,13 +6,13 @@
 namespace ssl::config {
 
 struct ThreadsSection {
-  service::ThreadPolicy vision{"vision"};
+  auv_homing::ThreadPolicy vision{"vision"};
   // Every helper thread's (vision.helper_threads).
-  service::ThreadPolicy vision_helper{"vision_helper"};
-  service::ThreadPolicy tracker{"tracker"};
-  service::ThreadPolicy control{"control"};
-  service::ThreadPolicy can{"can"};
-  service::ThreadPolicy telemetry{"telemetry"};
+  auv_homing::ThreadPolicy vision_helper{"vision_helper"};
+  auv_homing::ThreadPolicy tracker{"tracker"};
+  auv_homing::ThreadPolicy control{"control"};
+  auv_homing::ThreadPolicy can{"can"};
+  auv_homing::ThreadPolicy telemetry{"telemetry"};
   bool lock_memory = true;  // mlockall at start-up
   // true: refuse to start when a thread policy or mlockall cannot be applied; false: log
   // what could not be done and carry on (a desktop, unprivileged).

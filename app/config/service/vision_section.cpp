@@ -22,8 +22,8 @@ yaml::Fail readVision(const yaml::Section& root, VisionSection* out) {
                       yaml::Range::within(0.0, 1.0))) {
     return f;
   }
-  if (auto f =
-          s.integer("helper_threads", 0, service::HelperPool::kMaxHelpers, &out->helper_threads)) {
+  if (auto f = s.integer("helper_threads", 0, auv_homing::HelperPool::kMaxHelpers,
+                         &out->helper_threads)) {
     return f;
   }
   return s.boolean("drop_repeated_frames", &out->drop_repeated_frames);

@@ -96,7 +96,7 @@ TEST(ServiceConfig, TheSimulatorFileLoads) {
   EXPECT_EQ(c.can.imu.node_id, 10);
   EXPECT_DOUBLE_EQ(c.can.depth.water_density_kg_m3, 1000.0);
   EXPECT_FALSE(c.threads.lock_memory);
-  EXPECT_EQ(c.threads.vision.sched, service::SchedPolicy::kOther);
+  EXPECT_EQ(c.threads.vision.sched, auv_homing::SchedPolicy::kOther);
   EXPECT_DOUBLE_EQ(c.controller.home.standoff_m, 2.0);
   EXPECT_DOUBLE_EQ(c.telemetry.rate_hz, 20.0);
   EXPECT_TRUE(fs::path(c.telemetry.path).is_absolute()) << c.telemetry.path;
@@ -123,7 +123,7 @@ TEST(ServiceConfig, TheVehicleFileLoads) {
             1e-12);
   EXPECT_EQ(c.target_path, kDataDir + "/targets/a3-default.yaml");
   EXPECT_EQ(c.vision.helper_threads, 1);
-  EXPECT_EQ(c.threads.vision_helper.sched, service::SchedPolicy::kFifo);
+  EXPECT_EQ(c.threads.vision_helper.sched, auv_homing::SchedPolicy::kFifo);
   EXPECT_EQ(c.threads.vision_helper.cpu, 3);
   EXPECT_EQ(c.can.bus.interface, "can0");
   EXPECT_EQ(c.can.node.node_id, 1);
@@ -142,11 +142,11 @@ TEST(ServiceConfig, TheVehicleFileLoads) {
   ASSERT_TRUE(c.gpio.leak.has_value());
   ASSERT_TRUE(c.gpio.status_led.has_value());
   EXPECT_EQ(c.gpio.status_led->pattern.blink_on_ns, 250'000'000);
-  EXPECT_EQ(c.threads.can.sched, service::SchedPolicy::kFifo);
+  EXPECT_EQ(c.threads.can.sched, auv_homing::SchedPolicy::kFifo);
   EXPECT_EQ(c.threads.can.priority, 80);
   EXPECT_EQ(c.threads.can.cpu, 1);
   EXPECT_EQ(c.threads.can.name, "can");
-  EXPECT_EQ(c.threads.telemetry.sched, service::SchedPolicy::kOther);
+  EXPECT_EQ(c.threads.telemetry.sched, auv_homing::SchedPolicy::kOther);
   EXPECT_TRUE(c.threads.lock_memory);
   EXPECT_TRUE(c.threads.require_rt);
   EXPECT_EQ(c.controller.allocation.thruster_count, 5);
@@ -164,10 +164,10 @@ TEST(ServiceConfig, AbsentSectionsTakeTheirDefaults) {
   EXPECT_EQ(c.vision.roi_size_px, 100);
   EXPECT_DOUBLE_EQ(c.vision.roi_radius_scale, 3.0);
   EXPECT_EQ(c.vision.helper_threads, 0);
-  EXPECT_EQ(c.threads.vision_helper.sched, service::SchedPolicy::kOther);
+  EXPECT_EQ(c.threads.vision_helper.sched, auv_homing::SchedPolicy::kOther);
   EXPECT_EQ(c.tracker.num_particles, tracking::TrackerConfig{}.num_particles);
   EXPECT_DOUBLE_EQ(c.tracker.pixel_sigma_px, tracking::TrackerConfig{}.pixel_sigma_px);
-  EXPECT_EQ(c.threads.vision.sched, service::SchedPolicy::kOther);
+  EXPECT_EQ(c.threads.vision.sched, auv_homing::SchedPolicy::kOther);
   EXPECT_EQ(c.threads.vision.cpu, -1);
   EXPECT_TRUE(c.threads.lock_memory);
   EXPECT_FALSE(c.threads.require_rt);

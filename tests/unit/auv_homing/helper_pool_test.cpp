@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 // Each item adds its job's stamp to its own slot; with a plain int per slot, two threads
@@ -98,4 +98,4 @@ TEST(HelperPool, SlowItemsAreSharedAndRunOnce) {
 }
 
 }  // namespace
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -12,7 +12,7 @@
 #include "auv_homing/telemetry.hpp"
 #include "common/image_io.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 namespace fs = std::filesystem;
@@ -135,4 +135,4 @@ TEST(PlotTelemetry, RefusesAFileThatIsNotATelemetryLog) {
 }
 
 }  // namespace
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -16,7 +16,7 @@
 #include <string>
 #include <thread>
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 // What the calling thread's scheduling really is.
@@ -249,4 +249,4 @@ TEST(RtSetup, LockMemoryLocksOrSaysWhy) {
 }
 
 }  // namespace
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <string>
 
-namespace ssl::service::systemd {
+namespace ssl::auv_homing::systemd {
 namespace {
 
 // A datagram socket bound where systemd's would be, standing in for PID 1.
@@ -142,4 +142,4 @@ TEST(SystemdNotify, WatchdogIntervalFollowsTheEnvironment) {
 }
 
 }  // namespace
-}  // namespace ssl::service::systemd
+}  // namespace ssl::auv_homing::systemd

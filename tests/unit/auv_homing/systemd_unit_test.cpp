@@ -12,7 +12,7 @@
 
 #include "config/service_config.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 namespace fs = std::filesystem;
@@ -187,4 +187,4 @@ TEST(SystemdUnit, InstallPlacesEverythingAndTheConfigurationLoads) {
 }
 
 }  // namespace
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

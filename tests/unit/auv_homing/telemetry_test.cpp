@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 namespace fs = std::filesystem;
@@ -246,4 +246,4 @@ TEST(Telemetry, LogPathPatternsExpandInUtc) {
 }
 
 }  // namespace
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

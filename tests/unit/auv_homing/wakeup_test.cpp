@@ -10,7 +10,7 @@
 
 #include "rt/spsc_ring.hpp"
 
-namespace ssl::service {
+namespace ssl::auv_homing {
 namespace {
 
 constexpr std::int64_t kLongNs = 30'000'000'000;  // 30 s: a lost wake-up would stall the test
@@ -71,4 +71,4 @@ TEST(Wakeup, ConsumerSleepingOnItMissesNoItem) {
 }
 
 }  // namespace
-}  // namespace ssl::service
+}  // namespace ssl::auv_homing

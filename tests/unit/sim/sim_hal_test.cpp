@@ -63,13 +63,13 @@ TEST(SimCanNetwork, FullQueuesCountAndBusOffRefuses) {
   hal::CanBus* node = net.addNodeBus();
   hal::CanBus& vehicle = net.vehicleBus();
   const hal::CanFrame f = hal::CanFrame::extended(1, {0});
-  // The vehicle reads nothing: its receive ring (2047 frames) overflows.
+  // The vehicle reads nothing: its receive ring (kVehicleQueue = 2048 frames) overflows.
   for (int i = 0; i < 2100; ++i) ASSERT_EQ(node->send(f), hal::IoResult::kOk);
-  EXPECT_EQ(vehicle.counters().rx_overflow, 2100U - 2047U);
+  EXPECT_EQ(vehicle.counters().rx_overflow, 2100U - SimCanNetwork::kVehicleQueue);
   // Nobody pumps: the vehicle's transmit ring fills and send() says so.
   int refused = 0;
   for (int i = 0; i < 2100; ++i) refused += vehicle.send(f) == hal::IoResult::kWouldBlock;
-  EXPECT_EQ(refused, 2100 - 2047);
+  EXPECT_EQ(refused, 2100 - static_cast<int>(SimCanNetwork::kVehicleQueue));
   EXPECT_EQ(vehicle.counters().tx_rejected, static_cast<std::uint64_t>(refused));
 
   net.setVehicleBusState(hal::CanBusState::kBusOff);

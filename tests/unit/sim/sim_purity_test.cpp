@@ -64,7 +64,8 @@ TEST(SimPurity, TheWorldHasNoClockThreadsOrIo) {
 }
 
 TEST(SimPurity, TheHalAdaptersHaveNoOsHeaders) {
-  EXPECT_GT(scan({"hal", {"atomic", "functional"}, {"sim/", "base/", "hal/", "rt/"}}), 8);
+  EXPECT_GT(scan({"hal", {"atomic", "functional"}, {"sim/", "base/", "hal/", "rt/"}}),
+            7);  // the scan found the sources
 }
 
 // Every source under sim/ is in a folder the tests above scan: a new folder (as sim/io, with
