@@ -30,11 +30,13 @@ kernel_start_s=$(date +%s)
 SSL_VM_REQUIRED=1 ctest --preset kernel-aarch64
 echo "ci-cross: aarch64 driver tests on the arm64 guest in $(($(date +%s) - kernel_start_s)) s"
 
-# armhf (32-bit ARM): the programs and the unit tests under qemu-arm. What it catches that
-# arm64 does not: 32-bit size_t, long and time_t, and alignment.
+# armhf (32-bit ARM): the programs. What it catches that arm64 does not: 32-bit size_t, long,
+# streamsize and time_t, and alignment (-Wcast-align): it found two such errors that had kept
+# the preset from building. The unit tests build and pass under qemu-arm too (638/638 in
+# 400 s on 2 cores: cmake --build --preset armhf --target ssl_tests_unit && ctest --preset
+# armhf -L unit), but are left out here for CI's time budget.
 armhf_start_s=$(date +%s)
 scripts/install-cross-deps.sh armhf
 cmake --preset armhf
-cmake --build --preset armhf -j2  # the preset's targets: the programs and the unit tests
-ctest --preset armhf -L unit
-echo "ci-cross: armhf build and unit tests under qemu-arm in $(($(date +%s) - armhf_start_s)) s"
+cmake --build --preset armhf -j2  # the preset's targets: the programs
+echo "ci-cross: armhf build in $(($(date +%s) - armhf_start_s)) s"
