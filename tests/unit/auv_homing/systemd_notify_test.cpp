@@ -26,17 +26,19 @@ class FakeManager {
     const std::string name = "ssl-notify-test-" + std::to_string(::getpid());
     socklen_t len = 0;
     if (abstract) {
-      // Abstract names start with a NUL byte; the length says where they end.
-      // Bounded by sun_path (the name is ~25 bytes): also what keeps g++ -O3's
-      // -Wstringop-overflow from seeing an unbounded copy.
+      // Abstract names start with a NUL byte; the length says where they end. Copied
+      // character by character, bounded by sun_path (the name is ~25 bytes): g++ -O3 takes a
+      // memcpy out of a std::string for one out of its bounds (-Wstringop-overflow,
+      // -Warray-bounds), a false positive that fails the release preset.
       const std::size_t n = std::min(name.size(), sizeof(addr.sun_path) - 1);
-      std::memcpy(addr.sun_path + 1, name.data(), n);
+      for (std::size_t i = 0; i < n; ++i) addr.sun_path[1 + i] = name[i];
       len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + n);
       env_ = "@" + name;
     } else {
       path_ = (std::filesystem::temp_directory_path() / (name + ".sock")).string();
       std::filesystem::remove(path_);
-      std::memcpy(addr.sun_path, path_.c_str(), std::min(path_.size() + 1, sizeof(addr.sun_path)));
+      const std::size_t n = std::min(path_.size(), sizeof(addr.sun_path) - 1);  // NUL-ended
+      for (std::size_t i = 0; i < n; ++i) addr.sun_path[i] = path_[i];
       len = sizeof(addr);
       env_ = path_;
     }
