@@ -40,16 +40,13 @@ class ControlSchedule {
       const rt::CycleTiming c = timer_.beginCycle(now_ns);
       ++summary.control_cycles;
       if (c.skipped > 0) ++summary.control_deadline_misses;
-      in_cycle_ = true;
       return true;
     }
     return estimate_pending;
   }
-  // The step that due() allowed has ended (the grid's execution and overrun statistics).
-  void stepped(std::int64_t now_ns) {
-    if (in_cycle_) (void)timer_.endCycle(now_ns);
-    in_cycle_ = false;
-  }
+  // The step that due() allowed has ended (the grid's execution and overrun statistics; a
+  // step on a pending estimate alone began no cycle, and LoopTimer ignores its end).
+  void stepped(std::int64_t now_ns) { (void)timer_.endCycle(now_ns); }
   // Time until the next period starts (<= 0: due).
   [[nodiscard]] std::int64_t untilDueNs(std::int64_t now_ns) const {
     return timer_.nextWakeNs() - now_ns;
@@ -63,7 +60,6 @@ class ControlSchedule {
   }
 
   rt::LoopTimer timer_;
-  bool in_cycle_ = false;
 };
 
 }  // namespace

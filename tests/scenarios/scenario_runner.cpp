@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "auv_homing/telemetry.hpp"
+#include "base/vehicle_limits.hpp"
 #include "hal/mock/mock_gpio.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
@@ -89,11 +90,12 @@ auv_homing::TelemetryRecord telemetryOf(const auv_homing::ControlRecord& r, cons
   }
   t.confidence = r.confidence;
   t.collision_adc = r.sensors.collision_adc;
-  for (int i = 0; i < r.out.thruster_count && i < 8; ++i) {
+  for (int i = 0; i < r.out.thruster_count && i < kMaxThrusters; ++i) {
     t.thruster_cmd[static_cast<std::size_t>(i)] = static_cast<float>(r.out.thrusters[i]);
   }
   t.latency_ms = r.latency_ms > 0.0 ? r.latency_ms : auv_homing::kNoValue;
   t.deadline_misses = r.deadline_misses;
+  t.full_frame = r.full_frame;
   if (s.target_present) {
     t.true_target_x_m = s.true_target_body_m.x();
     t.true_target_y_m = s.true_target_body_m.y();

@@ -5,10 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "include_scan.hpp"
 
 namespace {
 
@@ -24,37 +25,22 @@ struct Rule {
 };
 
 int scan(const Rule& rule) {
-  const std::filesystem::path root = std::filesystem::path(SSL_SOURCE_DIR) / "sim" / rule.folder;
-  int files = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
-    const std::string ext = entry.path().extension().string();
-    if (ext != ".hpp" && ext != ".cpp") continue;
-    ++files;
-    std::ifstream in(entry.path());
-    std::string line;
-    int n = 0;
-    while (std::getline(in, line)) {
-      ++n;
-      const std::size_t hash = line.find_first_not_of(" \t");
-      if (hash == std::string::npos || line.compare(hash, 8, "#include") != 0) continue;
-      const std::size_t open = line.find_first_of("<\"", hash + 8);
-      if (open == std::string::npos) continue;
-      const std::size_t close = line.find(line[open] == '<' ? '>' : '"', open + 1);
-      if (close == std::string::npos) continue;
-      const std::string name = line.substr(open + 1, close - open - 1);
-      const std::string where = entry.path().string() + ":" + std::to_string(n);
-      if (line[open] == '<') {
-        const bool ok = kPureStandard.count(name) != 0 || rule.extra_std.count(name) != 0 ||
-                        name.rfind("Eigen/", 0) == 0;
-        EXPECT_TRUE(ok) << where << ": <" << name << "> is not allowed in sim/" << rule.folder;
-      } else {
-        bool ok = false;
-        for (const std::string& p : rule.projects) ok = ok || name.rfind(p, 0) == 0;
-        EXPECT_TRUE(ok) << where << ": \"" << name << "\" is not allowed in sim/" << rule.folder;
-      }
+  const ssl::testing::IncludeScan scan =
+      ssl::testing::scanIncludes(std::filesystem::path(SSL_SOURCE_DIR) / "sim" / rule.folder);
+  for (const auto& inc : scan.includes) {
+    if (inc.angle) {
+      const bool ok = kPureStandard.count(inc.name) != 0 || rule.extra_std.count(inc.name) != 0 ||
+                      inc.name.rfind("Eigen/", 0) == 0;
+      EXPECT_TRUE(ok) << inc.where << ": <" << inc.name << "> is not allowed in sim/"
+                      << rule.folder;
+    } else {
+      bool ok = false;
+      for (const std::string& p : rule.projects) ok = ok || inc.name.rfind(p, 0) == 0;
+      EXPECT_TRUE(ok) << inc.where << ": \"" << inc.name << "\" is not allowed in sim/"
+                      << rule.folder;
     }
   }
-  return files;
+  return scan.files;
 }
 
 TEST(SimPurity, TheWorldHasNoClockThreadsOrIo) {
