@@ -52,3 +52,9 @@ add_executable(record-bench record_bench.cpp)
 target_link_libraries(record-bench PRIVATE ssl::recording ssl::appcommon ssl::sim ssl::sim_io
   benchmark::benchmark ssl::warnings)
 target_compile_definitions(record-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# ssl_benchmarks: every benchmark program (the release build preset builds these and the
+# programs, not the test suites: the benchmarks are measured at -O3, the tests run elsewhere).
+add_custom_target(ssl_benchmarks)
+add_dependencies(ssl_benchmarks ssl-bench p3p-bench rt-bench can-bench sim-bench ssl-driver-bench
+  service-support-bench tracker-bench service-bench record-bench)
