@@ -1,6 +1,7 @@
 # app/: executables and the support libraries only executables (and tests) use.
 add_subdirectory(yaml)
-add_subdirectory(common)
+add_subdirectory(io)
+add_subdirectory(cli)
 add_subdirectory(recording)
 add_subdirectory(config)
 add_subdirectory(sim_io)

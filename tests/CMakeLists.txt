@@ -8,7 +8,7 @@ target_include_directories(ssl_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 
 # render_cases.hpp: the projected truth of rendered targets (detector, pose and quality tests).
 add_library(ssl_test_render_cases STATIC support/render_cases.cpp)
-target_link_libraries(ssl_test_render_cases PUBLIC ssl_test_support ssl::render ssl::ssl
+target_link_libraries(ssl_test_render_cases PUBLIC ssl_test_support ssl::render ssl::detect
   Eigen3::Eigen PRIVATE ssl::warnings)
 
 # ssl_add_test(NAME SOURCES a.cpp b.cpp LIBS ssl::x LABELS unit)
@@ -31,7 +31,8 @@ endfunction()
 add_subdirectory(unit/base)
 add_subdirectory(unit/core)
 add_subdirectory(unit/repo)
-add_subdirectory(unit/ssl)
+add_subdirectory(unit/target)
+add_subdirectory(unit/detect)
 add_subdirectory(unit/render)
 add_subdirectory(unit/app)
 add_subdirectory(unit/geometry)

@@ -6,13 +6,14 @@ add_library(ssl_homing_service
   service_params.cpp
   service_runner.cpp
   sim_params.cpp
+  telemetry_row.cpp
 )
 add_library(ssl::homing_service ALIAS ssl_homing_service)
 target_include_directories(ssl_homing_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # ServiceParams holds the configuration's sections (ssl::service_config's types).
 target_link_libraries(ssl_homing_service
-  PUBLIC ssl::ssl ssl::geometry ssl::tracking ssl::control ssl::rt ssl::hal ssl::vehicle ssl::sim_hal ssl::sim
-    ssl::os_support ssl::service_config
+  PUBLIC ssl::detect ssl::geometry ssl::tracking ssl::control ssl::rt ssl::hal ssl::vehicle ssl::sim_hal ssl::sim
+    ssl::os_support ssl::service_config ssl::telemetry
   PRIVATE ssl::config Threads::Threads ssl::warnings)
 
 # The program, one file per start-up step (main.cpp lists them in order).
@@ -26,11 +27,10 @@ add_executable(auv-homing
   attach_recording.cpp
   run_mode.cpp
   console_report.cpp
-  telemetry_row.cpp
 )
 target_link_libraries(auv-homing PRIVATE ssl::homing_service ssl::service_config ssl::telemetry
   ssl::os_support ssl::v4l2 ssl::socketcan ssl::gpiod ssl::hal_mock ssl::sim_io ssl::recording
-  Threads::Threads
+  ssl::cli Threads::Threads
   ssl::warnings)
 # The default configuration: the simulator's, in the source tree (the installed unit passes
 # --config /etc/auv-homing/auv-homing.yaml).
@@ -54,5 +54,5 @@ target_link_libraries(ssl_telemetry PUBLIC ssl::control ssl::rt ssl::base
 add_library(ssl_os_support rt_setup.cpp systemd_notify.cpp wakeup.cpp helper_pool.cpp)
 add_library(ssl::os_support ALIAS ssl_os_support)
 target_include_directories(ssl_os_support PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(ssl_os_support PUBLIC ssl::base ssl::ssl
+target_link_libraries(ssl_os_support PUBLIC ssl::base ssl::detect
   PRIVATE ssl::driver_support PkgConfig::LIBSYSTEMD ssl::warnings)

@@ -1,8 +1,11 @@
 // auv-homing's command line: the usage text and the parser.
 #include "command_line.hpp"
 
-#include <cstdlib>
+#include <array>
 #include <iostream>
+#include <optional>
+
+#include "cli/option_scanner.hpp"
 
 namespace ssl::auv_homing {
 namespace {
@@ -40,82 +43,81 @@ constexpr const char* kUsage =
 }  // namespace
 
 int parseCommandLine(const std::vector<std::string_view>& args, Options& o) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view a = args[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= args.size()) {
-        std::cerr << "auv-homing: " << a << " needs a value\n";
-        return false;
-      }
-      out = std::string(args[++i]);
-      return true;
-    };
-    std::string v;
-    if (a == "--help") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--version") {
-      std::cout << "auv-homing " << SSL_VERSION << "\n";
-      return 0;
-    } else if (a == "--config") {
-      if (!value(o.config)) return 2;
+  static constexpr std::array<cli::OptionSpec, 18> kOptions{{{"--help"},
+                                                             {"--version"},
+                                                             {"--config", true},
+                                                             {"--record", true},
+                                                             {"--replay", true},
+                                                             {"--as-fast-as-possible"},
+                                                             {"--record-format", true},
+                                                             {"--record-every", true},
+                                                             {"--insecure-files"},
+                                                             {"--check-config"},
+                                                             {"--telemetry", true},
+                                                             {"--realtime"},
+                                                             {"--world", true},
+                                                             {"--vehicle", true},
+                                                             {"--lockstep"},
+                                                             {"--quiet"},
+                                                             {"--duration", true},
+                                                             {"--seed", true}}};
+  bool help = false;
+  bool version = false;
+  auto on_option = [&](std::string_view a, const std::string& v) -> std::optional<std::string> {
+    if (a == "--help") help = true;
+    if (a == "--version") version = true;
+    if (a == "--config") {
+      o.config = v;
       o.config_given = true;
-    } else if (a == "--record") {
-      if (!value(o.record_dir)) return 2;
-    } else if (a == "--replay") {
-      if (!value(o.replay_dir)) return 2;
-    } else if (a == "--as-fast-as-possible") {
-      o.as_fast_as_possible = true;
-    } else if (a == "--record-format") {
-      if (!value(v)) return 2;
-      const auto f = recording::parseFrameFormat(v);
-      if (!f) {
-        std::cerr << "auv-homing: --record-format: expected png or raw, got '" << v << "'\n";
-        return 2;
-      }
-      o.record_format = *f;
-    } else if (a == "--record-every") {
-      if (!value(v)) return 2;
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != '\0' || n < 1 || n > 1'000'000) {
-        std::cerr << "auv-homing: --record-every: expected an integer >= 1, got '" << v << "'\n";
-        return 2;
-      }
-      o.record_every = static_cast<int>(n);
-    } else if (a == "--insecure-files") {
-      o.insecure_files = true;
-    } else if (a == "--check-config") {
-      o.check_config = true;
-    } else if (a == "--telemetry") {
-      if (!value(o.telemetry)) return 2;
-    } else if (a == "--realtime") {
-      o.lockstep = 0;
-    } else if (a == "--world") {
-      if (!value(o.world)) return 2;
-    } else if (a == "--vehicle") {
-      if (!value(o.vehicle)) return 2;
-    } else if (a == "--lockstep") {
-      o.lockstep = 1;
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else if (a == "--duration" || a == "--seed") {
-      if (!value(v)) return 2;
-      char* end = nullptr;
-      const double d = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(d >= 0.0)) {
-        std::cerr << "auv-homing: " << a << ": expected a number >= 0, got '" << v << "'\n";
-        return 2;
-      }
-      if (a == "--duration") {
-        o.duration_s = d;
-      } else {
-        o.seed = d;
-      }
-    } else {
-      std::cerr << "auv-homing: unknown argument '" << a << "'\n" << kUsage;
-      return 2;
     }
+    if (a == "--record") o.record_dir = v;
+    if (a == "--replay") o.replay_dir = v;
+    if (a == "--as-fast-as-possible") o.as_fast_as_possible = true;
+    if (a == "--record-format") {
+      const auto f = recording::parseFrameFormat(v);
+      if (!f) return "--record-format: expected png or raw, got '" + v + "'";
+      o.record_format = *f;
+    }
+    if (a == "--record-every") {
+      const std::optional<int> n = cli::parseInt(v);
+      if (!n || *n < 1 || *n > 1'000'000) {
+        return "--record-every: expected an integer >= 1, got '" + v + "'";
+      }
+      o.record_every = *n;
+    }
+    if (a == "--insecure-files") o.insecure_files = true;
+    if (a == "--check-config") o.check_config = true;
+    if (a == "--telemetry") o.telemetry = v;
+    if (a == "--realtime") o.lockstep = 0;
+    if (a == "--world") o.world = v;
+    if (a == "--vehicle") o.vehicle = v;
+    if (a == "--lockstep") o.lockstep = 1;
+    if (a == "--quiet") o.quiet = true;
+    if (a == "--duration" || a == "--seed") {
+      const std::optional<double> d = cli::parseNumber(v);
+      if (!d || *d < 0.0) {
+        return std::string(a) + ": expected a number >= 0, got '" + v + "'";
+      }
+      (a == "--duration" ? o.duration_s : o.seed) = *d;
+    }
+    return std::nullopt;
+  };
+  const Result<std::vector<std::string>> rest = cli::scanOptions(args, kOptions, on_option);
+  if (!rest) {
+    std::cerr << "auv-homing: " << rest.error().message << "\n" << kUsage;
+    return 2;
+  }
+  if (!rest->empty()) {
+    std::cerr << "auv-homing: unexpected argument '" << rest->front() << "'\n" << kUsage;
+    return 2;
+  }
+  if (help) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (version) {
+    std::cout << "auv-homing " << SSL_VERSION << "\n";
+    return 0;
   }
   return -1;
 }

@@ -91,7 +91,7 @@ void printSummary(const auv_homing::HomingService& s, const auv_homing::RunSumma
     // lock-step, which starts no helper threads).
     std::printf("auv-homing: vision helpers: %d thread(s) did %llu of %llu coarse-pass bands\n",
                 s.helperThreads(), static_cast<unsigned long long>(s.helperPool().helped()),
-                static_cast<unsigned long long>(Detector::kCoarseBands * st.full_frames));
+                static_cast<unsigned long long>(detect::Detector::kCoarseBands * st.full_frames));
   }
   std::printf("auv-homing: thrusters: %llu commands sent, last command zero: %s\n",
               static_cast<unsigned long long>(s.thrusters().counters().commands_sent), [&] {

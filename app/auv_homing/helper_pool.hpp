@@ -4,7 +4,7 @@
 #include <atomic>
 #include <cstdint>
 
-#include "ssl/parallel_for.hpp"
+#include "detect/parallel_for.hpp"
 #include "wakeup.hpp"
 
 namespace ssl::auv_homing {
@@ -17,7 +17,7 @@ namespace ssl::auv_homing {
 // helper. No locks: the items are claimed with a compare-and-swap on one 64-bit word that
 // also carries the job's generation and size, so a helper that wakes late cannot take an
 // item of a job that has already ended; a Wakeup (futex) wakes the helpers and the caller.
-class HelperPool final : public ParallelFor {
+class HelperPool final : public detect::ParallelFor {
  public:
   // The most helper threads a service starts (vision.helper_threads).
   static constexpr int kMaxHelpers = 7;
@@ -52,7 +52,7 @@ class HelperPool final : public ParallelFor {
   std::atomic<int> done_{0};  // items of the current job finished
   std::uint32_t generation_ = 0;
   int size_ = 0;
-  Task fn_ = nullptr;
+  detect::ParallelFor::Task fn_ = nullptr;
   void* ctx_ = nullptr;
   Wakeup job_wake_;   // caller -> helpers: a job was published
   Wakeup done_wake_;  // helper -> caller: it finished the job's last item

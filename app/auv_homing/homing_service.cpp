@@ -11,6 +11,7 @@
 #include "base/image_digest.hpp"
 #include "control/euler_attitude.hpp"
 #include "geometry/landmark_pose.hpp"
+#include "status_light.hpp"
 #include "tracking/vehicle_motion.hpp"
 
 namespace ssl::auv_homing {
@@ -68,7 +69,8 @@ Result<std::unique_ptr<HomingService>> HomingService::create(const ServiceParams
                  std::to_string(fmt.height) + " but the calibration is for " +
                  std::to_string(in.width) + "x" + std::to_string(in.height)};
   }
-  Result<Detector> det = Detector::create(params.detector, params.target, in.width, in.height);
+  Result<detect::Detector> det =
+      detect::Detector::create(params.detector, params.target, in.width, in.height);
   if (!det) return det.error().withContext("detector");
   s->detector_.emplace(std::move(det).value());
   if (params.vision.helper_threads > 0) s->detector_->setParallel(&s->helpers_);
@@ -92,6 +94,9 @@ Result<std::unique_ptr<HomingService>> HomingService::create(const ServiceParams
   }
   if (io.leak != nullptr) s->leak_ = std::make_unique<hal::LeakSensor>(*io.leak, now_ns);
   if (io.lights != nullptr) (void)io.lights->set(true);
+  if (io.status_led != nullptr) {
+    s->status_led_ = std::make_unique<hal::Lights>(*io.status_led, params.status_led);
+  }
   s->node_->setMode(hal::dronecan::msg::NodeMode::kOperational);
   return s;
 }
@@ -355,9 +360,19 @@ void HomingService::canStep(std::int64_t now_ns) {
     last_latency_ms_.store(1e-6 * static_cast<double>(latency), std::memory_order_relaxed);
     latency_pending_ = false;
   }
+  if (status_led_) {
+    // The CAN thread owns the vehicle's lines; the state is the control thread's atomic.
+    const hal::LightMode want = statusLightMode(state_.load(std::memory_order_relaxed));
+    if (want != status_led_->mode()) status_led_->setMode(want, now_ns);
+    status_led_->poll(now_ns);
+  }
 }
 
-void HomingService::stopThrusters(std::int64_t now_ns) { (void)thrusters_->stop(now_ns); }
+void HomingService::stopThrusters(std::int64_t now_ns) {
+  (void)thrusters_->stop(now_ns);
+  // Off as the service stops: a dark LED is a vehicle that is not homing.
+  if (status_led_) status_led_->setMode(hal::LightMode::kOff, now_ns);
+}
 
 bool HomingService::popRecord(ControlRecord& out) { return records_.tryPop(&out); }
 

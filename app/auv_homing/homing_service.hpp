@@ -11,6 +11,7 @@
 #include "base/result.hpp"
 #include "control/homing_controller.hpp"
 #include "control/target_identification.hpp"
+#include "detect/detector.hpp"
 #include "geometry/camera_model.hpp"
 #include "hal/camera.hpp"
 #include "hal/can_bus.hpp"
@@ -21,6 +22,7 @@
 #include "hal/vehicle/imu.hpp"
 #include "hal/vehicle/kill_switch.hpp"
 #include "hal/vehicle/leak_sensor.hpp"
+#include "hal/vehicle/lights.hpp"
 #include "hal/vehicle/thrusters.hpp"
 #include "helper_pool.hpp"
 #include "rt/latency_histogram.hpp"
@@ -28,8 +30,7 @@
 #include "rt/triple_buffer.hpp"
 #include "service_messages.hpp"
 #include "service_params.hpp"
-#include "ssl/detector.hpp"
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 #include "tracking/attitude_history.hpp"
 #include "tracking/particle_filter.hpp"
 #include "tracking/roi_schedule.hpp"
@@ -47,6 +48,7 @@ struct ServiceIo {
   hal::GpioInput* kill_switch = nullptr;
   hal::GpioInput* leak = nullptr;
   hal::GpioOutput* lights = nullptr;
+  hal::GpioOutput* status_led = nullptr;  // optional: the state, as statusLightMode() says
 };
 
 // Counters and latency, read at exit (and by tests) when the threads are stopped.
@@ -147,7 +149,7 @@ class HomingService {
   ServiceIo io_;
 
   // Vision thread.
-  std::optional<Detector> detector_;
+  std::optional<detect::Detector> detector_;
   HelperPool helpers_;  // the detector's ParallelFor when vision.helper_threads > 0
   std::uint64_t frame_count_ = 0;
   std::uint64_t last_digest_ = 0;
@@ -178,6 +180,7 @@ class HomingService {
   std::unique_ptr<hal::CollisionSensor> collision_;
   std::unique_ptr<hal::KillSwitch> kill_;
   std::unique_ptr<hal::LeakSensor> leak_;
+  std::unique_ptr<hal::Lights> status_led_;
   SensorSnapshot sensors_;
   std::uint64_t last_demand_generation_ = 0;
   std::uint64_t last_commands_sent_ = 0;

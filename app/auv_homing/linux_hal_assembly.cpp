@@ -16,6 +16,7 @@ struct LinuxStorage final : HalStorage {
   std::unique_ptr<drivers::GpiodInput> kill;
   std::unique_ptr<drivers::GpiodInput> leak;
   std::unique_ptr<drivers::GpiodOutput> lights;
+  std::unique_ptr<drivers::GpiodOutput> status_led;
 };
 
 }  // namespace
@@ -43,9 +44,14 @@ Result<HalBundle> assembleLinuxHal(const config::ServiceConfig& config) {
     if (!l) return l.error().withContext("gpio.lights");
     s->lights = std::move(l).value();
   }
+  if (config.gpio.status_led) {
+    auto l = drivers::GpiodOutput::open(config.gpio.status_led->line);
+    if (!l) return l.error().withContext("gpio.status_led");
+    s->status_led = std::move(l).value();
+  }
   HalBundle b;
-  b.io = auv_homing::ServiceIo{s->camera.get(), s->can.get(), s->kill.get(), s->leak.get(),
-                               s->lights.get()};
+  b.io = auv_homing::ServiceIo{s->camera.get(), s->can.get(),    s->kill.get(),
+                               s->leak.get(),   s->lights.get(), s->status_led.get()};
   b.clock = &s->steady;
   b.can_interface = config.can.bus.interface;
   b.storage = std::move(s);

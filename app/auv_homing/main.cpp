@@ -29,6 +29,7 @@
 #include "rt_setup.hpp"
 #include "run_mode.hpp"
 #include "service_runner.hpp"
+#include "sim/sim_world.hpp"
 #include "startup.hpp"
 #include "systemd_notify.hpp"
 #include "telemetry.hpp"
@@ -73,7 +74,14 @@ const auv_homing::ThreadPolicy& threadPolicyOf(const config::ThreadsSection& t,
          : name == "vision_helper" ? t.vision_helper
          : name == "tracker"       ? t.tracker
          : name == "control"       ? t.control
+         : name == "telemetry"     ? t.telemetry
                                    : t.can;
+}
+
+// The simulator's true target position, sampled while the world may be stepping (for plots).
+std::optional<Eigen::Vector3d> trueTarget(const sim::SimWorld* world) {
+  if (world == nullptr) return std::nullopt;
+  return world->truth().target_in_body_m;
 }
 
 int run(const Options& o) {
@@ -137,7 +145,7 @@ int run(const Options& o) {
   ro.on_record = [&](const auv_homing::ControlRecord& r) {
     if (!o.quiet) printStateChange(r, last, t0);
     if (telemetry) {
-      if (Status st = telemetry->write(telemetryOf(r, t0, bundle.world())); !st) {
+      if (Status st = telemetry->write(telemetryOf(r, t0, trueTarget(bundle.world()))); !st) {
         std::cerr << "auv-homing: telemetry: " << st.error().message << "\n";
         telemetry.reset();
       }

@@ -9,7 +9,7 @@
 #include "base/vehicle_limits.hpp"
 #include "control/homing_controller.hpp"
 #include "geometry/landmark_pose.hpp"
-#include "ssl/landmark.hpp"
+#include "target/landmark.hpp"
 #include "tracking/attitude_sample.hpp"
 #include "tracking/track_estimate.hpp"
 

@@ -4,9 +4,10 @@
 #include "config/service_config.hpp"
 #include "control/controller_config.hpp"
 #include "control/target_identification.hpp"
+#include "detect/detector.hpp"
 #include "hal/vehicle/kill_switch.hpp"
-#include "ssl/detector.hpp"
-#include "ssl/target.hpp"
+#include "hal/vehicle/lights.hpp"
+#include "target/target.hpp"
 #include "tracking/tracker_config.hpp"
 
 namespace ssl::auv_homing {
@@ -23,7 +24,7 @@ struct ServiceParams {
   // camera.calibration_path are the driver's and the loader's.
   config::CameraSection camera;
   TargetGeometry target = TargetGeometry::defaultA3();
-  DetectorConfig detector;
+  detect::DetectorConfig detector;
   // ROI scheduling (issue 6): a full frame at least every full_frame_every frames and whenever
   // the tracker is not tracking with at least min_confidence_for_roi; otherwise one square ROI
   // per pattern the tracker predicts in the image, of side max(roi_size_px, roi_radius_scale x
@@ -46,6 +47,7 @@ struct ServiceParams {
   // volts x this; a 10-bit ADC on 3.3 V: 1023 / 3.3). can.bus is the driver's.
   config::CanSection can;
   hal::KillSwitchConfig kill_switch;  // the configuration's gpio.kill_switch.behaviour
+  hal::LightsConfig status_led;       // gpio.status_led's blink pattern
   // Horizontal motion the tracker assumes between frames when it has no velocity estimate:
   // zero, with this 1-sigma speed (m/s) on each horizontal axis.
   double motion_speed_sigma_m_s = 0.3;

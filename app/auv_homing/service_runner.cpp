@@ -129,10 +129,19 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
     // Every way out of the run ends here: zero to the thrusters, disarmed.
     service.stopThrusters(clock.nowNs());
   });
+  // The records (telemetry file, state changes, the watchdog ping) are drained by a thread of
+  // their own, so that file I/O runs under threads.telemetry's policy, below the loop's.
+  std::atomic<bool> stop_telemetry{false};
+  std::thread telemetry([&] {
+    started("telemetry");
+    while (!stop_telemetry.load(std::memory_order_relaxed)) {
+      drainRecords(service, options);
+      sleepNs(20'000'000);
+    }
+  });
   while (!stop.load(std::memory_order_relaxed) &&
          (options.duration_ns <= 0 || clock.nowNs() - t0 < options.duration_ns)) {
-    drainRecords(service, options);
-    sleepNs(20'000'000);
+    sleepNs(10'000'000);
   }
   stop_pipeline.store(true);
   vision.join();
@@ -142,6 +151,8 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
   // One more CAN cycle sees the controller's last demand; then the CAN thread stops it.
   stop_can.store(true);
   can.join();
+  stop_telemetry.store(true);
+  telemetry.join();
   drainRecords(service, options);
   summary = control_summary;
   summary.ran_ns = clock.nowNs() - t0;

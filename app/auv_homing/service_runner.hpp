@@ -17,10 +17,12 @@ enum class ServiceThread : std::uint8_t { kVision, kTracker, kControl, kCan };
 struct RunOptions {
   double control_rate_hz = 20.0;
   std::int64_t duration_ns = 0;  // 0: until stop is set
-  // Called with each controller record, in the caller's thread (telemetry, state changes).
+  // Called with each controller record: in the telemetry thread (runThreads), in the caller's
+  // (runLockstep), and in the caller's for the last records after the threads have stopped.
   std::function<void(const ControlRecord&)> on_record;
   // Called once in each service thread as it starts, with its name ("vision", "tracker",
-  // "control", "can"): where the real-time policy (priority, affinity) is applied.
+  // "control", "can", "vision_helper", "telemetry"): where the real-time policy (priority,
+  // affinity) is applied.
   std::function<void(const char* thread)> on_thread_start;
   // Lock-step only: CPU starvation, deterministic. Asked before each step of each tick; true
   // skips that thread's step for the tick, as a thread that gets no CPU while simulated time
@@ -35,7 +37,8 @@ struct RunSummary {
 };
 
 // Real time: the vision, tracker, control and CAN threads, each running its step function
-// (see HomingService); the calling thread drains the controller records into on_record. The
+// (see HomingService), and a telemetry thread that drains the controller records into
+// on_record; the calling thread waits for the stop or the duration. The
 // control thread steps at the fixed rate and also as soon as a new estimate is published, so
 // a frame's command does not wait for the next tick. Returns when `stop` is set or the
 // duration has passed; the threads stop in order (vision, tracker, control) and the CAN

@@ -11,7 +11,7 @@ add_library(ssl_config
 )
 add_library(ssl::config ALIAS ssl_config)
 target_include_directories(ssl_config PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(ssl_config PUBLIC ssl::ssl ssl::geometry ssl::base ssl::control Eigen3::Eigen
+target_link_libraries(ssl_config PUBLIC ssl::target ssl::geometry ssl::base ssl::control Eigen3::Eigen
   PRIVATE ssl::yaml ssl::warnings)
 
 # ssl::service_config: auv-homing's configuration file, one reader per section (service/). A
@@ -35,5 +35,5 @@ add_library(ssl_service_config
 add_library(ssl::service_config ALIAS ssl_service_config)
 target_link_libraries(ssl_service_config
   PUBLIC ssl::config ssl::control ssl::tracking ssl::geometry ssl::hal ssl::vehicle ssl::sim ssl::gpiod
-         ssl::socketcan ssl::v4l2 ssl::os_support ssl::ssl ssl::base Eigen3::Eigen
+         ssl::socketcan ssl::v4l2 ssl::os_support ssl::target ssl::base Eigen3::Eigen
   PRIVATE ssl::sim_io ssl::yaml ssl::warnings)

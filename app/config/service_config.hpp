@@ -15,7 +15,7 @@
 #include "config/service/threads_section.hpp"
 #include "config/service/vision_section.hpp"
 #include "control/controller_config.hpp"
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 #include "tracking/tracker_config.hpp"
 
 namespace ssl::config {

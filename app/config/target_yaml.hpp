@@ -4,7 +4,7 @@
 #include <string>
 
 #include "base/result.hpp"
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 
 namespace ssl::config {
 

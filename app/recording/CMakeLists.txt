@@ -12,4 +12,4 @@ add_library(ssl_recording
 add_library(ssl::recording ALIAS ssl_recording)
 target_include_directories(ssl_recording PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ssl_recording PUBLIC ssl::hal ssl::rt ssl::base
-  PRIVATE ssl::appcommon Threads::Threads ssl::warnings)
+  PRIVATE ssl::io Threads::Threads ssl::warnings)

@@ -10,8 +10,8 @@
 #include <span>
 #include <system_error>
 
-#include "common/image_io.hpp"
 #include "hal/candump_log.hpp"
+#include "io/image_io.hpp"
 
 namespace ssl::recording {
 namespace {

@@ -1,4 +1,4 @@
-// ReplayCamera: the feeder copies due frames into pooled buffers; the service acquires them.
+// ReplayCamera: the feeder copies due frames into the pool's buffers; the service acquires them.
 #include "recording/replay_camera.hpp"
 
 #include <algorithm>
@@ -8,12 +8,7 @@ namespace ssl::recording {
 
 ReplayCamera::ReplayCamera(const hal::CameraFormat& format, const hal::Clock& clock,
                            SleepFn sleep_for)
-    : format_(format), clock_(clock), sleep_for_(std::move(sleep_for)) {
-  for (int i = 0; i < kBuffers; ++i) {
-    buffers_[static_cast<std::size_t>(i)].reset(format_.width, format_.height);
-    (void)free_.tryPush(i);
-  }
-}
+    : format_(format), pool_(format.width, format.height, clock, std::move(sleep_for), 1'000'000) {}
 
 bool ReplayCamera::deliver(ImageView<const std::uint8_t> image, std::uint32_t sequence,
                            std::int64_t t_capture_ns) {
@@ -21,51 +16,24 @@ bool ReplayCamera::deliver(ImageView<const std::uint8_t> image, std::uint32_t se
     dropped_size_.fetch_add(1, std::memory_order_relaxed);
     return false;
   }
-  int index = -1;
-  if (!free_.tryPop(&index)) {
-    dropped_no_buffer_.fetch_add(1, std::memory_order_relaxed);
-    return false;
-  }
-  Image<std::uint8_t>& buf = buffers_[static_cast<std::size_t>(index)];
-  for (int y = 0; y < image.height; ++y) {
-    std::copy_n(image.row(y), image.width, buf.view().row(y));
-  }
-  (void)ready_.tryPush(Ready{index, sequence, t_capture_ns});  // room for every buffer
+  const int index = pool_.take();
+  if (index < 0) return false;  // the service holds every buffer (counted by the pool)
+  const ImageView<std::uint8_t> buf = pool_.buffer(index);
+  for (int y = 0; y < image.height; ++y) std::copy_n(image.row(y), image.width, buf.row(y));
+  pool_.queue(index, sequence, t_capture_ns);
   return true;
 }
 
 hal::IoResult ReplayCamera::acquire(std::int64_t timeout_ns, hal::CameraFrame& frame) {
-  Ready r;
-  if (!ready_.tryPop(&r)) {
-    if (!sleep_for_ || timeout_ns <= 0) return hal::IoResult::kWouldBlock;
-    const std::int64_t deadline_ns = clock_.nowNs() + timeout_ns;
-    while (!ready_.tryPop(&r)) {
-      const std::int64_t left_ns = deadline_ns - clock_.nowNs();
-      if (left_ns <= 0) return hal::IoResult::kWouldBlock;
-      sleep_for_(std::min<std::int64_t>(left_ns, 1'000'000));
-    }
-  }
-  const Image<std::uint8_t>& buf = buffers_[static_cast<std::size_t>(r.index)];
-  frame.image = buf.view();
-  frame.sequence = r.sequence;
-  frame.t_capture_ns = r.t_capture_ns;
-  frame.buffer_index = r.index;
-  held_[static_cast<std::size_t>(r.index)].store(true, std::memory_order_relaxed);
-  frames_ok_.fetch_add(1, std::memory_order_relaxed);
-  return hal::IoResult::kOk;
+  return pool_.acquire(timeout_ns, frame);
 }
 
-void ReplayCamera::release(const hal::CameraFrame& frame) {
-  if (frame.buffer_index < 0 || frame.buffer_index >= kBuffers ||
-      !held_[static_cast<std::size_t>(frame.buffer_index)].exchange(false)) {
-    return;  // not held: a second release is ignored
-  }
-  (void)free_.tryPush(frame.buffer_index);
-}
+// A buffer not held (a second release) is ignored; the pool counts it.
+void ReplayCamera::release(const hal::CameraFrame& frame) { (void)pool_.release(frame); }
 
 hal::CameraCounters ReplayCamera::counters() const {
   hal::CameraCounters c;
-  c.frames_ok = frames_ok_.load(std::memory_order_relaxed);
+  c.frames_ok = pool_.framesOk();
   c.dropped_size = dropped_size_.load(std::memory_order_relaxed);
   return c;
 }

@@ -1,40 +1,27 @@
 // ReplayCamera: recorded frames behind hal::Camera, with their original sequence and timestamps.
 #pragma once
 
-#include <array>
 #include <atomic>
 #include <cstdint>
-#include <functional>
 
 #include "base/image.hpp"
 #include "hal/camera.hpp"
 #include "hal/clock.hpp"
-#include "rt/spsc_ring.hpp"
+#include "hal/frame_pool.hpp"
 
 namespace ssl::recording {
 
-namespace detail {
-// A frame queued for the service (namespace scope: see recording/recorder.hpp).
-struct ReadyFrame {
-  int index = -1;
-  std::uint32_t sequence = 0;
-  std::int64_t t_capture_ns = 0;
-};
-}  // namespace detail
-
-// As a V4L2 camera with kBuffers buffers (and as sim::SimCameraDevice): the replay's feeder
-// copies each frame that falls due into a free buffer and queues it (deliver()); the
-// service acquires the oldest, reads it in place and releases it. When the service holds
-// every buffer the frame is dropped and counted, never blocking the feeder. Buffers are
-// allocated once.
-//
-// acquire(timeout) with nothing queued returns kWouldBlock at once without a sleep function
-// (lock-step: only the loop's own advance() can make a frame due); with one (paced replay)
-// it polls every millisecond until the timeout on `clock`.
+// As a V4L2 camera with FramePool::kBuffers buffers (hal::FramePool, as the simulated
+// camera): the replay's feeder copies each frame that falls due into a free buffer and
+// queues it (deliver()); the service acquires the oldest, reads it in place and releases it.
+// When the service holds every buffer the frame is dropped and counted, never blocking the
+// feeder. Without a sleep function (lock-step: only the loop's own advance() can make a
+// frame due) acquire() returns kWouldBlock at once; with one (paced replay) it polls every
+// millisecond until the timeout on `clock`.
 class ReplayCamera final : public hal::Camera {
  public:
-  static constexpr int kBuffers = 4;
-  using SleepFn = std::function<void(std::int64_t ns)>;
+  static constexpr int kBuffers = hal::FramePool::kBuffers;
+  using SleepFn = hal::FramePool::SleepFn;
 
   ReplayCamera(const hal::CameraFormat& format, const hal::Clock& clock, SleepFn sleep_for = {});
 
@@ -49,22 +36,11 @@ class ReplayCamera final : public hal::Camera {
   [[nodiscard]] hal::CameraState state() const override { return hal::CameraState::kConnected; }
   [[nodiscard]] hal::CameraCounters counters() const override;
 
-  [[nodiscard]] std::uint64_t droppedNoBuffer() const {
-    return dropped_no_buffer_.load(std::memory_order_relaxed);
-  }
+  [[nodiscard]] std::uint64_t droppedNoBuffer() const { return pool_.droppedNoBuffer(); }
 
  private:
-  using Ready = detail::ReadyFrame;
-
   hal::CameraFormat format_;
-  const hal::Clock& clock_;
-  SleepFn sleep_for_;
-  std::array<Image<std::uint8_t>, kBuffers> buffers_;
-  rt::SpscRing<Ready, 8> ready_;  // feeder -> service
-  rt::SpscRing<int, 8> free_;     // service -> feeder
-  std::array<std::atomic<bool>, kBuffers> held_{};
-  std::atomic<std::uint64_t> frames_ok_{0};
-  std::atomic<std::uint64_t> dropped_no_buffer_{0};
+  hal::FramePool pool_;
   std::atomic<std::uint64_t> dropped_size_{0};
 };
 

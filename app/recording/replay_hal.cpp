@@ -3,7 +3,7 @@
 
 #include <utility>
 
-#include "common/image_io.hpp"
+#include "io/image_io.hpp"
 
 namespace ssl::recording {
 

@@ -8,4 +8,4 @@ add_library(ssl_sim_io
 add_library(ssl::sim_io ALIAS ssl_sim_io)
 target_include_directories(ssl_sim_io PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ssl_sim_io PUBLIC ssl::sim ssl::base
-  PRIVATE ssl::config ssl::appcommon ssl::yaml ssl::warnings)
+  PRIVATE ssl::config ssl::io ssl::yaml ssl::warnings)

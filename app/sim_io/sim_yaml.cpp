@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "common/image_io.hpp"
 #include "config/target_yaml.hpp"
+#include "io/image_io.hpp"
 #include "yaml/document.hpp"
 #include "yaml/node_text.hpp"
 #include "yaml/read_file.hpp"

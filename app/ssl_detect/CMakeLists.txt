@@ -7,12 +7,12 @@ add_library(ssl_detectapp
 )
 add_library(ssl::detectapp ALIAS ssl_detectapp)
 target_include_directories(ssl_detectapp PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(ssl_detectapp PUBLIC ssl::ssl ssl::geometry ssl::base PRIVATE ssl::warnings)
+target_link_libraries(ssl_detectapp PUBLIC ssl::detect ssl::geometry ssl::base PRIVATE ssl::cli ssl::warnings)
 
 add_executable(ssl-detect
   main.cpp
 )
-target_link_libraries(ssl-detect PRIVATE ssl::detectapp ssl::ssl ssl::render ssl::config
-  ssl::appcommon ssl::warnings)
+target_link_libraries(ssl-detect PRIVATE ssl::detectapp ssl::detect ssl::render ssl::config
+  ssl::io ssl::warnings)
 target_compile_definitions(ssl-detect PRIVATE SSL_VERSION="${PROJECT_VERSION}")
 install(TARGETS ssl-detect RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -7,8 +7,8 @@
 
 #include "base/image.hpp"
 #include "base/image_view.hpp"
-#include "ssl/landmark.hpp"
-#include "ssl/rect.hpp"
+#include "base/rect.hpp"
+#include "target/landmark.hpp"
 
 namespace ssl::app {
 

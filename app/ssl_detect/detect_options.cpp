@@ -2,13 +2,10 @@
 #include "ssl_detect/detect_options.hpp"
 
 #include <array>
-#include <cerrno>
-#include <charconv>
-#include <cmath>
-#include <cstdlib>
 #include <string>
 
-#include "ssl/match_params.hpp"
+#include "cli/option_scanner.hpp"
+#include "detect/match_params.hpp"
 
 namespace ssl::app {
 
@@ -60,27 +57,6 @@ constexpr const char* kUsage =
     "\n"
     "Exit status: 0 all images processed, 1 an image or input file failed, 2 bad command line.\n";
 
-// Whole-string integer (no sign for non-negative fields, no spaces).
-std::optional<int> parseInt(std::string_view s) {
-  int v = 0;
-  const char* end = s.data() + s.size();
-  const auto [ptr, ec] = std::from_chars(s.data(), end, v);
-  if (s.empty() || ec != std::errc{} || ptr != end) return std::nullopt;
-  return v;
-}
-
-std::optional<float> parseFloat(const std::string& s) {
-  char* end = nullptr;
-  errno = 0;
-  const float v = std::strtof(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno != 0 || !std::isfinite(v)) {
-    return std::nullopt;
-  }
-  return v;
-}
-
-Error usageError(const std::string& message) { return Error{message}; }
-
 }  // namespace
 
 const char* detectUsage() { return kUsage; }
@@ -91,7 +67,7 @@ std::optional<Rect> parseRoi(std::string_view text) {
   for (std::size_t i = 0; i < v.size(); ++i) {
     const std::size_t comma = i + 1 < v.size() ? text.find(',', pos) : text.size();
     if (comma == std::string_view::npos) return std::nullopt;
-    const std::optional<int> n = parseInt(text.substr(pos, comma - pos));
+    const std::optional<int> n = cli::parseInt(text.substr(pos, comma - pos));
     if (!n) return std::nullopt;
     v[i] = *n;
     pos = comma + 1;
@@ -102,75 +78,58 @@ std::optional<Rect> parseRoi(std::string_view text) {
 }
 
 Result<DetectOptions> parseDetectOptions(std::span<const std::string_view> args) {
+  static constexpr std::array<cli::OptionSpec, 11> kOptions{{{"--help"},
+                                                             {"-h"},
+                                                             {"--version"},
+                                                             {"--single-scale"},
+                                                             {"--camera", true},
+                                                             {"--target", true},
+                                                             {"--debug-out", true},
+                                                             {"--sample", true},
+                                                             {"--window", true},
+                                                             {"--threshold", true},
+                                                             {"--roi", true}}};
   DetectOptions opt;
-  bool options_done = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view a = args[i];
-    if (options_done || a.empty() || a[0] != '-' || a == "-") {
-      opt.images.emplace_back(a);
-      continue;
-    }
-    if (a == "--") {
-      options_done = true;
-      continue;
-    }
-    if (a == "--help" || a == "-h") {
-      opt.help = true;
-      continue;
-    }
-    if (a == "--version") {
-      opt.version = true;
-      continue;
-    }
-    if (a == "--single-scale") {
-      opt.single_scale = true;
-      continue;
-    }
-    std::optional<std::string>* slot = nullptr;
-    if (a == "--camera") slot = &opt.camera_file;
-    if (a == "--target") slot = &opt.target_file;
-    if (a == "--debug-out") slot = &opt.debug_dir;
-    if (a == "--sample") slot = &opt.sample_path;
-    const bool takes_value =
-        slot != nullptr || a == "--window" || a == "--threshold" || a == "--roi";
-    if (!takes_value) return usageError("unknown option '" + std::string(a) + "'");
-    if (i + 1 >= args.size()) return usageError(std::string(a) + " needs a value");
-    const std::string value(args[++i]);
-    if (slot != nullptr) {
-      if (slot->has_value()) return usageError(std::string(a) + " given twice");
-      if (value.empty()) return usageError(std::string(a) + ": empty file name");
-      *slot = value;
-    } else if (a == "--window") {
-      const std::optional<int> w = parseInt(value);
-      if (!w || *w < 2 || *w > kMaxWindow) {
-        return usageError("--window '" + value + "': expected an integer in [2, " +
-                          std::to_string(kMaxWindow) + "]");
+  auto on_option = [&](std::string_view a, const std::string& value) -> std::optional<std::string> {
+    if (a == "--help" || a == "-h") opt.help = true;
+    if (a == "--version") opt.version = true;
+    if (a == "--single-scale") opt.single_scale = true;
+    if (a == "--camera") return cli::setOnce(&opt.camera_file, a, value);
+    if (a == "--target") return cli::setOnce(&opt.target_file, a, value);
+    if (a == "--debug-out") return cli::setOnce(&opt.debug_dir, a, value);
+    if (a == "--sample") return cli::setOnce(&opt.sample_path, a, value);
+    if (a == "--window") {
+      const std::optional<int> w = cli::parseInt(value);
+      if (!w || *w < 2 || *w > detect::kMaxWindow) {
+        return "--window '" + value + "': expected an integer in [2, " +
+               std::to_string(detect::kMaxWindow) + "]";
       }
       opt.window = *w;
-    } else if (a == "--threshold") {
-      const std::optional<float> t = parseFloat(value);
-      if (!t || *t < 0.0F) {
-        return usageError("--threshold '" + value + "': expected a number >= 0");
-      }
-      opt.threshold = *t;
-    } else {
+    }
+    if (a == "--threshold") {
+      const std::optional<double> t = cli::parseNumber(value);
+      if (!t || *t < 0.0) return "--threshold '" + value + "': expected a number >= 0";
+      opt.threshold = static_cast<float>(*t);
+    }
+    if (a == "--roi") {
       const std::optional<Rect> r = parseRoi(value);
-      if (!r) {
-        return usageError("--roi '" + value +
-                          "': expected x,y,w,h (integers, x, y >= 0, w, h > 0)");
-      }
+      if (!r) return "--roi '" + value + "': expected x,y,w,h (integers, x, y >= 0, w, h > 0)";
       opt.rois.push_back(*r);
     }
-  }
+    return std::nullopt;
+  };
+  Result<std::vector<std::string>> images = cli::scanOptions(args, kOptions, on_option);
+  if (!images) return images.error();
+  opt.images = std::move(images).value();
   if (opt.help || opt.version) return opt;
   if (opt.images.empty() && !opt.sample_path) {
-    return usageError("nothing to do: give at least one IMAGE or --sample OUT.pgm");
+    return Error{"nothing to do: give at least one IMAGE or --sample OUT.pgm"};
   }
   return opt;
 }
 
-DetectorConfig detectorConfig(const DetectOptions& options) {
-  DetectorConfig config{};
+detect::DetectorConfig detectorConfig(const DetectOptions& options) {
+  detect::DetectorConfig config{};
   if (options.single_scale) {
     config.paper_mode = true;
     config.paper.window = options.window.value_or(40);

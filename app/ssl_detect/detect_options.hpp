@@ -7,9 +7,9 @@
 #include <string_view>
 #include <vector>
 
+#include "base/rect.hpp"
 #include "base/result.hpp"
-#include "ssl/detector.hpp"
-#include "ssl/rect.hpp"
+#include "detect/detector.hpp"
 
 namespace ssl::app {
 
@@ -40,7 +40,7 @@ Result<DetectOptions> parseDetectOptions(std::span<const std::string_view> args)
 // score) unless --single-scale (paper_mode, paper.window = --window or 40); --window alone
 // restricts the multi-scale response to that one window; --threshold sets the threshold of
 // the selected mode.
-DetectorConfig detectorConfig(const DetectOptions& options);
+detect::DetectorConfig detectorConfig(const DetectOptions& options);
 
 // Parses "x,y,w,h"; nothing if malformed.
 std::optional<Rect> parseRoi(std::string_view text);

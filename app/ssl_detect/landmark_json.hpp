@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "geometry/landmark_pose.hpp"
-#include "ssl/landmark.hpp"
+#include "target/landmark.hpp"
 
 namespace ssl::app {
 

@@ -7,17 +7,17 @@
 #include <system_error>
 #include <vector>
 
-#include "common/image_io.hpp"
 #include "config/camera_info_yaml.hpp"
 #include "config/camera_model_from_info.hpp"
 #include "config/target_yaml.hpp"
+#include "detect/detector.hpp"
 #include "geometry/landmark_pose.hpp"
+#include "io/image_io.hpp"
 #include "render/target_renderer.hpp"
-#include "ssl/detector.hpp"
-#include "ssl/target.hpp"
 #include "ssl_detect/debug_overlay.hpp"
 #include "ssl_detect/detect_options.hpp"
 #include "ssl_detect/landmark_json.hpp"
+#include "target/target.hpp"
 
 #ifndef SSL_VERSION
 #define SSL_VERSION "unknown"
@@ -88,7 +88,7 @@ class DetectRun {
                   std::to_string(camera_->image_height) + ")");
     }
     if (!detector_ || w != width_ || h != height_) {
-      ssl::Result<ssl::Detector> d = ssl::Detector::create(config_, target_, w, h);
+      ssl::Result<ssl::detect::Detector> d = ssl::detect::Detector::create(config_, target_, w, h);
       if (!d) return fail(path + ": " + d.error().message);
       detector_.emplace(std::move(d).value());
       width_ = w;
@@ -133,12 +133,12 @@ class DetectRun {
   }
 
   const ssl::app::DetectOptions& opt_;
-  ssl::DetectorConfig config_;
+  ssl::detect::DetectorConfig config_;
   ssl::TargetGeometry target_;
   std::optional<ssl::config::CameraInfo> camera_;
   std::optional<ssl::geometry::CameraModel> model_;
   ssl::geometry::PoseEstimate pose_;
-  std::optional<ssl::Detector> detector_;
+  std::optional<ssl::detect::Detector> detector_;
   int width_ = 0;
   int height_ = 0;
   ssl::LandmarkList landmarks_;

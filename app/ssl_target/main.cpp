@@ -1,7 +1,6 @@
 // ssl-target: writes the target to print (SVG at true scale) and its raster (PGM/PNG).
+#include <array>
 #include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -10,11 +9,12 @@
 #include <string_view>
 #include <vector>
 
-#include "common/image_io.hpp"
+#include "cli/option_scanner.hpp"
 #include "config/target_yaml.hpp"
+#include "io/image_io.hpp"
 #include "render/target_renderer.hpp"
-#include "ssl/target.hpp"
 #include "ssl_target/target_svg.hpp"
+#include "target/target.hpp"
 
 #ifndef SSL_VERSION
 #define SSL_VERSION "unknown"
@@ -52,50 +52,40 @@ struct Options {
 
 // Returns the options or prints the problem and returns nothing.
 std::optional<Options> parseArgs(const std::vector<std::string_view>& args) {
+  static constexpr std::array<ssl::cli::OptionSpec, 9> kOptions{{{"--help"},
+                                                                 {"-h"},
+                                                                 {"--version"},
+                                                                 {"--target", true},
+                                                                 {"--layout", true},
+                                                                 {"--svg", true},
+                                                                 {"--pgm", true},
+                                                                 {"--png", true},
+                                                                 {"--px-per-mm", true}}};
   Options opt;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view a = args[i];
-    if (a == "--help" || a == "-h") {
-      opt.help = true;
-      continue;
+  auto on_option = [&](std::string_view a, const std::string& value) -> std::optional<std::string> {
+    if (a == "--help" || a == "-h") opt.help = true;
+    if (a == "--version") opt.version = true;
+    if (a == "--target") return ssl::cli::setOnce(&opt.target_file, a, value);
+    if (a == "--layout") return ssl::cli::setOnce(&opt.layout, a, value);
+    if (a == "--svg") return ssl::cli::setOnce(&opt.svg, a, value);
+    if (a == "--pgm") return ssl::cli::setOnce(&opt.pgm, a, value);
+    if (a == "--png") return ssl::cli::setOnce(&opt.png, a, value);
+    if (a == "--px-per-mm") {
+      const std::optional<double> v = ssl::cli::parseNumber(value);
+      if (!v || *v <= 0.0) return "--px-per-mm: expected a positive number, got '" + value + "'";
+      opt.px_per_mm = *v;
     }
-    if (a == "--version") {
-      opt.version = true;
-      continue;
-    }
-    std::optional<std::string>* slot = nullptr;
-    if (a == "--target") slot = &opt.target_file;
-    if (a == "--layout") slot = &opt.layout;
-    if (a == "--svg") slot = &opt.svg;
-    if (a == "--pgm") slot = &opt.pgm;
-    if (a == "--png") slot = &opt.png;
-    const bool is_scale = a == "--px-per-mm";
-    if (slot == nullptr && !is_scale) {
-      std::cerr << "ssl-target: unknown argument '" << a << "'\n" << kUsage;
-      return std::nullopt;
-    }
-    if (i + 1 >= args.size()) {
-      std::cerr << "ssl-target: " << a << " needs a value\n";
-      return std::nullopt;
-    }
-    const std::string value(args[++i]);
-    if (is_scale) {
-      char* end = nullptr;
-      errno = 0;
-      const double v = std::strtod(value.c_str(), &end);
-      if (value.empty() || end != value.c_str() + value.size() || errno != 0 || !std::isfinite(v) ||
-          v <= 0.0) {
-        std::cerr << "ssl-target: --px-per-mm: expected a positive number, got '" << value << "'\n";
-        return std::nullopt;
-      }
-      opt.px_per_mm = v;
-      continue;
-    }
-    if (slot->has_value()) {
-      std::cerr << "ssl-target: " << a << " given twice\n";
-      return std::nullopt;
-    }
-    *slot = value;
+    return std::nullopt;
+  };
+  const ssl::Result<std::vector<std::string>> rest =
+      ssl::cli::scanOptions(args, kOptions, on_option);
+  if (!rest) {
+    std::cerr << "ssl-target: " << rest.error().message << "\n" << kUsage;
+    return std::nullopt;
+  }
+  if (!rest->empty()) {
+    std::cerr << "ssl-target: unexpected argument '" << rest->front() << "'\n" << kUsage;
+    return std::nullopt;
   }
   if (opt.target_file && opt.layout) {
     std::cerr << "ssl-target: give either --target or --layout, not both\n";

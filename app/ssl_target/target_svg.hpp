@@ -4,7 +4,7 @@
 #include <ostream>
 
 #include "base/result.hpp"
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 
 namespace ssl::app {
 

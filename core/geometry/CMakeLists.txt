@@ -8,4 +8,4 @@ add_library(ssl_geometry
 )
 add_library(ssl::geometry ALIAS ssl_geometry)
 target_include_directories(ssl_geometry PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(ssl_geometry PUBLIC ssl::base ssl::ssl Eigen3::Eigen PRIVATE ssl::warnings)
+target_link_libraries(ssl_geometry PUBLIC ssl::base ssl::target Eigen3::Eigen PRIVATE ssl::warnings)

@@ -8,8 +8,8 @@
 #include "base/result.hpp"
 #include "geometry/camera_model.hpp"
 #include "geometry/pose_refinement.hpp"
-#include "ssl/landmark.hpp"
-#include "ssl/target.hpp"
+#include "target/landmark.hpp"
+#include "target/target.hpp"
 
 namespace ssl::geometry {
 

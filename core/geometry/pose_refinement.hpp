@@ -5,7 +5,7 @@
 #include <array>
 
 #include "geometry/camera_model.hpp"
-#include "ssl/landmark.hpp"
+#include "target/landmark.hpp"
 
 namespace ssl::geometry {
 

@@ -4,4 +4,4 @@ add_library(ssl_render
 )
 add_library(ssl::render ALIAS ssl_render)
 target_include_directories(ssl_render PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(ssl_render PUBLIC ssl::ssl ssl::base Eigen3::Eigen PRIVATE ssl::warnings)
+target_link_libraries(ssl_render PUBLIC ssl::target ssl::base Eigen3::Eigen PRIVATE ssl::warnings)

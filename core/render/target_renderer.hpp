@@ -7,7 +7,7 @@
 
 #include "base/image.hpp"
 #include "base/image_view.hpp"
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 
 namespace ssl::render {
 

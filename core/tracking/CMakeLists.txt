@@ -20,5 +20,5 @@ add_library(ssl_tracking
 add_library(ssl::tracking ALIAS ssl_tracking)
 target_include_directories(ssl_tracking PUBLIC ${PROJECT_SOURCE_DIR}/core)
 # geometry and ssl types (CameraModel, PoseEstimate, LandmarkList) are in the public headers.
-target_link_libraries(ssl_tracking PUBLIC ssl::base ssl::ssl ssl::geometry Eigen3::Eigen
+target_link_libraries(ssl_tracking PUBLIC ssl::base ssl::target ssl::geometry Eigen3::Eigen
   PRIVATE ssl::warnings)

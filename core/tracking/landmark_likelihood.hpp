@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "ssl/landmark.hpp"
+#include "target/landmark.hpp"
 #include "tracking/target_projector.hpp"
 #include "tracking/tracker_config.hpp"
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <span>
 
-#include "ssl/rect.hpp"
+#include "base/rect.hpp"
 #include "tracking/track_estimate.hpp"
 
 namespace ssl::tracking {

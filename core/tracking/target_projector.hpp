@@ -7,7 +7,7 @@
 
 #include "base/result.hpp"
 #include "geometry/camera_model.hpp"
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 #include "tracking/tracker_config.hpp"
 
 namespace ssl::tracking {

@@ -6,7 +6,7 @@
 #include <array>
 #include <cstdint>
 
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 
 namespace ssl::tracking {
 

@@ -2,7 +2,7 @@
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 add_executable(ssl-bench ssl_bench.cpp)
-target_link_libraries(ssl-bench PRIVATE ssl::ssl ssl::render ssl::os_support Threads::Threads
+target_link_libraries(ssl-bench PRIVATE ssl::detect ssl::render ssl::os_support Threads::Threads
   benchmark::benchmark ssl::warnings)
 
 # p3p-bench: the P3P solver's time per solve, and pose estimation (P3P + ranking, with and
@@ -49,7 +49,7 @@ target_compile_definitions(service-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURC
 # record-bench: recording's costs: the vision thread's tap against a plain copy, PNG (default,
 # fast) and raw encode + write per frame, a replay's decode.
 add_executable(record-bench record_bench.cpp)
-target_link_libraries(record-bench PRIVATE ssl::recording ssl::appcommon ssl::sim ssl::sim_io
+target_link_libraries(record-bench PRIVATE ssl::recording ssl::io ssl::sim ssl::sim_io
   benchmark::benchmark ssl::warnings)
 target_compile_definitions(record-bench PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "common/image_io.hpp"
+#include "io/image_io.hpp"
 #include "recording/recorder.hpp"
 #include "sim/sim_world.hpp"
 #include "sim_io/sim_yaml.hpp"

@@ -14,12 +14,12 @@
 
 #include "auv_homing/helper_pool.hpp"
 #include "base/image.hpp"
+#include "detect/detector.hpp"
+#include "detect/match_kernel.hpp"
+#include "detect/match_reference.hpp"
+#include "detect/padded_frame.hpp"
 #include "render/target_renderer.hpp"
-#include "ssl/detector.hpp"
-#include "ssl/match_kernel.hpp"
-#include "ssl/match_reference.hpp"
-#include "ssl/padded_frame.hpp"
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 
 namespace {
 
@@ -46,7 +46,7 @@ struct Fixture {
     const Image<std::uint8_t> img = sampleFrame(w, h);
     (void)frame.load(img.view());
   }
-  ssl::PaddedFrame frame;
+  ssl::detect::PaddedFrame frame;
   Image<float> out;
   Image<std::uint8_t> scale;
 };
@@ -56,17 +56,19 @@ void setFps(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-ssl::MatchParams matchParams(ssl::Arithmetic a) {
-  ssl::MatchParams p{40, 0.5};
+ssl::detect::MatchParams matchParams(ssl::detect::Arithmetic a) {
+  ssl::detect::MatchParams p{40, 0.5};
   p.arithmetic = a;
   return p;
 }
 
-void matchFull(benchmark::State& state, int w, int h, ssl::Arithmetic a = ssl::Arithmetic::kAuto) {
+void matchFull(benchmark::State& state, int w, int h,
+               ssl::detect::Arithmetic a = ssl::detect::Arithmetic::kAuto) {
   Fixture f(w, h);
   const Rect full{0, 0, w, h};
   for (auto _ : state) {
-    (void)ssl::computeMatch(f.frame, std::span<const Rect>(&full, 1), matchParams(a), f.out.view());
+    (void)ssl::detect::computeMatch(f.frame, std::span<const Rect>(&full, 1), matchParams(a),
+                                    f.out.view());
     benchmark::DoNotOptimize(f.out.data());
     benchmark::ClobberMemory();
   }
@@ -75,14 +77,14 @@ void matchFull(benchmark::State& state, int w, int h, ssl::Arithmetic a = ssl::A
 void BM_MatchW40_640x480(benchmark::State& s) { matchFull(s, 640, 480); }
 void BM_MatchW40_320x240(benchmark::State& s) { matchFull(s, 320, 240); }
 void BM_MatchW40Float_640x480(benchmark::State& s) {
-  matchFull(s, 640, 480, ssl::Arithmetic::kFloat);
+  matchFull(s, 640, 480, ssl::detect::Arithmetic::kFloat);
 }
 
 void BM_MatchW40_3Rois100_640x480(benchmark::State& state) {
   Fixture f(640, 480);
   const std::vector<Rect> rois{{270, 100, 100, 100}, {180, 260, 100, 100}, {360, 260, 100, 100}};
   for (auto _ : state) {
-    (void)ssl::computeMatch(f.frame, rois, ssl::MatchParams{40, 0.5}, f.out.view());
+    (void)ssl::detect::computeMatch(f.frame, rois, ssl::detect::MatchParams{40, 0.5}, f.out.view());
     benchmark::DoNotOptimize(f.out.data());
     benchmark::ClobberMemory();
   }
@@ -93,8 +95,8 @@ void BM_ResponseAllScales8Dir_640x480(benchmark::State& state) {
   Fixture f(640, 480);
   const Rect full{0, 0, 640, 480};
   for (auto _ : state) {
-    (void)ssl::computeResponse(f.frame, std::span<const Rect>(&full, 1), ssl::ResponseParams{},
-                               f.out.view(), f.scale.view());
+    (void)ssl::detect::computeResponse(f.frame, std::span<const Rect>(&full, 1),
+                                       ssl::detect::ResponseParams{}, f.out.view(), f.scale.view());
     benchmark::DoNotOptimize(f.out.data());
     benchmark::ClobberMemory();
   }
@@ -107,8 +109,8 @@ void BM_ResponseAllScales8Dir_640x480(benchmark::State& state) {
 // HelperPool, vision.helper_threads: 1): wall time, against the same without in main().
 void detect(benchmark::State& state, bool rois, bool helper = false) {
   const Image<std::uint8_t> img = sampleFrame(640, 480);
-  auto det =
-      ssl::Detector::create(ssl::DetectorConfig{}, ssl::TargetGeometry::defaultA3(), 640, 480);
+  auto det = ssl::detect::Detector::create(ssl::detect::DetectorConfig{},
+                                           ssl::TargetGeometry::defaultA3(), 640, 480);
   if (!det) {
     state.SkipWithError(det.error().message.c_str());
     return;
@@ -138,7 +140,7 @@ void detect(benchmark::State& state, bool rois, bool helper = false) {
     helper_thread.join();
     state.counters["helper_share"] =
         static_cast<double>(pool.helped() - helped_before) /
-        (ssl::Detector::kCoarseBands * static_cast<double>(state.iterations()));
+        (ssl::detect::Detector::kCoarseBands * static_cast<double>(state.iterations()));
   }
   state.counters["landmarks"] = lm.count;
   setFps(state);
@@ -150,7 +152,8 @@ void BM_Detect_640x480_OneHelper(benchmark::State& s) { detect(s, false, true); 
 void BM_MatchReferenceW40_640x480(benchmark::State& state) {
   Fixture f(640, 480);
   for (auto _ : state) {
-    ssl::computeMatchReference(f.frame.view(), ssl::MatchParams{40, 0.5}, f.out.view());
+    ssl::detect::computeMatchReference(f.frame.view(), ssl::detect::MatchParams{40, 0.5},
+                                       f.out.view());
     benchmark::DoNotOptimize(f.out.data());
     benchmark::ClobberMemory();
   }
@@ -195,7 +198,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   RecordingReporter reporter;
-  std::printf("kernel ISA (runtime dispatch): %s\n", ssl::kernelIsa());
+  std::printf("kernel ISA (runtime dispatch): %s\n", ssl::detect::kernelIsa());
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const double paper_ms = 1000.0 / 2.8;  // the paper's 640x480 whole-image rate, Pentium IV
   const double ref = reporter.ms("BM_MatchReferenceW40_640x480/min_time:1.000");

@@ -10,8 +10,8 @@
 
 #include "geometry/camera_model.hpp"
 #include "geometry/landmark_pose.hpp"
-#include "ssl/landmark.hpp"
-#include "ssl/target.hpp"
+#include "target/landmark.hpp"
+#include "target/target.hpp"
 #include "tracking/particle_filter.hpp"
 
 namespace {

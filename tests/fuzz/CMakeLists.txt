@@ -11,7 +11,7 @@ function(ssl_add_fuzzer name)
   target_compile_definitions(${name} PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-ssl_add_fuzzer(image_decode_fuzzer SOURCES image_decode_fuzzer.cpp LIBS ssl::appcommon)
+ssl_add_fuzzer(image_decode_fuzzer SOURCES image_decode_fuzzer.cpp LIBS ssl::io)
 ssl_add_fuzzer(config_yaml_fuzzer SOURCES config_yaml_fuzzer.cpp
   LIBS ssl::service_config ssl::config ssl::sim_io)
 ssl_add_fuzzer(calibration_yaml_fuzzer SOURCES calibration_yaml_fuzzer.cpp LIBS ssl::config)

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string>
 
-#include "common/image_io.hpp"
 #include "fuzz_check.hpp"
+#include "io/image_io.hpp"
 
 // Properties: no crash, leak or undefined behaviour on any bytes; an error names the file;
 // a decoded image is within the pixel limit and every pixel is readable.

@@ -36,7 +36,7 @@ class HomingServiceSim : public ::testing::Test {
     ASSERT_TRUE(applySimVehicle(sim_config_, nodes_, params_));
     params_.can.node.node_id = 1;
     params_.controller.home.standoff_m = 2.0;
-    io_ = ServiceIo{&hal_->camera(), &hal_->canBus(), &kill_, &leak_, nullptr};
+    io_ = ServiceIo{&hal_->camera(), &hal_->canBus(), &kill_, &leak_, nullptr, &status_led_};
     auto s = HomingService::create(params_, io_, clock_->nowNs());
     ASSERT_TRUE(s) << s.error().message;
     service_ = std::move(s).value();
@@ -61,6 +61,7 @@ class HomingServiceSim : public ::testing::Test {
   std::unique_ptr<sim::SimHal> hal_;
   hal::mock::MockGpioInput kill_{0, false};
   hal::mock::MockGpioInput leak_{0, false};
+  hal::mock::MockGpioOutput status_led_;
   ServiceParams params_;
   ServiceIo io_;
   std::unique_ptr<HomingService> service_;
@@ -75,7 +76,21 @@ TEST_F(HomingServiceSim, FindsTheTargetAndHoldsTheStandOff) {
   int tracked_full = 0;
   int tracked_roi = 0;
   std::uint64_t misses = 0;
+  // The status LED (gpio.status_led) seen at each record, by state: blinking while searching,
+  // steady while homing. A record in the step after a state change may still show the old
+  // state's light (the CAN thread drives it), so those are skipped.
+  int search_on = 0;
+  int search_off = 0;
+  int home_on = 0;
+  int home_off = 0;
+  std::optional<control::HomingState> previous;
   run(120.0, [&](const ControlRecord& r) {
+    if (previous == r.out.state) {
+      const bool lit = status_led_.get();
+      if (r.out.state == control::HomingState::kSearch) ++(lit ? search_on : search_off);
+      if (r.out.state == control::HomingState::kHome) ++(lit ? home_on : home_off);
+    }
+    previous = r.out.state;
     const double t = 1e-9 * static_cast<double>(r.t_ns);
     // What the telemetry's full_frame and deadline_misses columns log.
     if (r.track_status == tracking::TrackStatus::kTracking) {
@@ -111,6 +126,13 @@ TEST_F(HomingServiceSim, FindsTheTargetAndHoldsTheStandOff) {
   EXPECT_GT(tracked_roi, tracked_full);
   EXPECT_GT(tracked_full, 0);
   EXPECT_EQ(misses, 0U) << "lock-step runs every control period on time";
+  std::printf("status LED: SEARCH on %d / off %d records, HOME on %d / off %d\n", search_on,
+              search_off, home_on, home_off);
+  EXPECT_GT(search_on, 0) << "the LED blinks while searching";
+  EXPECT_GT(search_off, search_on) << "the default blink is 250 ms on, 750 ms off";
+  EXPECT_GT(home_on, 0);
+  EXPECT_EQ(home_off, 0) << "steady while the target is held";
+  EXPECT_FALSE(status_led_.get()) << "dark once the service has stopped";
 }
 
 }  // namespace

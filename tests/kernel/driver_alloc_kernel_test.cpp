@@ -1,6 +1,6 @@
 // The drivers' per-frame paths allocate nothing: global operator new counts calls.
 //
-// This file replaces every global operator new / delete (as tests/unit/ssl/
+// This file replaces every global operator new / delete (as tests/unit/detect/
 // detector_alloc_test.cpp does), so it is its own test executable. Counting covers only the
 // steady-state loop: acquire/release, send/receive, poll; opening a device may allocate.
 #include <gtest/gtest.h>

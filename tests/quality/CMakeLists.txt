@@ -1,15 +1,15 @@
 # tests/quality: detection acceptance figures on rendered targets and real photographs.
 ssl_add_test(ssl_detection_quality_test
   SOURCES detection_quality_test.cpp
-  LIBS ssl::ssl ssl::render ssl_test_render_cases
+  LIBS ssl::detect ssl::render ssl_test_render_cases
   LABELS quality)
 ssl_add_test(ssl_negatives_test
   SOURCES negatives_test.cpp
-  LIBS ssl::ssl ssl::appcommon
+  LIBS ssl::detect ssl::io
   LABELS quality)
 # The ablation measures what each part of the detector buys (same code paths as the tests
 # above): its own label, kept out of the sanitizer run, where it takes ~8 minutes.
 ssl_add_test(ssl_ablation_test
   SOURCES ablation_test.cpp
-  LIBS ssl::ssl ssl::render ssl_test_render_cases
+  LIBS ssl::detect ssl::render ssl_test_render_cases
   LABELS ablation)

@@ -10,7 +10,7 @@
 
 #include "render_cases.hpp"
 
-namespace ssl {
+namespace ssl::detect {
 namespace {
 
 using testing::kDeg;
@@ -114,4 +114,4 @@ TEST(Ablation, EachPartOfTheResponseAndTheVerification) {
 }
 
 }  // namespace
-}  // namespace ssl
+}  // namespace ssl::detect

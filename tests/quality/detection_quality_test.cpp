@@ -12,7 +12,7 @@
 
 #include "render_cases.hpp"
 
-namespace ssl {
+namespace ssl::detect {
 namespace {
 
 using testing::kDeg;
@@ -259,4 +259,4 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 }  // namespace
-}  // namespace ssl
+}  // namespace ssl::detect

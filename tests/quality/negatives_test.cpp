@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "common/image_io.hpp"
-#include "ssl/detector.hpp"
+#include "detect/detector.hpp"
+#include "io/image_io.hpp"
 
-namespace ssl {
+namespace ssl::detect {
 namespace {
 
 namespace fs = std::filesystem;
@@ -203,4 +203,4 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 }  // namespace
-}  // namespace ssl
+}  // namespace ssl::detect

@@ -21,6 +21,7 @@
 #include "sim/hal/sim_hal.hpp"
 #include "sim_io/sim_yaml.hpp"
 #include "sim_params.hpp"
+#include "telemetry_row.hpp"
 #include "yaml/document.hpp"
 #include "yaml/entries.hpp"
 #include "yaml/node_text.hpp"
@@ -69,40 +70,6 @@ double wrapPi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 double heading(const Eigen::Quaterniond& q_world_body) {
   const Eigen::Vector3d x = q_world_body * Eigen::Vector3d::UnitX();
   return std::atan2(x.y(), x.x());
-}
-
-auv_homing::TelemetryRecord telemetryOf(const auv_homing::ControlRecord& r, const Sample& s,
-                                        double t0_s) {
-  auv_homing::TelemetryRecord t;
-  t.t_s = 1e-9 * static_cast<double>(r.t_ns) - t0_s;
-  t.state = r.out.state;
-  t.landmarks = static_cast<std::uint8_t>(std::clamp(r.landmarks, 0, 255));
-  t.failsafe_reasons = r.out.failsafe.active;
-  t.yaw_rad = r.sensors.attitude.yaw_rad;
-  t.yaw_demand_rad = r.out.yaw_demand_rad;
-  t.depth_m = r.sensors.depth_m;
-  t.depth_demand_m = r.out.depth_demand_m;
-  if (r.track_status != tracking::TrackStatus::kNoTarget) {
-    t.range_m = r.range_m;
-    t.target_x_m = r.target_vehicle_m.x();
-    t.target_y_m = r.target_vehicle_m.y();
-    t.target_z_m = r.target_vehicle_m.z();
-  }
-  t.confidence = r.confidence;
-  t.collision_adc = r.sensors.collision_adc;
-  for (int i = 0; i < r.out.thruster_count && i < kMaxThrusters; ++i) {
-    t.thruster_cmd[static_cast<std::size_t>(i)] = static_cast<float>(r.out.thrusters[i]);
-  }
-  t.latency_ms = r.latency_ms > 0.0 ? r.latency_ms : auv_homing::kNoValue;
-  t.deadline_misses = r.deadline_misses;
-  t.full_frame = r.full_frame;
-  if (s.target_present) {
-    t.true_target_x_m = s.true_target_body_m.x();
-    t.true_target_y_m = s.true_target_body_m.y();
-    t.true_target_z_m = s.true_target_body_m.z();
-    t.true_range_m = s.true_target_body_m.norm();
-  }
-  return t;
 }
 
 }  // namespace
@@ -302,7 +269,11 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
     }
     run.samples.push_back(s);
     if (writer && !write_error) {
-      if (Status ws = writer->write(telemetryOf(r, s, t0_s)); !ws) write_error = ws.error();
+      if (Status ws = writer->write(auv_homing::telemetryOf(
+              r, std::llround(t0_s * 1e9),
+              s.target_present ? std::optional(s.true_target_body_m) : std::nullopt));
+          !ws)
+        write_error = ws.error();
     }
   };
   std::atomic<bool> stop{false};

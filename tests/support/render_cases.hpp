@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
+#include "detect/detector.hpp"
 #include "render/target_renderer.hpp"
-#include "ssl/detector.hpp"
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 
 namespace ssl::testing {
 

@@ -14,7 +14,7 @@
 #include "config/service/vision_section.hpp"
 #include "control/controller_config.hpp"
 #include "sim/sim_world.hpp"
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 #include "tracking/tracker_config.hpp"
 #include "yaml/section.hpp"
 

@@ -14,7 +14,7 @@
 #include "render/target_renderer.hpp"
 #include "sim/target_track.hpp"
 #include "sim/vehicle_model.hpp"
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 
 namespace ssl::sim {
 

@@ -20,7 +20,7 @@
 #include "sim/vehicle_model.hpp"
 #include "sim/vehicle_params.hpp"
 #include "sim/water_current.hpp"
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 
 namespace ssl::sim {
 

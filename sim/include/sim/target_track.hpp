@@ -12,7 +12,7 @@
 namespace ssl::sim {
 
 // A pose of a planar object in the world (NED). The object frame is the target frame of
-// core/ssl/target.hpp (x right and y down on the printed sheet, z into the sheet). At
+// core/target/target.hpp (x right and y down on the printed sheet, z into the sheet). At
 // heading 0, pitch 0, roll 0 its z axis points north and its y axis down, so a vehicle with
 // the same heading, in front of it, sees the printed face upright. Heading turns about down
 // (NED z), then pitch about the rotated east axis, then roll about the rotated z axis of

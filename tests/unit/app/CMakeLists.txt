@@ -2,7 +2,7 @@
 # ssl-target and ssl-detect (libraries and binaries).
 ssl_add_test(ssl_image_io_test
   SOURCES image_io_test.cpp
-  LIBS ssl::appcommon
+  LIBS ssl::io
   LABELS unit)
 
 ssl_add_test(ssl_target_yaml_test
@@ -12,7 +12,7 @@ ssl_add_test(ssl_target_yaml_test
 
 ssl_add_test(ssl_target_tool_test
   SOURCES ssl_target_test.cpp
-  LIBS ssl::targetsvg ssl::render ssl::appcommon
+  LIBS ssl::targetsvg ssl::render ssl::io
   LABELS unit)
 # The test also runs the built binary.
 target_compile_definitions(ssl_target_tool_test PRIVATE SSL_TARGET_EXE="$<TARGET_FILE:ssl-target>")
@@ -30,7 +30,7 @@ ssl_add_test(ssl_detect_app_test
 
 ssl_add_test(ssl_detect_tool_test
   SOURCES ssl_detect_test.cpp
-  LIBS ssl::render ssl::appcommon
+  LIBS ssl::render ssl::io
   LABELS unit)
 # The test runs the built binary.
 target_compile_definitions(ssl_detect_tool_test PRIVATE SSL_DETECT_EXE="$<TARGET_FILE:ssl-detect>")

@@ -21,8 +21,8 @@ TEST(DetectOptions, DefaultsAreTheLibraryDefaults) {
   ASSERT_TRUE(opt.ok()) << opt.error().message;
   EXPECT_EQ(opt->images, std::vector<std::string>{"a.pgm"});
   EXPECT_TRUE(opt->rois.empty());
-  const DetectorConfig c = detectorConfig(*opt);
-  const DetectorConfig d{};
+  const detect::DetectorConfig c = detectorConfig(*opt);
+  const detect::DetectorConfig d{};
   EXPECT_FALSE(c.paper_mode);
   EXPECT_EQ(c.response.num_windows, d.response.num_windows);
   EXPECT_EQ(c.response.windows, d.response.windows);
@@ -42,7 +42,7 @@ TEST(DetectOptions, EveryOption) {
   EXPECT_EQ(opt->rois[0], (Rect{1, 2, 30, 40}));
   EXPECT_EQ(opt->rois[1], (Rect{0, 0, 5, 6}));
   EXPECT_EQ(opt->images, (std::vector<std::string>{"a.pgm", "-b.png"}));
-  const DetectorConfig c = detectorConfig(*opt);
+  const detect::DetectorConfig c = detectorConfig(*opt);
   EXPECT_FALSE(c.paper_mode);
   EXPECT_EQ(c.response.num_windows, 1);
   EXPECT_EQ(c.response.windows[0], 20);
@@ -52,10 +52,10 @@ TEST(DetectOptions, EveryOption) {
 TEST(DetectOptions, SingleScaleIsThePaperDetector) {
   auto opt = parse({"--single-scale", "a.pgm"});
   ASSERT_TRUE(opt.ok()) << opt.error().message;
-  DetectorConfig c = detectorConfig(*opt);
+  detect::DetectorConfig c = detectorConfig(*opt);
   EXPECT_TRUE(c.paper_mode);
   EXPECT_EQ(c.paper.window, 40);
-  EXPECT_EQ(c.paper_threshold, DetectorConfig{}.paper_threshold);
+  EXPECT_EQ(c.paper_threshold, detect::DetectorConfig{}.paper_threshold);
 
   opt = parse({"--single-scale", "--window", "25", "--threshold", "35", "a.pgm"});
   ASSERT_TRUE(opt.ok()) << opt.error().message;
@@ -63,7 +63,7 @@ TEST(DetectOptions, SingleScaleIsThePaperDetector) {
   EXPECT_TRUE(c.paper_mode);
   EXPECT_EQ(c.paper.window, 25);
   EXPECT_FLOAT_EQ(c.paper_threshold, 35.0F);
-  EXPECT_EQ(c.threshold, DetectorConfig{}.threshold);  // the other mode's is untouched
+  EXPECT_EQ(c.threshold, detect::DetectorConfig{}.threshold);  // the other mode's is untouched
 }
 
 TEST(DetectOptions, HelpAndVersionNeedNoImage) {

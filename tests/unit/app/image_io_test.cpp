@@ -1,5 +1,5 @@
 // Tests of PGM/PNG reading and writing, including every malformed input we refuse.
-#include "common/image_io.hpp"
+#include "io/image_io.hpp"
 
 #include <gtest/gtest.h>
 

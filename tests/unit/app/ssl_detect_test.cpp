@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "common/image_io.hpp"
+#include "io/image_io.hpp"
 #include "render/target_renderer.hpp"
-#include "ssl/target.hpp"
+#include "target/target.hpp"
 #include "tool_run.hpp"
 
 namespace ssl::app {

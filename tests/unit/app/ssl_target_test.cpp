@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "common/image_io.hpp"
-#include "ssl/target.hpp"
+#include "io/image_io.hpp"
 #include "ssl_target/target_svg.hpp"
+#include "target/target.hpp"
 #include "tool_run.hpp"
 
 namespace ssl::app {
@@ -282,7 +282,9 @@ TEST(SslTargetTool, BadArgumentsFailWithAMessage) {
   };
   const std::vector<Case> cases = {
       {"--layout a5 --svg '" + out + "'", 2, "a5"},
-      {"--bogus", 2, "unknown argument '--bogus'"},
+      {"--bogus", 2, "unknown option '--bogus'"},
+      {"stray.svg", 2, "unexpected argument 'stray.svg'"},
+      {"--svg a.svg --svg b.svg", 2, "--svg given twice"},
       {"--svg", 2, "--svg needs a value"},
       {"--px-per-mm abc --pgm '" + out + "'", 2, "--px-per-mm"},
       {"--px-per-mm -1 --pgm '" + out + "'", 2, "--px-per-mm"},

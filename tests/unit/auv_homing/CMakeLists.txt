@@ -19,7 +19,7 @@ ssl_add_test(ssl_telemetry_test
 # that python3-matplotlib from install-deps.sh installs into) on a generated log.
 ssl_add_test(ssl_plot_telemetry_test
   SOURCES plot_telemetry_test.cpp
-  LIBS ssl::telemetry ssl::appcommon
+  LIBS ssl::telemetry ssl::io
   LABELS unit)
 
 # systemd-analyze (verify, security), systemd-sysusers and cmake --install on the deployment files.
@@ -40,4 +40,9 @@ ssl_add_test(ssl_helper_pool_test
 ssl_add_test(ssl_wakeup_test
   SOURCES wakeup_test.cpp
   LIBS ssl::os_support ssl::rt Threads::Threads
+  LABELS unit)
+
+ssl_add_test(ssl_status_light_test
+  SOURCES status_light_test.cpp
+  LIBS ssl::homing_service ssl::hal_mock
   LABELS unit)

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "auv_homing/telemetry.hpp"
-#include "common/image_io.hpp"
+#include "io/image_io.hpp"
 
 namespace ssl::auv_homing {
 namespace {

@@ -167,7 +167,7 @@ TEST_F(LandmarkPose, HeadOnOutlinesRankTheTruePoseFirst) {
 }
 
 TEST_F(LandmarkPose, RenderedTargetsThroughTheDetector) {
-  auto det = Detector::create(DetectorConfig{}, target_, cam_.width, cam_.height);
+  auto det = detect::Detector::create(detect::DetectorConfig{}, target_, cam_.width, cam_.height);
   ASSERT_TRUE(det) << det.error().message;
   int frames = 0;
   int with3 = 0;
@@ -232,7 +232,7 @@ TEST_F(LandmarkPose, RenderedTargetsThroughTheDetector) {
 }
 
 TEST_F(LandmarkPose, SingleLargeLandmarkRange) {
-  auto det = Detector::create(DetectorConfig{}, target_, cam_.width, cam_.height);
+  auto det = detect::Detector::create(detect::DetectorConfig{}, target_, cam_.width, cam_.height);
   ASSERT_TRUE(det) << det.error().message;
   int frames = 0;
   int good = 0;
@@ -310,7 +310,7 @@ TEST_F(LandmarkPose, RoiCropGivesTheSamePose) {
 // full frame, give the pose of the full frame. A principal point left unshifted would move
 // the bearing by the crop offset (here ~20 degrees) and fail this by far.
 TEST_F(LandmarkPose, DetectorOnCropsAndRoisGivesTheFullFramePose) {
-  auto det = Detector::create(DetectorConfig{}, target_, cam_.width, cam_.height);
+  auto det = detect::Detector::create(detect::DetectorConfig{}, target_, cam_.width, cam_.height);
   ASSERT_TRUE(det) << det.error().message;
   constexpr int kX0 = 160;
   constexpr int kY0 = 100;

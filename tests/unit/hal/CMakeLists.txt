@@ -1,4 +1,5 @@
 ssl_add_test(ssl_hal_interfaces_test SOURCES interfaces_test.cpp LIBS ssl::hal LABELS unit)
+ssl_add_test(ssl_frame_pool_test SOURCES frame_pool_test.cpp LIBS ssl::hal LABELS unit)
 ssl_add_test(ssl_dronecan_codec_test SOURCES dronecan_codec_test.cpp LIBS ssl::dronecan LABELS unit)
 ssl_add_test(ssl_transfer_receiver_test SOURCES transfer_receiver_test.cpp LIBS ssl::dronecan LABELS unit)
 ssl_add_test(ssl_dronecan_node_test SOURCES node_test.cpp LIBS ssl::dronecan ssl::hal_mock LABELS unit)

@@ -1,5 +1,6 @@
 // hal/ is pure: every #include <...> under hal/ is a C++ standard header (no OS, POSIX or
-// Linux headers), and every #include "..." is one of the project's own.
+// Linux headers), and every #include "..." is hal's own, base's, or core/rt's (the lock-free
+// handoffs: the cameras' FramePool hands buffers between threads with them).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -30,8 +31,9 @@ TEST(HalPurity, OnlyStandardAndProjectHeaders) {
       EXPECT_TRUE(kStandard.count(inc.name))
           << inc.where << ": <" << inc.name << "> is not allowed in hal/";
     } else {
-      EXPECT_TRUE(inc.name.rfind("hal/", 0) == 0 || inc.name.rfind("base/", 0) == 0)
-          << inc.where << ": \"" << inc.name << "\" is not a hal/ or base/ header";
+      EXPECT_TRUE(inc.name.rfind("hal/", 0) == 0 || inc.name.rfind("base/", 0) == 0 ||
+                  inc.name.rfind("rt/", 0) == 0)
+          << inc.where << ": \"" << inc.name << "\" is not a hal/, base/ or rt/ header";
     }
   }
   EXPECT_GT(scan.files, 40);  // the scan found the sources

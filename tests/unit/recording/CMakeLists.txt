@@ -8,7 +8,7 @@ ssl_add_test(ssl_recording_manifest_test
 # (what CI runs under ThreadSanitizer: label tsan).
 ssl_add_test(ssl_recorder_threads_test
   SOURCES recorder_threads_test.cpp
-  LIBS ssl::recording ssl::appcommon ssl::hal
+  LIBS ssl::recording ssl::io ssl::hal
   LABELS tsan)
 
 # A paced replay's feeder against a vision and a CAN consumer thread (label tsan).

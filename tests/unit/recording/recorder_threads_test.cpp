@@ -11,8 +11,8 @@
 #include <thread>
 #include <vector>
 
-#include "common/image_io.hpp"
 #include "hal/candump_log.hpp"
+#include "io/image_io.hpp"
 #include "recording/recorder.hpp"
 #include "recording/recording_manifest.hpp"
 

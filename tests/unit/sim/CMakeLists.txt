@@ -17,7 +17,7 @@ ssl_add_test(ssl_sim_target_track_test
 # The camera test runs the detector on the rendered frames.
 ssl_add_test(ssl_sim_camera_test
   SOURCES sim_camera_test.cpp
-  LIBS ssl::sim ssl::ssl
+  LIBS ssl::sim ssl::detect
   LABELS unit)
 
 ssl_add_test(ssl_sim_world_test

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
+#include "detect/detector.hpp"
 #include "sim/sim_world.hpp"
-#include "ssl/detector.hpp"
 #include "test_vehicles.hpp"
 
 namespace ssl::sim {
@@ -68,7 +68,8 @@ TEST(SimCamera, SeesTheTargetAheadWhereTheDetectorFindsIt) {
   const Image<std::uint8_t> img = world->renderFrame(f);
   ASSERT_EQ(img.width(), 640);
   ASSERT_EQ(img.height(), 480);
-  Result<Detector> det = Detector::create(DetectorConfig{}, c.world.target, 640, 480);
+  Result<detect::Detector> det =
+      detect::Detector::create(detect::DetectorConfig{}, c.world.target, 640, 480);
   ASSERT_TRUE(det.ok());
   LandmarkList found;
   ASSERT_TRUE(det->detect(img.view(), {}, found).ok());
@@ -151,7 +152,8 @@ TEST(SimCamera, DistractorsAreRenderedWhereTheyStand) {
   EXPECT_LT(img.at(static_cast<int>(std::lround(uv_rings.x())),
                    static_cast<int>(std::lround(uv_rings.y()))),
             60);
-  Result<Detector> det = Detector::create(DetectorConfig{}, c.world.target, 640, 480);
+  Result<detect::Detector> det =
+      detect::Detector::create(detect::DetectorConfig{}, c.world.target, 640, 480);
   ASSERT_TRUE(det.ok());
   LandmarkList found;
   ASSERT_TRUE(det->detect(img.view(), {}, found).ok());

@@ -44,7 +44,7 @@ int scan(const Rule& rule) {
 }
 
 TEST(SimPurity, TheWorldHasNoClockThreadsOrIo) {
-  const std::vector<std::string> core{"sim/", "base/", "render/", "ssl/"};
+  const std::vector<std::string> core{"sim/", "base/", "render/", "target/"};
   const int files = scan({"include", {}, core}) + scan({"src", {}, core});
   EXPECT_GT(files, 15);  // the scan found the sources
 }

@@ -14,8 +14,8 @@
 
 #include "geometry/camera_model.hpp"
 #include "geometry/landmark_pose.hpp"
-#include "ssl/landmark.hpp"
-#include "ssl/target.hpp"
+#include "target/landmark.hpp"
+#include "target/target.hpp"
 #include "tracking/motion_delta.hpp"
 #include "tracking/particle_filter.hpp"
 

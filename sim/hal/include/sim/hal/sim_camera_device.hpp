@@ -1,35 +1,30 @@
 // SimCameraDevice: the simulated camera behind hal::Camera (rendered frames in a buffer pool).
 #pragma once
 
-#include <array>
 #include <atomic>
 #include <cstdint>
-#include <functional>
 
 #include "base/image.hpp"
 #include "hal/camera.hpp"
 #include "hal/clock.hpp"
-#include "rt/spsc_ring.hpp"
+#include "hal/frame_pool.hpp"
 #include "sim/sim_world.hpp"
 
 namespace ssl::sim {
 
-// As a V4L2 camera with kBuffers mmap buffers: the simulator's thread renders each due
-// frame into a free buffer and queues it (deliver()); the consumer acquires the oldest
-// queued frame, reads it in place and releases it. When the consumer holds every buffer a
-// frame is dropped (counted; the sequence number has a gap), never blocking the simulator.
-// Buffers are allocated once; views stay valid from acquire() to release().
+// As a V4L2 camera with FramePool::kBuffers mmap buffers: the simulator's thread renders
+// each due frame into a free buffer and queues it (deliver()); the consumer acquires the
+// oldest queued frame, reads it in place and releases it (hal::FramePool: a frame is dropped,
+// counted, when the consumer holds every buffer).
 //
-// acquire(timeout) with nothing queued: in lock-step (no `sleep_for`) it returns
-// kWouldBlock at once, since only the caller's own stepping can produce a frame; in real
-// time, with a `sleep_for(ns)` given (e.g. std::this_thread::sleep_for), it polls every
-// 0.2 ms until the timeout on `clock`. A V4L2 camera's DQBUF wakes its waiter at once; a
-// 1 ms poll added ~0.6 ms on average to every frame's measured latency (service-bench),
-// which is the simulator's, not the service's. 0.2 ms costs ~2% of a core in wake-ups.
+// In real time (a `sleep_for(ns)` given, e.g. std::this_thread::sleep_for) acquire() polls
+// every 0.2 ms: a 1 ms poll added ~0.6 ms on average to every frame's measured latency
+// (service-bench), which is the simulator's, not the service's. 0.2 ms costs ~2% of a core
+// in wake-ups. In lock-step (no sleep function) it returns kWouldBlock at once.
 class SimCameraDevice final : public hal::Camera {
  public:
-  static constexpr int kBuffers = 4;
-  using SleepFn = std::function<void(std::int64_t ns)>;
+  static constexpr int kBuffers = hal::FramePool::kBuffers;
+  using SleepFn = hal::FramePool::SleepFn;
 
   SimCameraDevice(const CameraParams& params, const hal::Clock& clock, SleepFn sleep_for = {});
 
@@ -60,38 +55,14 @@ class SimCameraDevice final : public hal::Camera {
   }
 
   // release() calls for a buffer not held (twice, or never acquired).
-  [[nodiscard]] std::uint64_t badReleases() const {
-    return bad_releases_.load(std::memory_order_relaxed);
-  }
+  [[nodiscard]] std::uint64_t badReleases() const { return pool_.badReleases(); }
   // Frames dropped because the consumer held every buffer.
-  [[nodiscard]] std::uint64_t droppedNoBuffer() const {
-    return dropped_no_buffer_.load(std::memory_order_relaxed);
-  }
+  [[nodiscard]] std::uint64_t droppedNoBuffer() const { return pool_.droppedNoBuffer(); }
 
  private:
-  struct Ready {
-    // noexcept: the ring constructs every slot up front, and a nested class's default
-    // member initialisers are not known as noexcept inside the enclosing class.
-    Ready() noexcept = default;
-    Ready(int i, std::uint32_t seq, std::int64_t t_ns) noexcept
-        : index(i), sequence(seq), t_capture_ns(t_ns) {}
-    int index = -1;
-    std::uint32_t sequence = 0;
-    std::int64_t t_capture_ns = 0;
-  };
-
   const hal::Clock& clock_;
-  SleepFn sleep_for_;
   hal::CameraFormat format_;
-  std::array<Image<std::uint8_t>, kBuffers> buffers_;
-  rt::SpscRing<Ready, 8> ready_;  // simulator -> consumer
-  rt::SpscRing<int, 8> free_;     // consumer -> simulator
-  // Set from acquire() to release(): a second release of the same buffer is ignored
-  // (counted), so a consumer's bug cannot queue one buffer twice.
-  std::array<std::atomic<bool>, kBuffers> held_{};
-  std::atomic<std::uint64_t> frames_ok_{0};
-  std::atomic<std::uint64_t> bad_releases_{0};
-  std::atomic<std::uint64_t> dropped_no_buffer_{0};
+  hal::FramePool pool_;
   std::atomic<std::uint64_t> dropped_size_{0};
   std::atomic<std::uint64_t> dropped_unplugged_{0};
   std::atomic<bool> unplugged_{false};
