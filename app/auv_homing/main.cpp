@@ -50,6 +50,9 @@ int fail(const Error& e) {
 // mlockall when the configuration asks; false if it failed and real time is required.
 bool lockMemoryAsConfigured(const config::ThreadsSection& threads) {
   if (!threads.lock_memory) return true;
+  if (Status s = auv_homing::configureAllocatorForLockedMemory(); !s) {
+    std::cerr << "auv-homing: " << s.error().message << "\n";
+  }
   if (Status s = auv_homing::lockMemory(); !s) {
     std::cerr << "auv-homing: " << s.error().message << "\n";
     if (threads.require_rt) return false;

@@ -2,6 +2,7 @@
 #include "auv_homing/rt_setup.hpp"
 
 #include <linux/capability.h>
+#include <malloc.h>
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
@@ -181,6 +182,15 @@ Status lockMemory() {
   why += "; run with CAP_IPC_LOCK or LimitMEMLOCK=infinity (systemd) / ulimit -l unlimited";
   return Error{why};
 }
+
+Status configureAllocatorForLockedMemory() {
+  // mallopt returns 1 on success, 0 on error (and sets no errno).
+  if (::mallopt(M_TRIM_THRESHOLD, -1) != 1) return Error{"mallopt(M_TRIM_THRESHOLD, -1) failed"};
+  if (::mallopt(M_MMAP_MAX, 0) != 1) return Error{"mallopt(M_MMAP_MAX, 0) failed"};
+  return Status::okStatus();
+}
+
+std::optional<std::uint64_t> lockedBytes() { return statusBytes("VmLck"); }
 
 Status unlockMemory() {
   if (::munlockall() == 0) return Status::okStatus();

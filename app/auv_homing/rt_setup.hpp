@@ -1,6 +1,9 @@
 // Real-time set-up of the process and its threads: scheduling, CPU affinity, locked memory.
 #pragma once
 
+#include <cstdint>
+#include <optional>
+
 #include "auv_homing/thread_policy.hpp"
 #include "base/result.hpp"
 
@@ -24,6 +27,16 @@ Status applyThreadPolicy(const ThreadPolicy& policy);
 // unlimited". Success is checked with the kernel (VmLck in /proc/self/status): a sanitizer
 // build's mlockall is a no-op that reports success, and says so here.
 Status lockMemory();
+
+// glibc's allocator for a process whose memory is locked: freed memory stays with the
+// process (no trimming of the heap top, M_TRIM_THRESHOLD -1) and large blocks come from the
+// heap, not from their own mmap (M_MMAP_MAX 0), so that memory once faulted in and locked at
+// start-up is reused instead of handed back and faulted in again on a later allocation (a
+// page fault and a fresh lock on whatever thread allocates). Call before lockMemory().
+Status configureAllocatorForLockedMemory();
+
+// The kernel's VmLck of this process in bytes (locked memory), or nullopt if unknown.
+std::optional<std::uint64_t> lockedBytes();
 
 // munlockall() (tests; a service keeps its memory locked until it exits).
 Status unlockMemory();

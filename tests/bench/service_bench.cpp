@@ -2,7 +2,8 @@
 // paced to the wall clock in a fifth) for a fixed number of frames, as issue 6 asks: frame ->
 // thruster command latency p50/p99 for full and ROI frames, CPU per frame, and the process's
 // peak resident memory, each against its goal (p99 <= 10 ms, RSS <= 64 MB) as a ratio, and
-// the ROI frames' CPU against the full frames' of the same run.
+// the ROI frames' CPU against the full frames' of the same run; _FacingLocked runs with the
+// memory locked as on the vehicle and reports the peak VmLck against the same 64 MB goal.
 //
 //   build/release/tests/bench/service-bench                 # both worlds
 //   build/release/tests/bench/service-bench --benchmark_filter=Facing/
@@ -23,6 +24,7 @@
 #include "hal/clock.hpp"
 #include "hal/mock/mock_gpio.hpp"
 #include "homing_service.hpp"
+#include "rt_setup.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
 #include "sim_io/real_time_pacer.hpp"
@@ -59,11 +61,24 @@ constexpr int kSimNice = 10;
 
 // One real-time run of `frames` camera frames in world `world_file`, 640x480, 1000 particles,
 // with range(1) vision helper threads (0: the vision thread alone, the baseline of the run).
-void runService(benchmark::State& state, const char* world_file, int sim_nice) {
+// lock_memory: as the vehicle runs (threads.lock_memory): the allocator set for it, then
+// mlockall(MCL_CURRENT | MCL_FUTURE) before the world and the service are built; the peak
+// VmLck (sampled by the simulator's thread) is reported against the 64 MB goal. Like the RSS,
+// it is the whole process's: the simulator's renderer and the benchmark library included.
+void runService(benchmark::State& state, const char* world_file, int sim_nice,
+                bool lock_memory = false) {
   const int frames = static_cast<int>(state.range(0));
   const int helpers = static_cast<int>(state.range(1));
   for (auto _ : state) {
     resetPeakRss();
+    if (lock_memory) {
+      (void)ssl::auv_homing::configureAllocatorForLockedMemory();
+      if (ssl::Status s = ssl::auv_homing::lockMemory(); !s) {
+        state.SkipWithError(s.error().message.c_str());
+        return;
+      }
+    }
+    std::atomic<std::uint64_t> peak_locked{0};
     auto cfg = ssl::sim_io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
                                           std::string(SSL_SOURCE_DIR "/") + world_file);
     if (!cfg) {
@@ -112,9 +127,14 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice) {
       if (sim_nice != 0) (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), sim_nice);
       ssl::sim_io::RealTimePacer pacer;
       pacer.start(world.timeNs());
+      int ticks = 0;
       while (!sim_stop.load(std::memory_order_relaxed)) {
         hal.advance(2'000'000);
         (void)pacer.waitUntil(world.timeNs());
+        if (lock_memory && ++ticks % 100 == 0) {  // every 0.2 s of the run
+          const std::uint64_t now = ssl::auv_homing::lockedBytes().value_or(0);
+          if (now > peak_locked.load(std::memory_order_relaxed)) peak_locked.store(now);
+        }
       }
     });
     ssl::auv_homing::RunOptions ro;
@@ -157,6 +177,12 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice) {
     state.counters["helper_bands"] = static_cast<double>(service.helperPool().helped());
     state.counters["peak_rss_mb"] = static_cast<double>(hwm_kb) / 1024.0;
     state.counters["rss_over_goal"] = static_cast<double>(hwm_kb) / 1024.0 / kRssGoalMb;
+    if (lock_memory) {
+      const double locked_mb = static_cast<double>(peak_locked.load()) / (1024.0 * 1024.0);
+      state.counters["peak_locked_mb"] = locked_mb;
+      state.counters["locked_over_goal"] = locked_mb / kRssGoalMb;
+      (void)ssl::auv_homing::unlockMemory();
+    }
     state.SetLabel(std::to_string(width) + "x" + std::to_string(height) + ", " +
                    std::to_string(params.tracker.num_particles) + " particles");
   }
@@ -169,6 +195,10 @@ void BM_ServiceRealTime_Facing(benchmark::State& state) {
 // Experiment A's start: the vehicle facing away, searching (full frames) until it sees it.
 void BM_ServiceRealTime_Tank(benchmark::State& state) {
   runService(state, "sim/config/tank.yaml", kSimNice);
+}
+// As _Facing, with the memory locked as on the vehicle (threads.lock_memory): VmLck.
+void BM_ServiceRealTime_FacingLocked(benchmark::State& state) {
+  runService(state, "tests/integration/worlds/facing.yaml", kSimNice, true);
 }
 // As _Facing, the simulator's renderer competing with the service at the same priority.
 void BM_ServiceRealTime_FacingSimSamePriority(benchmark::State& state) {
@@ -188,6 +218,12 @@ BENCHMARK(BM_ServiceRealTime_Facing)
 BENCHMARK(BM_ServiceRealTime_Tank)
     ->ArgNames({"frames", "helpers"})
     ->Args({600, 0})
+    ->Args({600, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK(BM_ServiceRealTime_FacingLocked)
+    ->ArgNames({"frames", "helpers"})
     ->Args({600, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)

@@ -1,10 +1,14 @@
 // V4l2Camera against the kernel's vivid driver: formats, rate, buffer flow, faults, reopen.
 #include <gtest/gtest.h>
 #include <linux/videodev2.h>
+#include <time.h>
 
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <thread>
 
 #include "drivers/v4l2_camera.hpp"
 #include "vm_env.hpp"
@@ -160,6 +164,68 @@ TEST_F(V4l2Kernel, FrameRateIsNegotiatedAndKeptByTheDevice) {
   cam = open(c);
   ASSERT_TRUE(cam);
   EXPECT_DOUBLE_EQ(cam->format().frame_rate_hz, 5.0);
+}
+
+// A consumer slower than the camera (it holds each frame 2.5 periods): with newest_frame it
+// is handed the latest capture each time and the backlog is given back unread (counted);
+// without, it works through the backlog and every frame it sees is buffer_count-ish periods
+// old. Judged against each other in the same VM, so the emulator's speed does not matter.
+struct SlowConsumer {
+  double mean_age_ms = 0.0;  // capture -> acquire, frames 4..12
+  std::uint64_t dropped_stale = 0;
+  bool increasing = true;
+};
+
+SlowConsumer slowConsumer(V4l2Camera& cam) {
+  SlowConsumer out;
+  std::uint32_t last_seq = 0;
+  double sum = 0.0;
+  int n = 0;
+  for (int i = 0; i < 12; ++i) {
+    CameraFrame f;
+    if (cam.acquire(2 * kSecond, f) != IoResult::kOk) {
+      ADD_FAILURE() << "frame " << i;
+      return out;
+    }
+    timespec ts{};
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    const std::int64_t now = ts.tv_sec * kSecond + ts.tv_nsec;
+    if (i > 0 && f.sequence <= last_seq) out.increasing = false;
+    last_seq = f.sequence;
+    if (i >= 3) {
+      sum += 1e-6 * static_cast<double>(now - f.t_capture_ns);
+      ++n;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // 2.5 periods at 25 fps
+    cam.release(f);
+  }
+  out.mean_age_ms = sum / n;
+  out.dropped_stale = cam.stats().dropped_stale;
+  return out;
+}
+
+TEST_F(V4l2Kernel, ASlowConsumerGetsTheNewestFrameNotTheBacklog) {
+  V4l2CameraConfig c = config(V4L2_PIX_FMT_GREY);
+  c.frame_rate_hz = 25.0;
+  c.buffer_count = 4;
+  c.newest_frame = false;
+  auto oldest_first = open(c);
+  ASSERT_TRUE(oldest_first);
+  const SlowConsumer backlog = slowConsumer(*oldest_first);
+  oldest_first.reset();
+  c.newest_frame = true;
+  auto newest = open(c);
+  ASSERT_TRUE(newest);
+  const SlowConsumer fresh = slowConsumer(*newest);
+  std::printf(
+      "slow consumer (100 ms per 40 ms frame, 4 buffers): mean frame age %.1f ms oldest "
+      "first, %.1f ms newest first (%llu frames skipped)\n",
+      backlog.mean_age_ms, fresh.mean_age_ms, static_cast<unsigned long long>(fresh.dropped_stale));
+  EXPECT_TRUE(backlog.increasing);
+  EXPECT_TRUE(fresh.increasing);
+  EXPECT_EQ(backlog.dropped_stale, 0u);
+  EXPECT_GT(fresh.dropped_stale, 0u);
+  EXPECT_LT(fresh.mean_age_ms, 0.5 * backlog.mean_age_ms);
 }
 
 TEST_F(V4l2Kernel, RefusedFormatsAndSizesAreClearErrors) {

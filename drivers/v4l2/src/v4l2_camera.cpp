@@ -398,6 +398,25 @@ hal::IoResult V4l2Camera::deliver(Buffer& b, std::uint32_t index, const void* v4
   return hal::IoResult::kOk;
 }
 
+// Called with a buffer just dequeued: while the driver has a newer one ready, the older goes
+// back to the camera unread (before any conversion: a skipped MJPEG frame costs no decode).
+// Non-blocking: the fd is O_NONBLOCK, so "nothing newer" is EAGAIN at once. Any other error
+// ends the skip; the next DQBUF meets it again and handles it.
+void V4l2Camera::skipToNewest(void* v4l2_buf) {
+  auto& b = *static_cast<v4l2_buffer*>(v4l2_buf);
+  for (;;) {
+    v4l2_buffer next{};
+    next.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+    next.memory = V4L2_MEMORY_MMAP;
+    if (device_->ioctl(VIDIOC_DQBUF, &next) != 0) return;
+    if (next.index >= current_->buffers.size()) return;
+    current_->buffers[next.index].queued = false;
+    if (const int q = queue(b.index); q < 0) stats_.last_errno = -q;  // shows at the next DQBUF
+    ++stats_.dropped_stale;
+    b = next;
+  }
+}
+
 hal::IoResult V4l2Camera::acquire(std::int64_t timeout_ns, hal::CameraFrame& frame) {
   std::int64_t now_ns = monoNs();
   const std::int64_t deadline_ns = now_ns + std::max<std::int64_t>(timeout_ns, 0);
@@ -418,8 +437,9 @@ hal::IoResult V4l2Camera::acquire(std::int64_t timeout_ns, hal::CameraFrame& fra
     b.memory = V4L2_MEMORY_MMAP;
     const int r = device_->ioctl(VIDIOC_DQBUF, &b);
     if (r == 0 && b.index < current_->buffers.size()) {
+      current_->buffers[b.index].queued = false;
+      if (config_.newest_frame) skipToNewest(&b);
       Buffer& buf = current_->buffers[b.index];
-      buf.queued = false;
       const hal::IoResult d = deliver(buf, b.index, &b, frame);
       if (d == hal::IoResult::kOk) return d;
       // Dropped: straight back to the camera.

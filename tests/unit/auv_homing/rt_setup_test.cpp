@@ -232,10 +232,13 @@ long lockedKb() {
 }
 
 TEST(RtSetup, LockMemoryLocksOrSaysWhy) {
+  ASSERT_TRUE(configureAllocatorForLockedMemory().ok());
   const Status s = lockMemory();
   std::cout << "[rt_setup] mlockall: " << (s.ok() ? "locked" : s.error().message) << "\n";
   if (s.ok()) {
     EXPECT_GT(lockedKb(), 0);
+    ASSERT_TRUE(lockedBytes().has_value());
+    EXPECT_EQ(*lockedBytes() / 1024, static_cast<std::uint64_t>(lockedKb()));
     ASSERT_TRUE(unlockMemory().ok());
     EXPECT_EQ(lockedKb(), 0);
   } else {

@@ -29,6 +29,11 @@ struct V4l2CameraConfig {
   // mmap buffers: one with the consumer, one being filled, the rest absorb the consumer's
   // jitter. The driver may give more (never fewer than 2 is accepted).
   int buffer_count = 4;
+  // acquire() hands out the newest captured frame: the older ones already queued are given
+  // straight back to the camera (counted in V4l2CameraStats::dropped_stale), so a consumer
+  // that overran its frame period gets the present, not buffer_count periods of backlog.
+  // false: the oldest first, every frame (a recorder that must not lose any).
+  bool newest_frame = true;
   // Manual exposure (V4L2_CID_EXPOSURE_ABSOLUTE, in 100 us units) and gain (V4L2_CID_GAIN);
   // unset: the camera's automatic or current setting. Set but missing on the camera: create()
   // fails with a message saying so.
@@ -57,6 +62,7 @@ struct V4l2CameraStats {
   std::uint64_t disconnects = 0;      // ENODEV (unplugged) or a fatal stream error
   std::uint64_t reopen_failures = 0;  // reopen attempts that failed (back-off grows)
   std::uint64_t stale_releases = 0;   // releases of frames from before a reopen
+  std::uint64_t dropped_stale = 0;    // captured frames skipped for a newer one (newest_frame)
   int last_errno = 0;                 // the errno of the last failure
 };
 
@@ -99,6 +105,7 @@ class V4l2Camera final : public hal::Camera {
   hal::IoResult deliver(Buffer& b, std::uint32_t index, const void* v4l2_buf,
                         hal::CameraFrame& frame);
   int queue(std::uint32_t index);
+  void skipToNewest(void* v4l2_buf);
 
   enum class State : std::uint8_t { kStreaming, kStopped, kDisconnected };
 
