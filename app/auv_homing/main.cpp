@@ -97,6 +97,10 @@ int run(const Options& o) {
     printConfigCheck(startup);
     return 0;
   }
+  // Before any thread starts (the HAL's, the recorder's, the service's): see rt_setup.hpp.
+  if (Status st = auv_homing::setThreadStackSize(auv_homing::kServiceThreadStackBytes); !st) {
+    std::cerr << "auv-homing: " << st.error().message << "\n";
+  }
   if (!lockMemoryAsConfigured(cfg.threads)) return 1;
 
   // The HAL, the recording taps on it, the service on them.

@@ -187,10 +187,34 @@ Status configureAllocatorForLockedMemory() {
   // mallopt returns 1 on success, 0 on error (and sets no errno).
   if (::mallopt(M_TRIM_THRESHOLD, -1) != 1) return Error{"mallopt(M_TRIM_THRESHOLD, -1) failed"};
   if (::mallopt(M_MMAP_MAX, 0) != 1) return Error{"mallopt(M_MMAP_MAX, 0) failed"};
+  if (::mallopt(M_ARENA_MAX, 1) != 1) return Error{"mallopt(M_ARENA_MAX, 1) failed"};
+  return Status::okStatus();
+}
+
+Status setThreadStackSize(std::size_t bytes) {
+  pthread_attr_t attr;
+  if (int e = ::pthread_attr_init(&attr); e != 0) {
+    return Error{"pthread_attr_init: " + drivers::errnoText(e)};
+  }
+  int e = ::pthread_attr_setstacksize(&attr, bytes);
+  if (e == 0) e = ::pthread_setattr_default_np(&attr);
+  ::pthread_attr_destroy(&attr);
+  if (e != 0) {
+    return Error{"thread stack size " + std::to_string(bytes) + " B: " + drivers::errnoText(e)};
+  }
   return Status::okStatus();
 }
 
 std::optional<std::uint64_t> lockedBytes() { return statusBytes("VmLck"); }
+
+std::optional<std::uint64_t> lockedResidentBytes() {
+  std::ifstream rollup("/proc/self/smaps_rollup");
+  std::string line;
+  while (std::getline(rollup, line)) {
+    if (line.rfind("Locked:", 0) == 0) return std::stoull(line.substr(7)) * 1024U;
+  }
+  return std::nullopt;
+}
 
 Status unlockMemory() {
   if (::munlockall() == 0) return Status::okStatus();

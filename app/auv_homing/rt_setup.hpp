@@ -1,6 +1,7 @@
 // Real-time set-up of the process and its threads: scheduling, CPU affinity, locked memory.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 
@@ -32,11 +33,24 @@ Status lockMemory();
 // process (no trimming of the heap top, M_TRIM_THRESHOLD -1) and large blocks come from the
 // heap, not from their own mmap (M_MMAP_MAX 0), so that memory once faulted in and locked at
 // start-up is reused instead of handed back and faulted in again on a later allocation (a
-// page fault and a fresh lock on whatever thread allocates). Call before lockMemory().
+// page fault and a fresh lock on whatever thread allocates); and one arena (M_ARENA_MAX 1):
+// each thread's own arena reserves 64 MiB, which MCL_FUTURE counts against RLIMIT_MEMLOCK,
+// and the service's threads allocate only at start-up, so they have nothing to contend for.
+// Call before lockMemory().
 Status configureAllocatorForLockedMemory();
 
-// The kernel's VmLck of this process in bytes (locked memory), or nullopt if unknown.
+// The stack size of every thread created from now on (std::thread included:
+// pthread_setattr_default_np). glibc's default is RLIMIT_STACK, 8 MiB: under mlockall every
+// thread's whole stack is faulted in and locked, 8 MiB of RAM per thread for a few KiB used.
+inline constexpr std::size_t kServiceThreadStackBytes = 512 * 1024;
+Status setThreadStackSize(std::size_t bytes);
+
+// The kernel's VmLck of this process in bytes (locked memory), or nullopt if unknown. It
+// counts locked mappings whole, resident or not (a malloc arena's reserve, a stack's guard):
+// lockedResidentBytes() is the RAM they hold.
 std::optional<std::uint64_t> lockedBytes();
+// The locked pages actually in RAM (the "Locked:" line of /proc/self/smaps_rollup).
+std::optional<std::uint64_t> lockedResidentBytes();
 
 // munlockall() (tests; a service keeps its memory locked until it exits).
 Status unlockMemory();

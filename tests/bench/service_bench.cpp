@@ -73,12 +73,14 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice,
     resetPeakRss();
     if (lock_memory) {
       (void)ssl::auv_homing::configureAllocatorForLockedMemory();
+      (void)ssl::auv_homing::setThreadStackSize(ssl::auv_homing::kServiceThreadStackBytes);
       if (ssl::Status s = ssl::auv_homing::lockMemory(); !s) {
         state.SkipWithError(s.error().message.c_str());
         return;
       }
     }
     std::atomic<std::uint64_t> peak_locked{0};
+    std::atomic<std::uint64_t> peak_locked_resident{0};
     auto cfg = ssl::sim_io::loadSimConfig(SSL_SOURCE_DIR "/sim/config/starbug.yaml",
                                           std::string(SSL_SOURCE_DIR "/") + world_file);
     if (!cfg) {
@@ -134,6 +136,10 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice,
         if (lock_memory && ++ticks % 100 == 0) {  // every 0.2 s of the run
           const std::uint64_t now = ssl::auv_homing::lockedBytes().value_or(0);
           if (now > peak_locked.load(std::memory_order_relaxed)) peak_locked.store(now);
+          const std::uint64_t ram = ssl::auv_homing::lockedResidentBytes().value_or(0);
+          if (ram > peak_locked_resident.load(std::memory_order_relaxed)) {
+            peak_locked_resident.store(ram);
+          }
         }
       }
     });
@@ -178,10 +184,15 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice,
     state.counters["peak_rss_mb"] = static_cast<double>(hwm_kb) / 1024.0;
     state.counters["rss_over_goal"] = static_cast<double>(hwm_kb) / 1024.0 / kRssGoalMb;
     if (lock_memory) {
-      const double locked_mb = static_cast<double>(peak_locked.load()) / (1024.0 * 1024.0);
-      state.counters["peak_locked_mb"] = locked_mb;
-      state.counters["locked_over_goal"] = locked_mb / kRssGoalMb;
+      // VmLck counts locked mappings whole (malloc's reserves included); the resident figure
+      // is the RAM locked, the one the goal is about.
+      const double mib = 1024.0 * 1024.0;
+      const double ram_mb = static_cast<double>(peak_locked_resident.load()) / mib;
+      state.counters["peak_vmlck_mb"] = static_cast<double>(peak_locked.load()) / mib;
+      state.counters["peak_locked_ram_mb"] = ram_mb;
+      state.counters["locked_ram_over_goal"] = ram_mb / kRssGoalMb;
       (void)ssl::auv_homing::unlockMemory();
+      (void)ssl::auv_homing::setThreadStackSize(8 * 1024 * 1024);  // glibc's default again
     }
     state.SetLabel(std::to_string(width) + "x" + std::to_string(height) + ", " +
                    std::to_string(params.tracker.num_particles) + " particles");

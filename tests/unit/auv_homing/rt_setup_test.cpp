@@ -231,6 +231,21 @@ long lockedKb() {
   return -1;
 }
 
+TEST(RtSetup, ThreadsCreatedAfterwardsGetTheStackSizeAsked) {
+  ASSERT_TRUE(setThreadStackSize(kServiceThreadStackBytes).ok());
+  std::size_t seen = 0;
+  std::thread t([&] {
+    pthread_attr_t attr;
+    ASSERT_EQ(pthread_getattr_np(pthread_self(), &attr), 0);
+    ASSERT_EQ(pthread_attr_getstacksize(&attr, &seen), 0);
+    pthread_attr_destroy(&attr);
+  });
+  t.join();
+  EXPECT_EQ(seen, kServiceThreadStackBytes);
+  EXPECT_FALSE(setThreadStackSize(1).ok()) << "below PTHREAD_STACK_MIN: refused, with the size";
+  ASSERT_TRUE(setThreadStackSize(8 * 1024 * 1024).ok());  // glibc's default, for the others
+}
+
 TEST(RtSetup, LockMemoryLocksOrSaysWhy) {
   ASSERT_TRUE(configureAllocatorForLockedMemory().ok());
   const Status s = lockMemory();
