@@ -1,6 +1,7 @@
 // LoopTimer: the fixed grid, the skip catch-up policy and the deadline statistics.
 #include "rt/loop_timer.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace ssl::rt {
@@ -10,6 +11,8 @@ void DeadlineStats::merge(const DeadlineStats& other) noexcept {
   skipped_cycles += other.skipped_cycles;
   overruns += other.overruns;
   early_wakeups += other.early_wakeups;
+  late_starts += other.late_starts;
+  worst_lateness_ns = std::max(worst_lateness_ns, other.worst_lateness_ns);
   wake_latency.merge(other.wake_latency);
   execution.merge(other.execution);
 }
@@ -37,13 +40,17 @@ CycleTiming LoopTimer::beginCycle(std::int64_t now_ns) noexcept {
   c.scheduled_ns = next_ns_;
   if (now_ns < next_ns_) {
     ++stats_.early_wakeups;
-  } else if (now_ns - next_ns_ >= period_ns_) {
+  } else {
+    stats_.worst_lateness_ns = std::max(stats_.worst_lateness_ns, now_ns - next_ns_);
+  }
+  if (now_ns - next_ns_ >= period_ns_) {
     // Skip policy: run the latest grid point not after now.
     const auto behind = static_cast<std::uint64_t>((now_ns - next_ns_) / period_ns_);
     c.skipped = behind;
     c.cycle += behind;
     c.scheduled_ns += static_cast<std::int64_t>(behind) * period_ns_;
     stats_.skipped_cycles += behind;
+    ++stats_.late_starts;
   }
   c.deadline_ns = c.scheduled_ns + period_ns_;
   c.lateness_ns = now_ns > c.scheduled_ns ? now_ns - c.scheduled_ns : 0;

@@ -14,8 +14,16 @@ struct DeadlineStats {
   std::uint64_t skipped_cycles = 0;  // grid cycles never run: the loop woke a period or more late
   std::uint64_t overruns = 0;        // cycles whose work ended after their deadline
   std::uint64_t early_wakeups = 0;   // beginCycle before the cycle's scheduled time
-  LatencyHistogram wake_latency;     // start of the work - scheduled time (ns)
-  LatencyHistogram execution;        // end of the work - start of the work (ns)
+  // Cycles that started a period or more after the grid point that was due (each skipped
+  // one or more grid points): the loop's overruns as a thread sees them, whatever made it
+  // late (its own work, the scheduler, a stall).
+  std::uint64_t late_starts = 0;
+  // The worst of (start of a cycle - the grid point that was due), ns: before the skip, so a
+  // loop that woke 3.5 periods late reports 3.5 periods (wake_latency holds the lateness
+  // against the grid point that ran instead, under a period).
+  std::int64_t worst_lateness_ns = 0;
+  LatencyHistogram wake_latency;  // start of the work - scheduled time (ns)
+  LatencyHistogram execution;     // end of the work - start of the work (ns)
 
   void merge(const DeadlineStats& other) noexcept;
 };

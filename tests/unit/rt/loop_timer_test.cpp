@@ -122,6 +122,35 @@ TEST(LoopTimer, BeginWithoutStartStartsTheGridThereAndEndWithoutBeginIsIgnored) 
   EXPECT_EQ(t.stats().execution.count(), 0U);
 }
 
+// A late start is a cycle that began a period or more after the grid point that was due; its
+// lateness is measured from that grid point (before the skip), and the worst one is kept.
+TEST(LoopTimer, LateStartsAndTheWorstLatenessAreCounted) {
+  LoopTimer t = makeTimer(10 * kMs);
+  t.start(0);
+  t.beginCycle(0);
+  t.endCycle(1 * kMs);
+  t.beginCycle(13 * kMs);  // 3 ms late: late, but not a late start
+  t.endCycle(14 * kMs);
+  EXPECT_EQ(t.stats().late_starts, 0U);
+  EXPECT_EQ(t.stats().worst_lateness_ns, 3 * kMs);
+  t.beginCycle(55 * kMs);  // due at 20 ms: 35 ms late, 3 grid points skipped
+  t.endCycle(56 * kMs);
+  t.beginCycle(60 * kMs);  // on time again
+  t.endCycle(61 * kMs);
+  t.beginCycle(72 * kMs);  // 2 ms late
+  EXPECT_EQ(t.stats().late_starts, 1U);
+  EXPECT_EQ(t.stats().skipped_cycles, 3U);
+  EXPECT_EQ(t.stats().worst_lateness_ns, 35 * kMs);
+  EXPECT_EQ(t.stats().wake_latency.maxNs(), 5 * kMs);  // against the grid point that ran (50)
+  // An early wake-up is not lateness.
+  LoopTimer e = makeTimer(10 * kMs);
+  e.start(0);
+  e.beginCycle(0);
+  e.beginCycle(4 * kMs);
+  EXPECT_EQ(e.stats().worst_lateness_ns, 0);
+  EXPECT_EQ(e.stats().late_starts, 0U);
+}
+
 TEST(DeadlineStats, MergeAddsCountersAndHistograms) {
   LoopTimer a = makeTimer(10 * kMs);
   LoopTimer b = makeTimer(10 * kMs);
@@ -136,6 +165,8 @@ TEST(DeadlineStats, MergeAddsCountersAndHistograms) {
   EXPECT_EQ(s.cycles, 3U);
   EXPECT_EQ(s.overruns, 1U);
   EXPECT_EQ(s.skipped_cycles, 3U);
+  EXPECT_EQ(s.late_starts, 1U);
+  EXPECT_EQ(s.worst_lateness_ns, 30 * kMs);  // b's second cycle: due at 10 ms, began at 40
   EXPECT_EQ(s.execution.count(), 3U);
   EXPECT_EQ(s.execution.maxNs(), 12 * kMs);
 }
