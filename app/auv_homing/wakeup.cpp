@@ -20,6 +20,13 @@ std::uint32_t* word(std::atomic<std::uint32_t>& a) {
   return reinterpret_cast<std::uint32_t*>(&a);  // NOLINT(*-reinterpret-cast): the futex ABI
 }
 
+timespec timespecOf(std::int64_t ns) {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(ns / 1'000'000'000);
+  ts.tv_nsec = static_cast<long>(ns % 1'000'000'000);
+  return ts;
+}
+
 }  // namespace
 
 void Wakeup::notify() noexcept {
@@ -36,9 +43,7 @@ bool Wakeup::waitFor(std::uint32_t seen, std::int64_t timeout_ns) noexcept {
   bool timed_out = false;
   waiters_.fetch_add(1, std::memory_order_seq_cst);
   if (seq_.load(std::memory_order_seq_cst) == seen) {
-    timespec ts{};
-    ts.tv_sec = static_cast<time_t>(timeout_ns / 1'000'000'000);
-    ts.tv_nsec = static_cast<long>(timeout_ns % 1'000'000'000);
+    const timespec ts = timespecOf(timeout_ns);
     // The kernel sleeps only if the word still holds `seen` (no lost wake-up); EAGAIN,
     // EINTR and ETIMEDOUT all mean "look again", which the caller does.
     const long r = syscall(SYS_futex, word(seq_), FUTEX_WAIT_PRIVATE, seen, &ts, nullptr, 0);
@@ -46,6 +51,30 @@ bool Wakeup::waitFor(std::uint32_t seen, std::int64_t timeout_ns) noexcept {
   }
   waiters_.fetch_sub(1, std::memory_order_seq_cst);
   return !timed_out;
+}
+
+bool Wakeup::waitUntil(std::uint32_t seen, std::int64_t deadline_ns) noexcept {
+  if (seq_.load(std::memory_order_seq_cst) != seen) return true;
+  // A deadline before the epoch would be an invalid timespec (EINVAL): it has passed anyway.
+  if (deadline_ns <= 0 || deadline_ns <= monotonicNowNs()) return false;
+  bool timed_out = false;
+  waiters_.fetch_add(1, std::memory_order_seq_cst);
+  if (seq_.load(std::memory_order_seq_cst) == seen) {
+    const timespec ts = timespecOf(deadline_ns);
+    // FUTEX_WAIT_BITSET takes an absolute timeout on CLOCK_MONOTONIC (no FUTEX_CLOCK_REALTIME);
+    // the same "look again" on EAGAIN and EINTR as waitFor.
+    const long r = syscall(SYS_futex, word(seq_), FUTEX_WAIT_BITSET_PRIVATE, seen, &ts, nullptr,
+                           FUTEX_BITSET_MATCH_ANY);
+    timed_out = r != 0 && errno == ETIMEDOUT;
+  }
+  waiters_.fetch_sub(1, std::memory_order_seq_cst);
+  return !timed_out;
+}
+
+std::int64_t monotonicNowNs() noexcept {
+  timespec ts{};
+  (void)clock_gettime(CLOCK_MONOTONIC, &ts);  // cannot fail with a valid clock id and pointer
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
 }  // namespace ssl::auv_homing

@@ -31,9 +31,20 @@ class Wakeup {
   // false only when the whole timeout passed with no notify.
   bool waitFor(std::uint32_t seen, std::int64_t timeout_ns) noexcept;
 
+  // Returns once value() != seen, or at deadline_ns on CLOCK_MONOTONIC (absolute), or on a
+  // spurious wake-up: false only when the deadline passed with no notify (at once if it
+  // already has). A fixed-rate loop sleeps on its next grid point with this: an absolute
+  // deadline does not move with the time the thread took to get here, so the period does not
+  // drift (FUTEX_WAIT_BITSET, whose timeout is absolute, with FUTEX_BITSET_MATCH_ANY so that
+  // notify()'s plain FUTEX_WAKE wakes it).
+  bool waitUntil(std::uint32_t seen, std::int64_t deadline_ns) noexcept;
+
  private:
   std::atomic<std::uint32_t> seq_{0};
   std::atomic<std::uint32_t> waiters_{0};
 };
+
+// CLOCK_MONOTONIC now, ns: the time base of waitUntil's deadline.
+[[nodiscard]] std::int64_t monotonicNowNs() noexcept;
 
 }  // namespace ssl::auv_homing
