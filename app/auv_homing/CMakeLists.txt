@@ -3,6 +3,7 @@
 find_package(Threads REQUIRED)
 add_library(ssl_homing_service
   homing_service.cpp
+  liveness_monitor.cpp
   service_params.cpp
   service_runner.cpp
   sim_params.cpp

@@ -46,3 +46,9 @@ ssl_add_test(ssl_status_light_test
   SOURCES status_light_test.cpp
   LIBS ssl::homing_service ssl::hal_mock
   LABELS unit)
+
+# The watchdog's liveness rule on hand-made heartbeat samples (no thread, time passed in).
+ssl_add_test(ssl_liveness_monitor_test
+  SOURCES liveness_monitor_test.cpp
+  LIBS ssl::homing_service
+  LABELS unit)
