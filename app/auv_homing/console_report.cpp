@@ -86,6 +86,28 @@ void printSummary(const auv_homing::HomingService& s, const auv_homing::RunSumma
       ms(st.vision_cpu_full_ns.percentileNs(0.5)), ms(st.vision_cpu_full_ns.percentileNs(0.99)),
       ms(st.vision_cpu_roi_ns.percentileNs(0.5)), ms(st.vision_cpu_roi_ns.percentileNs(0.99)),
       ms(st.tracker_cpu_ns.percentileNs(0.5)), ms(st.tracker_cpu_ns.percentileNs(0.99)));
+  // The fixed-rate loops (real time: both; lock-step: control only, CAN runs every tick).
+  auto loop = [&](const char* name, const rt::DeadlineStats& d) {
+    std::printf(
+        "%s %llu cycles, %llu started a period or more late (%llu periods skipped), worst "
+        "lateness %.2f ms, wake p99 %.3f ms, %llu overran their deadline",
+        name, static_cast<unsigned long long>(d.cycles),
+        static_cast<unsigned long long>(d.late_starts),
+        static_cast<unsigned long long>(d.skipped_cycles), ms(d.worst_lateness_ns),
+        ms(d.wake_latency.percentileNs(0.99)), static_cast<unsigned long long>(d.overruns));
+  };
+  std::printf("auv-homing: loop deadlines:");
+  loop(" control", st.control_loop);
+  if (st.can_loop.cycles > 0) loop("; can", st.can_loop);
+  std::printf("\n");
+  std::printf(
+      "auv-homing: watchdog: %llu keep-alives; stalls (live -> stalled) vision %llu, tracker "
+      "%llu, control %llu, can %llu\n",
+      static_cast<unsigned long long>(run.keepalives),
+      static_cast<unsigned long long>(run.stalls[0]),
+      static_cast<unsigned long long>(run.stalls[1]),
+      static_cast<unsigned long long>(run.stalls[2]),
+      static_cast<unsigned long long>(run.stalls[3]));
   if (s.helperThreads() > 0) {
     // Whether the helpers help: each full frame's coarse pass is kCoarseBands bands (none in
     // lock-step, which starts no helper threads).

@@ -114,6 +114,8 @@ HomingService::~HomingService() {
 }
 
 bool HomingService::visionStep(std::int64_t timeout_ns, std::int64_t /*now_ns*/) {
+  // Whether a frame came or not: the thread is alive (a silent camera is the failsafe's).
+  heartbeats_.beat(ServiceThread::kVision);
   hal::CameraFrame frame;
   const hal::IoResult got = io_.camera->acquire(timeout_ns, frame);
   if (got != hal::IoResult::kOk) {
@@ -173,12 +175,17 @@ bool HomingService::visionStep(std::int64_t timeout_ns, std::int64_t /*now_ns*/)
   o.t_done_ns = t1;
   (full ? stats_.vision_full_ns : stats_.vision_roi_ns).record(t1 - t0);
   (full ? stats_.vision_cpu_full_ns : stats_.vision_cpu_roi_ns).record(threadCpuNs() - cpu0);
-  if (!observations_.tryPush(o)) ++stats_.observations_dropped;
+  if (observations_.tryPush(o)) {
+    heartbeats_.observationPushed();
+  } else {
+    ++stats_.observations_dropped;
+  }
   tracker_wake_.notify();
   return true;
 }
 
 bool HomingService::trackerStep() {
+  heartbeats_.beat(ServiceThread::kTracker);
   bool did = false;
   AttitudeSample a;
   while (attitudes_.tryPop(&a)) {
@@ -204,6 +211,7 @@ bool HomingService::trackerStep() {
     out.full_frame = o->full_frame;
     out.sequence = o->sequence;
     observations_.popFront();
+    heartbeats_.observationConsumed();
     (void)estimate_for_control_.write(out);
     (void)estimate_for_vision_.write(out);
     estimate_seq_.fetch_add(1, std::memory_order_release);
@@ -219,6 +227,7 @@ bool HomingService::estimatePending() const {
 }
 
 void HomingService::controlStep(std::int64_t now_ns, std::uint64_t deadline_misses) {
+  heartbeats_.beat(ServiceThread::kControl);
   last_estimate_generation_ = estimate_seq_.load(std::memory_order_acquire);
   (void)sensors_for_control_.update();
   const SensorSnapshot& s = sensors_for_control_.read();
@@ -290,6 +299,7 @@ void HomingService::controlStep(std::int64_t now_ns, std::uint64_t deadline_miss
 }
 
 void HomingService::canStep(std::int64_t now_ns) {
+  heartbeats_.beat(ServiceThread::kCan);
   (void)node_->poll(now_ns);
   hal::ImuSample is;
   while (imu_->pop(is)) {

@@ -24,8 +24,10 @@
 #include "hal/vehicle/leak_sensor.hpp"
 #include "hal/vehicle/lights.hpp"
 #include "hal/vehicle/thrusters.hpp"
+#include "heartbeats.hpp"
 #include "helper_pool.hpp"
 #include "rt/latency_histogram.hpp"
+#include "rt/loop_timer.hpp"
 #include "rt/spsc_ring.hpp"
 #include "rt/triple_buffer.hpp"
 #include "service_messages.hpp"
@@ -85,6 +87,12 @@ struct ServiceStats {
   rt::LatencyHistogram vision_cpu_full_ns;
   rt::LatencyHistogram vision_cpu_roi_ns;
   rt::LatencyHistogram tracker_cpu_ns;
+  // The fixed-rate loops' deadlines (rt::LoopTimer): late_starts are the cycles that started
+  // a period or more late (the thread's overruns), worst_lateness_ns the worst of them. Set
+  // by the runner when its threads have stopped (recordLoopStats); the CAN loop's only in
+  // real time (lock-step runs CAN on every tick, with no timer of its own).
+  rt::DeadlineStats control_loop;
+  rt::DeadlineStats can_loop;
 };
 
 // The program's work. One step function per thread; each is called by exactly one thread
@@ -135,6 +143,16 @@ class HomingService {
   [[nodiscard]] int helperThreads() const { return params_.vision.helper_threads; }
   [[nodiscard]] HelperPool& helperPool() { return helpers_; }
   [[nodiscard]] const HelperPool& helperPool() const { return helpers_; }
+
+  // Each step function beats its thread's counter once per call (visionStep also when no
+  // frame came); the vision and tracker steps count the observations handed over and taken.
+  // Read by the liveness monitor, from any thread.
+  [[nodiscard]] const Heartbeats& heartbeats() const { return heartbeats_; }
+  // The runner's loop timing, once its threads have stopped (see ServiceStats).
+  void recordLoopStats(const rt::DeadlineStats& control, const rt::DeadlineStats& can) {
+    stats_.control_loop = control;
+    stats_.can_loop = can;
+  }
 
   [[nodiscard]] const ServiceStats& stats() const { return stats_; }
   [[nodiscard]] control::HomingState state() const { return state_.load(); }
@@ -201,6 +219,7 @@ class HomingService {
   Wakeup tracker_wake_;                         // vision -> tracker: an observation was pushed
   Wakeup control_wake_;                         // tracker -> control: an estimate was published
   Wakeup can_wake_;                             // control -> CAN: a demand was published
+  Heartbeats heartbeats_;                       // each thread's, for the liveness monitor
 
   ServiceStats stats_;
 };

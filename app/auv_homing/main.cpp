@@ -9,6 +9,7 @@
 //   attach_recording.cpp      --record: taps between the service and its camera and bus
 //   run_mode.cpp              the run: lock-step, or the service's threads in real time
 //   console_report.cpp        what it prints: the start, the state changes, the exit summary
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <ctime>
@@ -84,6 +85,24 @@ std::optional<Eigen::Vector3d> trueTarget(const sim::SimWorld* world) {
   return world->truth().target_in_body_m;
 }
 
+// systemd's READY=1 and WATCHDOG=1 through the runner's liveness monitor: the keep-alive
+// every quarter of WatchdogSec (three in a row may be withheld by a short stall before
+// systemd acts), every 500 ms outside systemd's watchdog (a no-op without NOTIFY_SOCKET); the
+// budgets from the camera's frame rate, the control period and the CAN thread's period.
+void configureWatchdog(RunOptions& ro, const HalBundle& bundle) {
+  ro.on_ready = [] { (void)systemd::ready(); };
+  ro.on_keepalive = [] { (void)systemd::watchdog(); };
+  if (const std::optional<std::int64_t> w = systemd::watchdogIntervalNs()) {
+    ro.keepalive_period_ns = std::max<std::int64_t>(*w / 4, 1);
+  }
+  const double fps = bundle.io.camera->format().frame_rate_hz;
+  // A camera that does not say (0) is taken as 10 fps: a generous budget rather than none.
+  const auto frame_ns = static_cast<std::int64_t>(1e9 / (fps > 0.0 ? fps : 10.0));
+  ro.liveness =
+      livenessBudgetsFor(frame_ns, kVisionAcquireTimeoutNs,
+                         static_cast<std::int64_t>(1e9 / ro.control_rate_hz), ro.can_period_ns);
+}
+
 int run(const Options& o) {
   // The configuration.
   Result<Startup> loaded = loadStartup(o);
@@ -127,13 +146,12 @@ int run(const Options& o) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
 
-  // The run: each controller record is a state-change line, a telemetry row and a watchdog
-  // feed; each service thread gets its configured policy.
+  // The run: each controller record is a state-change line and a telemetry row; each service
+  // thread gets its configured policy; systemd hears READY=1 once every thread has run and
+  // WATCHDOG=1 while they all advance (the runner's liveness monitor, in this thread).
   control::HomingState last = control::HomingState::kSearch;
   const std::int64_t t0 = clock.nowNs();
   std::atomic<bool> rt_failed{false};
-  const hal::SteadyClock steady;
-  std::int64_t last_watchdog_ns = 0;
   auv_homing::RunOptions ro;
   ro.control_rate_hz = 1.0 / startup.params.controller.period_s;
   ro.duration_ns = static_cast<std::int64_t>(cfg.sim.duration_s * 1e9);
@@ -150,13 +168,8 @@ int run(const Options& o) {
         telemetry.reset();
       }
     }
-    // The watchdog is fed while the controller produces records: a stalled loop stops it.
-    const std::int64_t now = steady.nowNs();
-    if (now - last_watchdog_ns > 500'000'000) {
-      (void)auv_homing::systemd::watchdog();
-      last_watchdog_ns = now;
-    }
   };
+  configureWatchdog(ro, bundle);
   ro.on_thread_start = [&](const char* name) {
     if (Status st = auv_homing::applyThreadPolicy(threadPolicyOf(cfg.threads, name)); !st) {
       std::cerr << "auv-homing: " << st.error().message << "\n";
@@ -167,7 +180,6 @@ int run(const Options& o) {
     }
   };
   if (!o.quiet) printStart(o, startup, bundle, ro.duration_ns, recorder);
-  (void)auv_homing::systemd::ready();
   const auv_homing::RunSummary summary =
       runMode(homing, bundle, startup.lockstep, ro, g_stop, recorder);
   (void)auv_homing::systemd::stopping();
