@@ -16,6 +16,13 @@ ssl_add_test(ssl_homing_service_threads_test
   LIBS ssl::homing_service ssl::hal_mock ssl::sim_io
   LABELS tsan)
 
+# The watchdog proves the whole loop: each thread stalled in turn stops WATCHDOG=1 (sent to a
+# socket the test owns); READY=1 only after every thread ran. Threads: label tsan.
+ssl_add_test(ssl_watchdog_threads_test
+  SOURCES watchdog_threads_test.cpp
+  LIBS ssl::homing_service ssl::hal_mock ssl::sim_io
+  LABELS tsan)
+
 # The failsafes through the whole service on the simulator: one fault injected per test.
 ssl_add_test(ssl_failsafe_sim_test
   SOURCES failsafe_sim_test.cpp
