@@ -4,11 +4,12 @@
 // WATCHDOG=1 stops within one watchdog period and resumes once the thread runs again; READY=1
 // waits until every thread has run once. Label tsan: ThreadSanitizer runs it in CI.
 //
-// Timing: the watchdog period is a test value, 1 s (keep-alive every 250 ms), the budgets
-// 500 ms, a stall 3 s. What is asserted has a margin of seconds or is not about time at all:
-// no keep-alive queued between 1 s after the stall began and its end (the monitor notices
-// after 500 ms plus a 10 ms sample), a keep-alive within 20 s before and after, READY absent
-// while a thread is held before its first step (deterministic: it cannot beat).
+// Timing: the watchdog period is a test value, 1 s (a keep-alive every 250 ms), the budgets
+// 500 ms, a stall 3 s. Asserted: no keep-alive queued between 1 s after the stall began and
+// its end (the monitor notices after 500 ms plus a 10 ms sample: half a period of margin; a
+// tracker's stall counts from the first observation left waiting for it); a keep-alive
+// within 20 s before and after the stall; no READY=1 while a thread is held before its first
+// step (not about time: a held thread cannot beat).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -153,9 +154,27 @@ TEST_P(WatchdogThreads, AStalledThreadStopsTheKeepAliveUntilItRunsAgain) {
   start();
   ASSERT_TRUE(notify_.waitFor("READY=1", kPatience));
   ASSERT_TRUE(notify_.waitFor("WATCHDOG=1", kPatience)) << "no keep-alive before the stall";
+  held_.store(static_cast<int>(t));
+  if (t == ServiceThread::kTracker) {
+    // A stalled tracker shows only once an observation waits for it (with no frame it has
+    // nothing to do: idle, not stalled), which under ThreadSanitizer's slow vision may take a
+    // while: the watchdog period counts from there.
+    // Two looks 100 ms apart, the same one waiting: a step that began before the hold has
+    // ended by then.
+    const auto give_up = std::chrono::steady_clock::now() + kPatience;
+    for (;;) {
+      const HeartbeatSample a = service_->heartbeats().sample();
+      std::this_thread::sleep_for(milliseconds(100));
+      const HeartbeatSample b = service_->heartbeats().sample();
+      if (a.observations_pushed > a.observations_consumed &&
+          b.observations_consumed == a.observations_consumed) {
+        break;
+      }
+      ASSERT_LT(std::chrono::steady_clock::now(), give_up) << "no observation reached the tracker";
+    }
+  }
   const auto stall_start = std::chrono::steady_clock::now();
   const std::int64_t stall_start_ns = clock_.nowNs();
-  held_.store(static_cast<int>(t));
   // What was sent in the first watchdog period may still be the healthy loop's: dropped.
   std::this_thread::sleep_until(stall_start + kWatchdogPeriod);
   (void)notify_.drain();
