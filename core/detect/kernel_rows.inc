@@ -13,6 +13,7 @@
 #include <bit>
 #include <cstring>
 #include <type_traits>
+#include <utility>
 
 #include "detect/kernel_taps.hpp"
 #include "detect/padded_frame.hpp"
@@ -176,13 +177,99 @@ SSL_INLINE void blockGroup(const typename P::Elem* px, const DirectionTaps* t, i
     for (int q = 0; q < kGroup / 2; ++q) {
 #pragma GCC unroll 2
       for (int v = 0; v < kV; ++v) {
-        acc[s][v] += P::toFloat((sa[2 * q][v] - sb[2 * q][v]) + (sa[2 * q + 1][v] - sb[2 * q + 1][v]));
+        acc[s][v] +=
+            P::toFloat((sa[2 * q][v] - sb[2 * q][v]) + (sa[2 * q + 1][v] - sb[2 * q + 1][v]));
         if constexpr (kNormalised) {
           acc_sum[s][v] += P::toFloatUnsigned((sa[2 * q][v] + sb[2 * q][v]) +
                                               (sa[2 * q + 1][v] + sb[2 * q + 1][v]));
         }
       }
     }
+  }
+}
+
+// The float path at p = 1/2 (the printed target). The generic loop above loads three taps
+// per step and direction, although the b and c taps (round(xi sqrt p), round(xi p)) are
+// positions an earlier step's a tap already loaded: float is load-bound there (one 16-lane
+// vector per load against int16's 32; the loads are the same instructions), and ran at ~1.6x
+// int16's time even with every load aligned. With the pattern known at compile time, each
+// position along the direction is loaded once into pos[], and the b and c taps of later steps
+// are registers: the window of live positions is xi / 2 .. xi (21 vectors at w = 40, 15 for
+// the response's 28 taps), which fits AVX-512's and NEON's 32 registers; with 16 (AVX2,
+// SSE2) the compiler spills some to the stack, aligned reloads that still beat split loads
+// from the frame (docs/measurements.md). The sums are the same integers as the generic loop's
+// on 8-bit frames (exact in float), so scores are bit-identical; on float input only the
+// order of the additions differs.
+template <typename P, bool kNormalised, int... Ks>
+SSL_INLINE void halfPDirection(const typename P::Elem* px, const DirectionTaps& t, int num_scales,
+                               int v, typename P::Float (&acc)[kMaxScales][kVecs],
+                               typename P::Float (&acc_sum)[kMaxScales][kVecs],
+                               std::integer_sequence<int, Ks...> /*steps*/) {
+  using V = typename P::V;
+  V pos[kMaxWindow + 1];
+  // Odd and even steps add into separate sums: one chain of dependent adds per sum was
+  // latency-bound (40 adds of ~3 cycles per direction, too long for the out-of-order window
+  // to overlap the next direction).
+  V sa[4] = {};
+  V sb[4] = {};
+  const std::ptrdiff_t step = t.step;
+  // The next window end in a register: one compare per step, and the walk stops at the last.
+  int s = 0;
+  int next_end = t.ends[0];
+  auto tap = [&]<int K>() __attribute__((always_inline)) {
+    constexpr int kB = halfPTapB(K);
+    constexpr int kC = halfPTapC(K);
+    static_assert(kB >= 1 && kB <= K && kC >= 1 && kC <= K, "b and c taps were loaded");
+    pos[K] = loadu<V>(px + K * step);
+    sa[K & 3] += P::absDiff(pos[K], pos[kB]);
+    sb[K & 3] += P::absDiff(pos[K], pos[kC]);
+    if (K != next_end) return true;
+    const V a = (sa[0] + sa[1]) + (sa[2] + sa[3]);
+    const V b = (sb[0] + sb[1]) + (sb[2] + sb[3]);
+    acc[s][v] += P::toFloat(a - b);
+    if constexpr (kNormalised) acc_sum[s][v] += P::toFloatUnsigned(a + b);
+    if (++s == num_scales) return false;
+    next_end = t.ends[static_cast<std::size_t>(s)];
+    return true;
+  };
+  (tap.template operator()<Ks + 1>() && ...);
+}
+
+// One block of kV * P::kN pixels, directions [0, num_dirs), at p = 1/2: one direction and one
+// vector at a time, so the live window of positions gets the registers.
+template <typename P, bool kNormalised, int kV>
+SSL_INLINE void blockHalfP(const typename P::Elem* px, const DirectionTaps* t, int num_dirs,
+                           int num_scales, typename P::Float (&acc)[kMaxScales][kVecs],
+                           typename P::Float (&acc_sum)[kMaxScales][kVecs]) {
+  // Not unrolled: one direction's walk is ~500 instructions, and eight copies of it overflow
+  // the op cache.
+#pragma GCC unroll 1
+  for (int v = 0; v < kV; ++v) {
+#pragma GCC unroll 1
+    for (int d = 0; d < num_dirs; ++d) {
+      halfPDirection<P, kNormalised>(px + v * P::kN, t[d], num_scales, v, acc, acc_sum,
+                                     std::make_integer_sequence<int, kMaxWindow>{});
+    }
+  }
+}
+
+// Every direction's sums of one block into acc (and acc_sum), by the loop that suits the
+// element type, p and the register file. The p = 1/2 walk needs 32 vector registers: with 16
+// (AVX2, SSE2) its spills made it slower than the generic loop (measured 1.1-1.3x); NEON has
+// 32 but shares the generic build with SSE2. The int16 path keeps the generic loop: it is the
+// faster one already, and its 32-lane vectors would need twice the registers per window.
+template <typename P, bool kNormalised, int kV>
+SSL_INLINE void blockSums(const typename P::Elem* px, const KernelTaps& k,
+                          typename P::Float (&acc)[kMaxScales][kVecs],
+                          typename P::Float (&acc_sum)[kMaxScales][kVecs]) {
+  if constexpr (std::is_same_v<P, FloatPath> && kLanes >= 16) {
+    if (k.half_p) {
+      blockHalfP<P, kNormalised, kV>(px, k.dirs.data(), k.num_dirs, k.num_scales, acc, acc_sum);
+      return;
+    }
+  }
+  for (int g = 0; g < k.num_dirs; g += kGroup) {
+    blockGroup<P, kNormalised, kV>(px, k.dirs.data() + g, k.num_scales, acc, acc_sum);
   }
 }
 
@@ -210,7 +297,7 @@ SSL_INLINE void matchBlock(const typename P::Elem* px, int x, int n, int width, 
   using F = typename P::Float;
   F acc[kMaxScales][kVecs] = {};
   F unused[kMaxScales][kVecs];
-  blockGroup<P, false, kV>(px, k.dirs.data(), 1, acc, unused);
+  blockSums<P, false, kV>(px, k, acc, unused);
   const F inv_w = splatF<P>(k.dirs[0].inv_w[0]);
   float tmp[kVecs * P::kN];
 #pragma GCC unroll 2
@@ -231,9 +318,7 @@ SSL_INLINE void responseBlock(const typename P::Elem* px, int x, int n, int widt
   using Bytes = typename P::Bytes;
   F acc[kMaxScales][kVecs] = {};
   F acc_sum[kMaxScales][kVecs] = {};
-  for (int g = 0; g < k.num_dirs; g += kGroup) {
-    blockGroup<P, true, kV>(px, k.dirs.data() + g, k.num_scales, acc, acc_sum);
-  }
+  blockSums<P, true, kV>(px, k, acc, acc_sum);
   float tmp[kVecs * P::kN];
   std::int8_t idx_tmp[kVecs * P::kN];
 #pragma GCC unroll 2
@@ -301,7 +386,7 @@ static_assert(PaddedFrame::kMargin > kMaxWindow, "windows stay in the padding");
 
 }  // namespace
 
-const KernelSet kSet{SSL_KERNEL_ISA_NAME,      &matchRow<FloatPath>, &responseRow<FloatPath>,
-                     &matchRow<Int16Path>,     &responseRow<Int16Path>};
+const KernelSet kSet{SSL_KERNEL_ISA_NAME, &matchRow<FloatPath>, &responseRow<FloatPath>,
+                     &matchRow<Int16Path>, &responseRow<Int16Path>};
 
 }  // namespace ssl::detect::detail::SSL_KERNEL_NS

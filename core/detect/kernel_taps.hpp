@@ -12,6 +12,7 @@ namespace ssl::detect::detail {
 // Offsets (elements) of the three taps for xi = 1..taps along one direction, and where each
 // scale's window ends.
 struct DirectionTaps {
+  std::ptrdiff_t step = 0;  // elements from one position along the direction to the next
   std::array<std::ptrdiff_t, kMaxWindow> a{};
   std::array<std::ptrdiff_t, kMaxWindow> b{};
   std::array<std::ptrdiff_t, kMaxWindow> c{};
@@ -26,7 +27,20 @@ struct KernelTaps {
   int num_scales = 1;
   std::array<int, kMaxScales> windows{};      // axis window of each scale (validity)
   std::array<float, kMaxScales> eps_total{};  // sum over directions of taps * noise floor
+  // p is exactly 1/2 (the printed target's ratio): the float kernels then take a path whose
+  // tap pattern is known at compile time (kernel_rows.inc, halfPTap).
+  bool half_p = false;
 };
+
+// The taps of p = 1/2 as integer arithmetic, so they are constants of the build: round(xi
+// sqrt(1/2)) is the largest b with (2b - 1)^2 < 2 xi^2 (xi / sqrt 2 is never a half-integer),
+// and round(xi / 2) rounds halves away from zero. Equal to tapSqrtP / tapP at p = 0.5 (tested).
+constexpr int halfPTapB(int xi) {
+  int b = 0;
+  while ((2 * b + 1) * (2 * b + 1) < 2 * xi * xi) ++b;
+  return b;
+}
+constexpr int halfPTapC(int xi) { return (xi + 1) / 2; }
 
 // One row of output: pixels x0 .. x0+count-1 of the row whose pixel 0 is at `row`.
 // `dist_y` is the row's distance to the nearest top/bottom border.

@@ -46,6 +46,7 @@ void fillDirection(DirectionTaps& t, Direction d, std::ptrdiff_t stride, double 
                    const std::array<int, kMaxScales>& ends, int num_scales, float noise_floor) {
   const std::ptrdiff_t step = d.dy * stride + d.dx;
   const int taps = ends[static_cast<std::size_t>(num_scales - 1)];
+  t.step = step;
   for (int xi = 1; xi <= taps; ++xi) {
     const auto i = static_cast<std::size_t>(xi - 1);
     t.a[i] = xi * step;
@@ -157,6 +158,7 @@ Status computeMatch(const PaddedFrame& frame, std::span<const Rect> rois, const 
   k.num_dirs = 4;
   k.num_scales = 1;
   k.windows[0] = params.window;
+  k.half_p = params.p == 0.5;
   const std::array<int, kMaxScales> ends{params.window};
   for (int d = 0; d < 4; ++d) {
     fillDirection(k.dirs[static_cast<std::size_t>(d)], kDirections[static_cast<std::size_t>(d)],
@@ -183,6 +185,7 @@ Status computeResponse(const PaddedFrame& frame, std::span<const Rect> rois,
   KernelTaps k;
   k.num_dirs = params.directions;
   k.num_scales = params.num_windows;
+  k.half_p = params.p == 0.5;
   std::array<int, kMaxScales> diag_ends{};
   for (int s = 0; s < params.num_windows; ++s) {
     const auto su = static_cast<std::size_t>(s);

@@ -80,37 +80,50 @@ void BM_MatchW40Float_640x480(benchmark::State& s) {
   matchFull(s, 640, 480, ssl::detect::Arithmetic::kFloat);
 }
 
-void BM_MatchW40_3Rois100_640x480(benchmark::State& state) {
+void matchRois(benchmark::State& state,
+               ssl::detect::Arithmetic a = ssl::detect::Arithmetic::kAuto) {
   Fixture f(640, 480);
   const std::vector<Rect> rois{{270, 100, 100, 100}, {180, 260, 100, 100}, {360, 260, 100, 100}};
   for (auto _ : state) {
-    (void)ssl::detect::computeMatch(f.frame, rois, ssl::detect::MatchParams{40, 0.5}, f.out.view());
+    (void)ssl::detect::computeMatch(f.frame, rois, matchParams(a), f.out.view());
     benchmark::DoNotOptimize(f.out.data());
     benchmark::ClobberMemory();
   }
   setFps(state);
 }
+void BM_MatchW40_3Rois100_640x480(benchmark::State& s) { matchRois(s); }
+void BM_MatchW40Float_3Rois100_640x480(benchmark::State& s) {
+  matchRois(s, ssl::detect::Arithmetic::kFloat);
+}
 
-void BM_ResponseAllScales8Dir_640x480(benchmark::State& state) {
+void response(benchmark::State& state, ssl::detect::Arithmetic a = ssl::detect::Arithmetic::kAuto) {
   Fixture f(640, 480);
   const Rect full{0, 0, 640, 480};
+  ssl::detect::ResponseParams p;
+  p.arithmetic = a;
   for (auto _ : state) {
-    (void)ssl::detect::computeResponse(f.frame, std::span<const Rect>(&full, 1),
-                                       ssl::detect::ResponseParams{}, f.out.view(), f.scale.view());
+    (void)ssl::detect::computeResponse(f.frame, std::span<const Rect>(&full, 1), p, f.out.view(),
+                                       f.scale.view());
     benchmark::DoNotOptimize(f.out.data());
     benchmark::ClobberMemory();
   }
   setFps(state);
+}
+void BM_ResponseAllScales8Dir_640x480(benchmark::State& s) { response(s); }
+void BM_ResponseAllScales8DirFloat_640x480(benchmark::State& s) {
+  response(s, ssl::detect::Arithmetic::kFloat);
 }
 
 // The whole detection of a full frame: response (5 windows x 8 directions), peaks, radial
 // profile checks, roles; and a frame of three 100x100 ROIs around the landmarks. With
 // `helper`, a full frame's coarse pass is split with one helper thread (the service's
 // HelperPool, vision.helper_threads: 1): wall time, against the same without in main().
-void detect(benchmark::State& state, bool rois, bool helper = false) {
+void detect(benchmark::State& state, bool rois, bool helper = false,
+            ssl::detect::Arithmetic a = ssl::detect::Arithmetic::kAuto) {
   const Image<std::uint8_t> img = sampleFrame(640, 480);
-  auto det = ssl::detect::Detector::create(ssl::detect::DetectorConfig{},
-                                           ssl::TargetGeometry::defaultA3(), 640, 480);
+  ssl::detect::DetectorConfig config;
+  config.response.arithmetic = a;
+  auto det = ssl::detect::Detector::create(config, ssl::TargetGeometry::defaultA3(), 640, 480);
   if (!det) {
     state.SkipWithError(det.error().message.c_str());
     return;
@@ -147,6 +160,12 @@ void detect(benchmark::State& state, bool rois, bool helper = false) {
 }
 void BM_Detect_640x480(benchmark::State& s) { detect(s, false); }
 void BM_Detect3Rois_640x480(benchmark::State& s) { detect(s, true); }
+void BM_DetectFloat_640x480(benchmark::State& s) {
+  detect(s, false, false, ssl::detect::Arithmetic::kFloat);
+}
+void BM_DetectFloat3Rois_640x480(benchmark::State& s) {
+  detect(s, true, false, ssl::detect::Arithmetic::kFloat);
+}
 void BM_Detect_640x480_OneHelper(benchmark::State& s) { detect(s, false, true); }
 
 void BM_MatchReferenceW40_640x480(benchmark::State& state) {
@@ -165,31 +184,43 @@ BENCHMARK(BM_MatchW40_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MatchW40_320x240)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MatchW40Float_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MatchW40_3Rois100_640x480)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MatchW40Float_3Rois100_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ResponseAllScales8Dir_640x480)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ResponseAllScales8DirFloat_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Detect_640x480)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectFloat_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Detect3Rois_640x480)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectFloat3Rois_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Detect_640x480_OneHelper)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Records each benchmark's real time per iteration so main() can print ratios.
+// Records each benchmark's real time per iteration so main() can print ratios: the median
+// of the repetitions when run with --benchmark_repetitions (timings here are noisy), else the
+// single run.
 class RecordingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
-      if (r.run_type == Run::RT_Iteration && !r.error_occurred) {
-        ms_[r.benchmark_name()] = r.GetAdjustedRealTime() *
-                                  benchmark::GetTimeUnitMultiplier(benchmark::kMillisecond) /
-                                  benchmark::GetTimeUnitMultiplier(r.time_unit);
+      if (r.error_occurred) continue;
+      const double ms = r.GetAdjustedRealTime() *
+                        benchmark::GetTimeUnitMultiplier(benchmark::kMillisecond) /
+                        benchmark::GetTimeUnitMultiplier(r.time_unit);
+      if (r.run_type == Run::RT_Iteration) {
+        ms_[r.benchmark_name()] = ms;
+      } else if (r.aggregate_name == "median") {
+        median_ms_[r.run_name.str()] = ms;
       }
     }
     ConsoleReporter::ReportRuns(runs);
   }
   [[nodiscard]] double ms(const std::string& name) const {
+    if (const auto it = median_ms_.find(name); it != median_ms_.end()) return it->second;
     const auto it = ms_.find(name);
     return it == ms_.end() ? 0.0 : it->second;
   }
 
  private:
   std::map<std::string, double> ms_;
+  std::map<std::string, double> median_ms_;
 };
 
 }  // namespace
@@ -219,11 +250,30 @@ int main(int argc, char** argv) {
   ratio("BM_Detect_640x480", "whole detection, full 640x480 frame");
   ratio("BM_Detect3Rois_640x480", "whole detection, three 100x100 ROIs");
   ratio("BM_Detect_640x480_OneHelper/real_time", "whole detection, full frame, one helper");
+  ratio("BM_MatchW40Float_3Rois100_640x480", "M kernel, w=40, three 100x100 ROIs (float)");
+  ratio("BM_ResponseAllScales8DirFloat_640x480", "response, 5 windows x 8 dirs (float)");
+  ratio("BM_DetectFloat_640x480", "whole detection, full frame (float)");
+  ratio("BM_DetectFloat3Rois_640x480", "whole detection, three ROIs (float)");
   const double one = reporter.ms("BM_Detect_640x480");
   const double helped = reporter.ms("BM_Detect_640x480_OneHelper/real_time");
   if (one > 0.0 && helped > 0.0) {
     std::printf("full frame with one helper / alone (wall, same run): %.2f\n", helped / one);
   }
+  // The float kernel against the int16 one on the same 8-bit frame (vision.arithmetic picks
+  // between them; docs/measurements.md).
+  std::printf("\n== float / int16 (same run, 8-bit frame) ==\n");
+  auto versus = [&](const char* float_name, const char* int16_name, const char* what) {
+    const double f = reporter.ms(float_name);
+    const double i = reporter.ms(int16_name);
+    if (f > 0.0 && i > 0.0) std::printf("%-44s %8.2f\n", what, f / i);
+  };
+  versus("BM_MatchW40Float_640x480", "BM_MatchW40_640x480", "M kernel, w=40, 640x480");
+  versus("BM_MatchW40Float_3Rois100_640x480", "BM_MatchW40_3Rois100_640x480",
+         "M kernel, w=40, three 100x100 ROIs");
+  versus("BM_ResponseAllScales8DirFloat_640x480", "BM_ResponseAllScales8Dir_640x480",
+         "response, 5 windows x 8 dirs, 640x480");
+  versus("BM_DetectFloat_640x480", "BM_Detect_640x480", "whole detection, full frame");
+  versus("BM_DetectFloat3Rois_640x480", "BM_Detect3Rois_640x480", "whole detection, three ROIs");
   benchmark::Shutdown();
   return 0;
 }
