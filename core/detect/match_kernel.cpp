@@ -96,6 +96,22 @@ const detail::KernelSet& kernels() {
   return *k;
 }
 
+// Whether the int16 kernel runs (see Arithmetic); an error for kInt16 without an int16 plane.
+Result<bool> useInt16(const PaddedFrame& frame, Arithmetic a) {
+  switch (a) {
+    case Arithmetic::kFloat:
+      return false;
+    case Arithmetic::kInt16:
+      if (!frame.hasInt16()) {
+        return Error{"arithmetic: int16 needs a frame loaded from 8-bit data (this one was float)"};
+      }
+      return true;
+    case Arithmetic::kAuto:
+      break;
+  }
+  return frame.hasInt16();
+}
+
 Status checkFrame(const PaddedFrame& frame, int out_w, int out_h) {
   if (frame.width() <= 0) return Error{"detector: no frame loaded"};
   if (out_w != frame.width() || out_h != frame.height()) {
@@ -164,8 +180,10 @@ Status computeMatch(const PaddedFrame& frame, std::span<const Rect> rois, const 
     fillDirection(k.dirs[static_cast<std::size_t>(d)], kDirections[static_cast<std::size_t>(d)],
                   frame.view().stride, params.p, ends, 1, 1.0F);
   }
+  const Result<bool> int16 = useInt16(frame, params.arithmetic);
+  if (!int16) return int16.error();
+  const bool use16 = *int16;
   const detail::KernelSet& ks = kernels();
-  const bool use16 = params.arithmetic != Arithmetic::kFloat && frame.hasInt16();
   forEachRoiRow(frame, rois, 1, [&](int x0, int count, int y, int dist_y) {
     if (use16) {
       ks.match_row16(frame.view16().row(y), x0, count, frame.width(), dist_y, k, out.row(y) + x0);
@@ -197,8 +215,10 @@ Status computeResponse(const PaddedFrame& frame, std::span<const Rect> rois,
                   frame.view().stride, params.p, d < 4 ? params.windows : diag_ends,
                   params.num_windows, params.noise_floor_dn);
   }
+  const Result<bool> int16 = useInt16(frame, params.arithmetic);
+  if (!int16) return int16.error();
+  const bool use16 = *int16;
   const detail::KernelSet& ks = kernels();
-  const bool use16 = params.arithmetic != Arithmetic::kFloat && frame.hasInt16();
   for (int s = 0; s < params.num_windows; ++s) {
     const auto su = static_cast<std::size_t>(s);
     for (int d = 0; d < params.directions; ++d)

@@ -13,10 +13,11 @@ inline constexpr int kMaxScales = 6;
 inline constexpr unsigned char kNoScale = 255;
 
 // Arithmetic of the kernel's sums. Both give the same scores on 8-bit frames (the sums are
-// of integers below 2^15, exact in either); kAuto takes the integer kernel whenever the frame
-// was loaded from 8-bit data (about twice as fast), kFloat forces the float kernel (the
-// design's reference arithmetic, and the only one for float input).
-enum class Arithmetic { kAuto, kFloat };
+// of integers below 2^15, exact in either). kFloat is the design's reference arithmetic, and
+// the only one for float input; kInt16 is exact for 8-bit frames and refuses a frame loaded
+// from float data; kAuto takes int16 whenever the frame was loaded from 8-bit data, else
+// float. Their speeds are in docs/measurements.md (the service's vision.arithmetic picks).
+enum class Arithmetic { kAuto, kFloat, kInt16 };
 
 // The paper's M(x, y) = m+x + m-x + m+y + m-y (paper-notes.md) with window w and ratio p:
 //   m+x = (1/w) sum_{xi=1..w} |I(x+xi) - I(x+round(sqrt(p) xi))| - |I(x+xi) - I(x+round(p xi))|

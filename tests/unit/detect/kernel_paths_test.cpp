@@ -1,4 +1,5 @@
-// Every compiled kernel path (AVX-512, AVX2, baseline; int16 and float) equals the reference.
+// Every compiled kernel path (AVX-512, AVX2, baseline; int16 and float, and the float path's
+// p = 1/2 walk) equals the reference, and float equals int16 bit for bit on 8-bit frames.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "base/image.hpp"
+#include "detect/kernel_taps.hpp"
 #include "detect/match_kernel.hpp"
 #include "detect/match_reference.hpp"
 #include "detect/padded_frame.hpp"
@@ -370,6 +372,113 @@ TEST_F(KernelPaths, FloatFramesUseTheFloatKernel) {
     ASSERT_TRUE(frame.load(img8.view()));
     EXPECT_TRUE(frame.hasInt16());
   });
+}
+
+// The p = 1/2 walk's compile-time taps are the rounded taps every other path uses.
+TEST(KernelTaps, HalfPTapsAreTheRoundedTaps) {
+  for (int xi = 1; xi <= kMaxWindow; ++xi) {
+    EXPECT_EQ(detail::halfPTapB(xi), tapSqrtP(xi, 0.5)) << xi;
+    EXPECT_EQ(detail::halfPTapC(xi), tapP(xi, 0.5)) << xi;
+  }
+}
+
+// On 8-bit frames both arithmetics sum the same integers (below 2^15, exact in float), so the
+// outputs are identical, not merely close: the score map, and so the scale map. Covers the
+// p = 1/2 walk (AVX-512) and the generic loop at every window end it can stop at, widths
+// that leave partial blocks (1, 2, odd), ROIs over the borders and the coarse row step.
+TEST_F(KernelPaths, FloatEqualsInt16BitForBitOn8BitFrames) {
+  struct Size {
+    int w;
+    int h;
+  };
+  const std::vector<Size> sizes{{1, 1}, {2, 97}, {33, 17}, {97, 131}, {131, 96}};
+  std::vector<Rect> rois = oddRois();
+  rois.push_back(Rect{-40, -40, 80, 80});
+  rois.push_back(Rect{90, 60, 100, 100});
+  forEachIsa([&] {
+    for (const Size& sz : sizes) {
+      SCOPED_TRACE(std::to_string(sz.w) + "x" + std::to_string(sz.h));
+      const Image<std::uint8_t> img =
+          randomImage8(sz.w, sz.h, 900U + static_cast<unsigned>(sz.w), sz.w % 2 == 1);
+      PaddedFrame frame(sz.w + 3, sz.h);
+      ASSERT_TRUE(frame.load(img.view()));
+      const Rect full = kFull(sz.w, sz.h);
+      for (const double p : {0.5, 0.3}) {
+        for (const int w : {1, 2, 7, 13, 40, 47}) {
+          SCOPED_TRACE("match window " + std::to_string(w) + " p " + std::to_string(p));
+          for (const std::vector<Rect>& where : {std::vector<Rect>{full}, rois}) {
+            Image<float> f(sz.w, sz.h, kSentinel);
+            Image<float> i(sz.w, sz.h, kSentinel);
+            ASSERT_TRUE(
+                computeMatch(frame, where, MatchParams{w, p, Arithmetic::kFloat}, f.view()));
+            ASSERT_TRUE(
+                computeMatch(frame, where, MatchParams{w, p, Arithmetic::kInt16}, i.view()));
+            for (int y = 0; y < sz.h; ++y)
+              for (int x = 0; x < sz.w; ++x) ASSERT_EQ(f.at(x, y), i.at(x, y)) << x << "," << y;
+          }
+        }
+        std::vector<ResponseParams> rps(4);
+        rps[1].windows = {2, 3, 9, 20, 33, 47};
+        rps[1].num_windows = 6;
+        rps[2].windows = {47, 0, 0, 0, 0, 0};
+        rps[2].num_windows = 1;
+        rps[2].directions = 4;
+        rps[3].row_step = 3;
+        for (ResponseParams rp : rps) {
+          rp.p = p;
+          SCOPED_TRACE("response windows " + std::to_string(rp.num_windows) + " dirs " +
+                       std::to_string(rp.directions) + " row_step " + std::to_string(rp.row_step));
+          for (const std::vector<Rect>& where : {std::vector<Rect>{full}, rois}) {
+            Image<float> f(sz.w, sz.h, kSentinel);
+            Image<std::uint8_t> fs(sz.w, sz.h, kScaleSentinel);
+            Image<float> i(sz.w, sz.h, kSentinel);
+            Image<std::uint8_t> is(sz.w, sz.h, kScaleSentinel);
+            rp.arithmetic = Arithmetic::kFloat;
+            ASSERT_TRUE(computeResponse(frame, where, rp, f.view(), fs.view()));
+            rp.arithmetic = Arithmetic::kInt16;
+            ASSERT_TRUE(computeResponse(frame, where, rp, i.view(), is.view()));
+            for (int y = 0; y < sz.h; ++y)
+              for (int x = 0; x < sz.w; ++x) {
+                ASSERT_EQ(f.at(x, y), i.at(x, y)) << x << "," << y;
+                ASSERT_EQ(fs.at(x, y), is.at(x, y)) << x << "," << y;
+              }
+          }
+        }
+      }
+    }
+  });
+}
+
+// kInt16 is a request, not a preference: on a frame loaded from float data it fails (kAuto
+// falls back to float there); on 8-bit frames it is what kAuto picks.
+TEST_F(KernelPaths, Int16RefusesFloatFramesAndIsAutoOn8BitOnes) {
+  const Image<std::uint8_t> img = randomImage8(64, 40, 5, true);
+  PaddedFrame frame(64, 40);
+  const Rect full = kFull(64, 40);
+  ASSERT_TRUE(frame.load(img.view()));
+  Image<float> autom(64, 40);
+  Image<float> int16m(64, 40);
+  ASSERT_TRUE(computeMatch(frame, std::span<const Rect>(&full, 1),
+                           MatchParams{7, 0.5, Arithmetic::kAuto}, autom.view()));
+  ASSERT_TRUE(computeMatch(frame, std::span<const Rect>(&full, 1),
+                           MatchParams{7, 0.5, Arithmetic::kInt16}, int16m.view()));
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 64; ++x) ASSERT_EQ(autom.at(x, y), int16m.at(x, y)) << x << "," << y;
+
+  ASSERT_TRUE(frame.load(toFloat(img).view(), full));
+  Image<float> out(64, 40);
+  Image<std::uint8_t> scale(64, 40);
+  const Status m = computeMatch(frame, std::span<const Rect>(&full, 1),
+                                MatchParams{7, 0.5, Arithmetic::kInt16}, out.view());
+  ASSERT_FALSE(m);
+  EXPECT_NE(m.error().message.find("int16"), std::string::npos) << m.error().message;
+  ResponseParams rp;
+  rp.arithmetic = Arithmetic::kInt16;
+  EXPECT_FALSE(
+      computeResponse(frame, std::span<const Rect>(&full, 1), rp, out.view(), scale.view()));
+  rp.arithmetic = Arithmetic::kAuto;
+  EXPECT_TRUE(
+      computeResponse(frame, std::span<const Rect>(&full, 1), rp, out.view(), scale.view()));
 }
 
 }  // namespace
