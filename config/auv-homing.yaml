@@ -20,6 +20,8 @@ vision:
   roi_size_px: 100        # else 100x100 ROIs around the predicted landmarks...
   roi_radius_scale: 3.0   # ...grown to 3 x the predicted radius for close patterns
   min_confidence_for_roi: 0.3  # below this tracker confidence: full frames
+  arithmetic: float       # the kernel's sums: float | int16 | auto. float on this desktop (AVX-512):
+                          # within ~1.1x of int16 (docs/measurements.md); the vehicle runs auto
   helper_threads: 0       # threads sharing a full frame's search with vision (0: none; needs a free core)
 
 can:

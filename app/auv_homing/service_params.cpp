@@ -8,6 +8,8 @@ ServiceParams serviceParamsOf(const config::ServiceConfig& config) {
   p.camera = config.camera;
   p.target = config.target;
   p.vision = config.vision;
+  p.detector.response.arithmetic = config.vision.arithmetic;
+  p.detector.paper.arithmetic = config.vision.arithmetic;
   p.tracker = config.tracker;
   p.controller = config.controller;
   p.can = config.can;

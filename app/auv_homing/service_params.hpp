@@ -54,7 +54,8 @@ struct ServiceParams {
 };
 
 // The service's parameters as the configuration gives them. What is not in the file
-// (detector, identification, motion_speed_sigma_m_s) keeps its default.
+// (identification, motion_speed_sigma_m_s, the detector but for its kernel arithmetic, which is
+// vision.arithmetic) keeps its default.
 ServiceParams serviceParamsOf(const config::ServiceConfig& config);
 
 }  // namespace ssl::auv_homing

@@ -35,5 +35,6 @@ add_library(ssl_service_config
 add_library(ssl::service_config ALIAS ssl_service_config)
 target_link_libraries(ssl_service_config
   PUBLIC ssl::config ssl::control ssl::tracking ssl::geometry ssl::hal ssl::vehicle ssl::sim ssl::gpiod
+         ssl::detect
          ssl::socketcan ssl::v4l2 ssl::os_support ssl::target ssl::base Eigen3::Eigen
   PRIVATE ssl::sim_io ssl::yaml ssl::warnings)

@@ -1,5 +1,7 @@
-// VisionSection: auv-homing.yaml's `vision:` (ROI scheduling, helper threads).
+// VisionSection: auv-homing.yaml's `vision:` (ROI scheduling, helper threads, kernel arithmetic).
 #pragma once
+
+#include "detect/match_params.hpp"
 
 namespace ssl::config {
 
@@ -13,6 +15,8 @@ struct VisionSection {
   double min_confidence_for_roi = 0.3;
   bool drop_repeated_frames = true;
   int helper_threads = 0;  // threads sharing a full frame's coarse response with vision
+  // The detector kernel's sums (vision.arithmetic: float | int16 | auto; match_params.hpp).
+  detect::Arithmetic arithmetic = detect::Arithmetic::kAuto;
 };
 
 }  // namespace ssl::config

@@ -164,6 +164,7 @@ TEST(ServiceConfig, AbsentSectionsTakeTheirDefaults) {
   EXPECT_EQ(c.vision.roi_size_px, 100);
   EXPECT_DOUBLE_EQ(c.vision.roi_radius_scale, 3.0);
   EXPECT_EQ(c.vision.helper_threads, 0);
+  EXPECT_EQ(c.vision.arithmetic, detect::Arithmetic::kAuto);
   EXPECT_EQ(c.threads.vision_helper.sched, auv_homing::SchedPolicy::kOther);
   EXPECT_EQ(c.tracker.num_particles, tracking::TrackerConfig{}.num_particles);
   EXPECT_DOUBLE_EQ(c.tracker.pixel_sigma_px, tracking::TrackerConfig{}.pixel_sigma_px);
@@ -185,6 +186,18 @@ TEST(ServiceConfig, AbsentSectionsTakeTheirDefaults) {
   EXPECT_EQ(c.gpio.kill_switch->line.offset, 17);  // ...or an offset
   EXPECT_TRUE(c.gpio.kill_switch->line.line_name.empty());
   EXPECT_FALSE(c.gpio.lights.has_value());
+}
+
+// Each of vision.arithmetic's names (that it reaches the detector: service_params_test.cpp).
+TEST(ServiceConfig, EveryArithmeticIsRead) {
+  for (const auto& [name, want] :
+       std::vector<std::pair<std::string, detect::Arithmetic>>{{"float", detect::Arithmetic::kFloat},
+                                                              {"int16", detect::Arithmetic::kInt16},
+                                                              {"auto", detect::Arithmetic::kAuto}}) {
+    const auto r = parse(linuxDoc({}, "vision:\n  arithmetic: " + name + "\n"));
+    ASSERT_TRUE(r.ok()) << name << ": " << r.error().message;
+    EXPECT_EQ(r->vision.arithmetic, want) << name;
+  }
 }
 
 TEST(ServiceConfig, EveryTrackerFieldIsRead) {
@@ -363,6 +376,8 @@ std::vector<Refusal> refusals() {
        "vision.min_confidence_for_roi: must be in [0, 1], got 2"},
       {"vision helpers", linuxDoc({}, "vision:\n  helper_threads: 8 #<\n"),
        "vision.helper_threads: must be in 0..7, got 8"},
+      {"vision arithmetic", linuxDoc({}, "vision:\n  arithmetic: double #<\n"),
+       "vision.arithmetic: expected one of float, int16, auto"},
       {"vision typo", linuxDoc({}, "vision:\n  roi_size: 100 #<\n"),
        "vision.roi_size: unknown key (expected one of: full_frame_every, roi_size_px"},
       // can

@@ -46,3 +46,9 @@ ssl_add_test(ssl_status_light_test
   SOURCES status_light_test.cpp
   LIBS ssl::homing_service ssl::hal_mock
   LABELS unit)
+
+# ServiceParams from a loaded configuration (service_params.cpp).
+ssl_add_test(ssl_service_params_test
+  SOURCES service_params_test.cpp
+  LIBS ssl::homing_service ssl::service_config
+  LABELS unit)
