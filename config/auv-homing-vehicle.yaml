@@ -27,9 +27,10 @@ vision:
   roi_size_px: 100
   roi_radius_scale: 3.0
   min_confidence_for_roi: 0.3
-  arithmetic: auto         # float | int16 | auto: int16 for the camera's 8-bit frames (same scores
-                           # as float). Float's fast kernel is AVX-512 only; on the board's CPU float
-                           # takes the generic loop, measured 1.3x int16's time on x86 (measurements.md)
+  arithmetic: float        # the detector's sums: float | int16 | auto (int16 for the camera's 8-bit
+                           # frames); the same landmarks either way. float: its whole detection took
+                           # 0.55-0.75 of int16's time on x86, 0.67 with the 4-lane build NEON shares
+                           # (docs/measurements.md); not yet measured on the board: compare with int16
   helper_threads: 1        # a full frame's search split with one more thread (threads.vision_helper);
                            # not yet measured on the board: compare with 0 (auv-homing's summary)
 

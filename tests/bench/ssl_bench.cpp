@@ -193,39 +193,57 @@ BENCHMARK(BM_Detect3Rois_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DetectFloat3Rois_640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Detect_640x480_OneHelper)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Records each benchmark's real time per iteration so main() can print ratios: the median
-// of the repetitions when run with --benchmark_repetitions (timings here are noisy), else the
-// single run.
+// Records each benchmark's real and CPU time per iteration so main() can print ratios: the
+// median of the repetitions when run with --benchmark_repetitions (timings here are noisy),
+// else the single run.
 class RecordingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
       if (r.error_occurred) continue;
-      const double ms = r.GetAdjustedRealTime() *
-                        benchmark::GetTimeUnitMultiplier(benchmark::kMillisecond) /
-                        benchmark::GetTimeUnitMultiplier(r.time_unit);
+      const double to_ms = benchmark::GetTimeUnitMultiplier(benchmark::kMillisecond) /
+                           benchmark::GetTimeUnitMultiplier(r.time_unit);
+      const Times t{r.GetAdjustedRealTime() * to_ms, r.GetAdjustedCPUTime() * to_ms};
       if (r.run_type == Run::RT_Iteration) {
-        ms_[r.benchmark_name()] = ms;
+        last_[r.benchmark_name()] = t;
       } else if (r.aggregate_name == "median") {
-        median_ms_[r.run_name.str()] = ms;
+        median_[r.run_name.str()] = t;
       }
     }
     ConsoleReporter::ReportRuns(runs);
   }
-  [[nodiscard]] double ms(const std::string& name) const {
-    if (const auto it = median_ms_.find(name); it != median_ms_.end()) return it->second;
-    const auto it = ms_.find(name);
-    return it == ms_.end() ? 0.0 : it->second;
-  }
+  [[nodiscard]] double ms(const std::string& name) const { return find(name).real; }
+  [[nodiscard]] double cpuMs(const std::string& name) const { return find(name).cpu; }
 
  private:
-  std::map<std::string, double> ms_;
-  std::map<std::string, double> median_ms_;
+  struct Times {
+    double real = 0.0;
+    double cpu = 0.0;
+  };
+  [[nodiscard]] Times find(const std::string& name) const {
+    if (const auto it = median_.find(name); it != median_.end()) return it->second;
+    const auto it = last_.find(name);
+    return it == last_.end() ? Times{} : it->second;
+  }
+  std::map<std::string, Times> last_;
+  std::map<std::string, Times> median_;
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --kernel_isa=avx2 (or generic): the narrower kernel builds, to time what a CPU without
+  // AVX-512 runs (the float/int16 ratios differ: match_kernel.hpp, limitKernelIsa).
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--kernel_isa=", 0) == 0) {
+      ssl::detect::limitKernelIsa(arg.substr(std::string("--kernel_isa=").size()));
+    } else {
+      argv[kept++] = argv[i];
+    }
+  }
+  argc = kept;
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   RecordingReporter reporter;
@@ -260,12 +278,16 @@ int main(int argc, char** argv) {
     std::printf("full frame with one helper / alone (wall, same run): %.2f\n", helped / one);
   }
   // The float kernel against the int16 one on the same 8-bit frame (vision.arithmetic picks
-  // between them; docs/measurements.md).
-  std::printf("\n== float / int16 (same run, 8-bit frame) ==\n");
+  // between them; docs/measurements.md). CPU time as well as wall time: on a shared machine
+  // a preempted repetition inflates the wall time of one side only.
+  std::printf("\n== float / int16 (same run, 8-bit frame) ==  wall    cpu\n");
   auto versus = [&](const char* float_name, const char* int16_name, const char* what) {
     const double f = reporter.ms(float_name);
     const double i = reporter.ms(int16_name);
-    if (f > 0.0 && i > 0.0) std::printf("%-44s %8.2f\n", what, f / i);
+    if (f > 0.0 && i > 0.0) {
+      std::printf("%-44s %5.2f  %5.2f\n", what, f / i,
+                  reporter.cpuMs(float_name) / reporter.cpuMs(int16_name));
+    }
   };
   versus("BM_MatchW40Float_640x480", "BM_MatchW40_640x480", "M kernel, w=40, 640x480");
   versus("BM_MatchW40Float_3Rois100_640x480", "BM_MatchW40_3Rois100_640x480",

@@ -98,6 +98,7 @@ TEST(ServiceConfig, TheSimulatorFileLoads) {
   EXPECT_FALSE(c.threads.lock_memory);
   EXPECT_EQ(c.threads.vision.sched, auv_homing::SchedPolicy::kOther);
   EXPECT_DOUBLE_EQ(c.controller.home.standoff_m, 2.0);
+  EXPECT_EQ(c.vision.arithmetic, detect::Arithmetic::kFloat);
   EXPECT_DOUBLE_EQ(c.telemetry.rate_hz, 20.0);
   EXPECT_TRUE(fs::path(c.telemetry.path).is_absolute()) << c.telemetry.path;
 }
@@ -123,6 +124,7 @@ TEST(ServiceConfig, TheVehicleFileLoads) {
             1e-12);
   EXPECT_EQ(c.target_path, kDataDir + "/targets/a3-default.yaml");
   EXPECT_EQ(c.vision.helper_threads, 1);
+  EXPECT_EQ(c.vision.arithmetic, detect::Arithmetic::kFloat);
   EXPECT_EQ(c.threads.vision_helper.sched, auv_homing::SchedPolicy::kFifo);
   EXPECT_EQ(c.threads.vision_helper.cpu, 3);
   EXPECT_EQ(c.can.bus.interface, "can0");

@@ -30,7 +30,7 @@ TEST(ServiceParams, TheShippedFilesChooseTheirArithmetic) {
   EXPECT_EQ(serviceParamsOf(*desk).detector.response.arithmetic, detect::Arithmetic::kFloat);
   const auto vehicle = config::loadServiceConfig(dir + "auv-homing-vehicle.yaml");
   ASSERT_TRUE(vehicle.ok()) << vehicle.error().message;
-  EXPECT_EQ(serviceParamsOf(*vehicle).detector.response.arithmetic, detect::Arithmetic::kAuto);
+  EXPECT_EQ(serviceParamsOf(*vehicle).detector.response.arithmetic, detect::Arithmetic::kFloat);
 }
 
 }  // namespace

@@ -20,8 +20,9 @@ vision:
   roi_size_px: 100        # else 100x100 ROIs around the predicted landmarks...
   roi_radius_scale: 3.0   # ...grown to 3 x the predicted radius for close patterns
   min_confidence_for_roi: 0.3  # below this tracker confidence: full frames
-  arithmetic: float       # the kernel's sums: float | int16 | auto. float on this desktop (AVX-512):
-                          # within ~1.1x of int16 (docs/measurements.md); the vehicle runs auto
+  arithmetic: float       # the detector's sums: float | int16 | auto (int16 for 8-bit frames); the
+                          # same landmarks either way, float's detection in 0.55-0.75 of int16's time
+                          # (docs/measurements.md, float and int16 kernels). The vehicle runs float too
 
 can:
   node_id: 1              # ours; the simulated nodes are 10 (AHRS), 11 (pressure), 12 (ADC), 20+ (ESCs)
