@@ -190,16 +190,15 @@ SSL_INLINE void blockGroup(const typename P::Elem* px, const DirectionTaps* t, i
 
 // The float path at p = 1/2 (the printed target). The generic loop above loads three taps
 // per step and direction, although the b and c taps (round(xi sqrt p), round(xi p)) are
-// positions an earlier step's a tap already loaded: float is load-bound there (one 16-lane
-// vector per load against int16's 32; the loads are the same instructions), and ran at ~1.6x
-// int16's time even with every load aligned. With the pattern known at compile time, each
-// position along the direction is loaded once into pos[], and the b and c taps of later steps
-// are registers: the window of live positions is xi / 2 .. xi (21 vectors at w = 40, 15 for
-// the response's 28 taps), which fits AVX-512's and NEON's 32 registers; with 16 (AVX2,
-// SSE2) the compiler spills some to the stack, aligned reloads that still beat split loads
-// from the frame (docs/measurements.md). The sums are the same integers as the generic loop's
-// on 8-bit frames (exact in float), so scores are bit-identical; on float input only the
-// order of the additions differs.
+// positions an earlier step's a tap already loaded. Float runs the same instructions as int16
+// on half the lanes, so it took ~1.8x int16's time, and 1.28x even with every load aligned
+// (all directions vertical, the best a transposed or sheared copy could do). With the pattern
+// known at compile time, each position along the direction is loaded once into pos[], and
+// the b and c taps of later steps are registers: the window of live positions is xi / 2 .. xi
+// (21 vectors at w = 40, 15 for the response's 28 taps), which fits in 32 vector registers
+// (blockSums says where it runs). The sums are the same integers as the generic loop's on
+// 8-bit frames (exact in float), so scores are bit-identical; on float input only the order
+// of the additions differs. docs/measurements.md has the figures.
 template <typename P, bool kNormalised, int... Ks>
 SSL_INLINE void halfPDirection(const typename P::Elem* px, const DirectionTaps& t, int num_scales,
                                int v, typename P::Float (&acc)[kMaxScales][kVecs],
@@ -207,9 +206,9 @@ SSL_INLINE void halfPDirection(const typename P::Elem* px, const DirectionTaps& 
                                std::integer_sequence<int, Ks...> /*steps*/) {
   using V = typename P::V;
   V pos[kMaxWindow + 1];
-  // Odd and even steps add into separate sums: one chain of dependent adds per sum was
-  // latency-bound (40 adds of ~3 cycles per direction, too long for the out-of-order window
-  // to overlap the next direction).
+  // Four sums each, by step modulo 4: one chain of dependent adds per sum was latency-bound
+  // (40 adds of ~3 cycles per direction, too long for the out-of-order window to overlap the
+  // next direction); two chains ran 3% slower than four.
   V sa[4] = {};
   V sb[4] = {};
   const std::ptrdiff_t step = t.step;
@@ -226,10 +225,14 @@ SSL_INLINE void halfPDirection(const typename P::Elem* px, const DirectionTaps& 
     if (K != next_end) return true;
     const V a = (sa[0] + sa[1]) + (sa[2] + sa[3]);
     const V b = (sb[0] + sb[1]) + (sb[2] + sb[3]);
-    acc[s][v] += P::toFloat(a - b);
-    if constexpr (kNormalised) acc_sum[s][v] += P::toFloatUnsigned(a + b);
-    if (++s == num_scales) return false;
-    next_end = t.ends[static_cast<std::size_t>(s)];
+    // Several scales can end at the same step (diagonal taps are rounded: windows 5 and 6
+    // both have 4).
+    do {
+      acc[s][v] += P::toFloat(a - b);
+      if constexpr (kNormalised) acc_sum[s][v] += P::toFloatUnsigned(a + b);
+      if (++s == num_scales) return false;
+      next_end = t.ends[static_cast<std::size_t>(s)];
+    } while (next_end == K);
     return true;
   };
   (tap.template operator()<Ks + 1>() && ...);

@@ -28,7 +28,7 @@ struct KernelTaps {
   std::array<int, kMaxScales> windows{};      // axis window of each scale (validity)
   std::array<float, kMaxScales> eps_total{};  // sum over directions of taps * noise floor
   // p is exactly 1/2 (the printed target's ratio): the float kernels then take a path whose
-  // tap pattern is known at compile time (kernel_rows.inc, halfPTap).
+  // tap pattern is known at compile time (kernel_rows.inc, halfPDirection).
   bool half_p = false;
 };
 

@@ -417,9 +417,12 @@ TEST_F(KernelPaths, FloatEqualsInt16BitForBitOn8BitFrames) {
               for (int x = 0; x < sz.w; ++x) ASSERT_EQ(f.at(x, y), i.at(x, y)) << x << "," << y;
           }
         }
-        std::vector<ResponseParams> rps(4);
+        std::vector<ResponseParams> rps(5);
         rps[1].windows = {2, 3, 9, 20, 33, 47};
         rps[1].num_windows = 6;
+        // Windows 5 and 6 both have 4 diagonal taps: two scales end at the same step.
+        rps[4].windows = {5, 6, 7, 8, 0, 0};
+        rps[4].num_windows = 4;
         rps[2].windows = {47, 0, 0, 0, 0, 0};
         rps[2].num_windows = 1;
         rps[2].directions = 4;
