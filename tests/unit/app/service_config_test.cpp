@@ -192,10 +192,10 @@ TEST(ServiceConfig, AbsentSectionsTakeTheirDefaults) {
 
 // Each of vision.arithmetic's names (that it reaches the detector: service_params_test.cpp).
 TEST(ServiceConfig, EveryArithmeticIsRead) {
-  for (const auto& [name, want] :
-       std::vector<std::pair<std::string, detect::Arithmetic>>{{"float", detect::Arithmetic::kFloat},
-                                                              {"int16", detect::Arithmetic::kInt16},
-                                                              {"auto", detect::Arithmetic::kAuto}}) {
+  for (const auto& [name, want] : std::vector<std::pair<std::string, detect::Arithmetic>>{
+           {"float", detect::Arithmetic::kFloat},
+           {"int16", detect::Arithmetic::kInt16},
+           {"auto", detect::Arithmetic::kAuto}}) {
     const auto r = parse(linuxDoc({}, "vision:\n  arithmetic: " + name + "\n"));
     ASSERT_TRUE(r.ok()) << name << ": " << r.error().message;
     EXPECT_EQ(r->vision.arithmetic, want) << name;
