@@ -46,6 +46,7 @@ void fillDirection(DirectionTaps& t, Direction d, std::ptrdiff_t stride, double 
                    const std::array<int, kMaxScales>& ends, int num_scales, float noise_floor) {
   const std::ptrdiff_t step = d.dy * stride + d.dx;
   const int taps = ends[static_cast<std::size_t>(num_scales - 1)];
+  t.step = step;
   for (int xi = 1; xi <= taps; ++xi) {
     const auto i = static_cast<std::size_t>(xi - 1);
     t.a[i] = xi * step;
@@ -93,6 +94,22 @@ const detail::KernelSet& kernels() {
     g_kernels.store(k, std::memory_order_release);
   }
   return *k;
+}
+
+// Whether the int16 kernel runs (see Arithmetic); an error for kInt16 without an int16 plane.
+Result<bool> useInt16(const PaddedFrame& frame, Arithmetic a) {
+  switch (a) {
+    case Arithmetic::kFloat:
+      return false;
+    case Arithmetic::kInt16:
+      if (!frame.hasInt16()) {
+        return Error{"arithmetic: int16 needs a frame loaded from 8-bit data (this one was float)"};
+      }
+      return true;
+    case Arithmetic::kAuto:
+      break;
+  }
+  return frame.hasInt16();
 }
 
 Status checkFrame(const PaddedFrame& frame, int out_w, int out_h) {
@@ -157,13 +174,16 @@ Status computeMatch(const PaddedFrame& frame, std::span<const Rect> rois, const 
   k.num_dirs = 4;
   k.num_scales = 1;
   k.windows[0] = params.window;
+  k.half_p = params.p == 0.5;
   const std::array<int, kMaxScales> ends{params.window};
   for (int d = 0; d < 4; ++d) {
     fillDirection(k.dirs[static_cast<std::size_t>(d)], kDirections[static_cast<std::size_t>(d)],
                   frame.view().stride, params.p, ends, 1, 1.0F);
   }
+  const Result<bool> int16 = useInt16(frame, params.arithmetic);
+  if (!int16) return int16.error();
+  const bool use16 = *int16;
   const detail::KernelSet& ks = kernels();
-  const bool use16 = params.arithmetic != Arithmetic::kFloat && frame.hasInt16();
   forEachRoiRow(frame, rois, 1, [&](int x0, int count, int y, int dist_y) {
     if (use16) {
       ks.match_row16(frame.view16().row(y), x0, count, frame.width(), dist_y, k, out.row(y) + x0);
@@ -183,6 +203,7 @@ Status computeResponse(const PaddedFrame& frame, std::span<const Rect> rois,
   KernelTaps k;
   k.num_dirs = params.directions;
   k.num_scales = params.num_windows;
+  k.half_p = params.p == 0.5;
   std::array<int, kMaxScales> diag_ends{};
   for (int s = 0; s < params.num_windows; ++s) {
     const auto su = static_cast<std::size_t>(s);
@@ -194,8 +215,10 @@ Status computeResponse(const PaddedFrame& frame, std::span<const Rect> rois,
                   frame.view().stride, params.p, d < 4 ? params.windows : diag_ends,
                   params.num_windows, params.noise_floor_dn);
   }
+  const Result<bool> int16 = useInt16(frame, params.arithmetic);
+  if (!int16) return int16.error();
+  const bool use16 = *int16;
   const detail::KernelSet& ks = kernels();
-  const bool use16 = params.arithmetic != Arithmetic::kFloat && frame.hasInt16();
   for (int s = 0; s < params.num_windows; ++s) {
     const auto su = static_cast<std::size_t>(s);
     for (int d = 0; d < params.directions; ++d)

@@ -52,3 +52,9 @@ ssl_add_test(ssl_liveness_monitor_test
   SOURCES liveness_monitor_test.cpp
   LIBS ssl::homing_service
   LABELS unit)
+
+# ServiceParams from a loaded configuration (service_params.cpp).
+ssl_add_test(ssl_service_params_test
+  SOURCES service_params_test.cpp
+  LIBS ssl::homing_service ssl::service_config
+  LABELS unit)
