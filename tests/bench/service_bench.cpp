@@ -34,6 +34,11 @@
 namespace {
 
 constexpr double kLatencyGoalMs = 10.0;
+// Issue 17's goals: frame -> RawCommand p99 on ROI and on full frames, and the ROI frames' CPU
+// against the full frames' (each printed as a ratio: <= 1 meets it).
+constexpr double kRoiP99GoalMs = 3.0;
+constexpr double kFullP99GoalMs = 6.0;
+constexpr double kRoiCpuShareGoal = 0.3;
 constexpr double kRssGoalMb = 64.0;
 
 // A field of /proc/self/status in kB ("VmHWM", "VmRSS"); -1 if absent.
@@ -166,6 +171,10 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice,
     state.counters["lat_roi_p99_ms"] = ms(st.latency_roi_ns.percentileNs(0.99));
     state.counters["lat_max_ms"] = ms(all.maxNs());
     state.counters["lat_p99_over_goal"] = ms(all.percentileNs(0.99)) / kLatencyGoalMs;
+    state.counters["lat_roi_p99_over_3ms"] =
+        ms(st.latency_roi_ns.percentileNs(0.99)) / kRoiP99GoalMs;
+    state.counters["lat_full_p99_over_6ms"] =
+        ms(st.latency_full_ns.percentileNs(0.99)) / kFullP99GoalMs;
     state.counters["cpu_full_p50_ms"] = ms(st.vision_cpu_full_ns.percentileNs(0.5));
     state.counters["cpu_full_p99_ms"] = ms(st.vision_cpu_full_ns.percentileNs(0.99));
     state.counters["cpu_roi_p50_ms"] = ms(st.vision_cpu_roi_ns.percentileNs(0.5));
@@ -177,6 +186,8 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice,
         st.vision_cpu_full_ns.meanNs() > 0.0
             ? st.vision_cpu_roi_ns.meanNs() / st.vision_cpu_full_ns.meanNs()
             : 0.0;
+    state.counters["cpu_roi_share_over_goal"] =
+        state.counters["cpu_roi_over_full"] / kRoiCpuShareGoal;
     state.counters["deadline_misses"] = static_cast<double>(run.control_deadline_misses);
     state.counters["obs_dropped"] = static_cast<double>(st.observations_dropped);
     // Coarse-pass bands the helper did (of 8 per full frame); the vision CPU above excludes them.
