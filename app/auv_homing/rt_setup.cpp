@@ -184,8 +184,13 @@ Status lockMemory() {
 }
 
 Status configureAllocatorForLockedMemory() {
-  // mallopt returns 1 on success, 0 on error (and sets no errno).
-  if (::mallopt(M_TRIM_THRESHOLD, -1) != 1) return Error{"mallopt(M_TRIM_THRESHOLD, -1) failed"};
+  // mallopt returns 1 on success, 0 on error (and sets no errno). A sanitizer build's
+  // allocator replaces glibc's, and its mallopt refuses every option: said so below.
+  if (::mallopt(M_TRIM_THRESHOLD, -1) != 1) {
+    return Error{
+        "mallopt(M_TRIM_THRESHOLD, -1) failed: not glibc's allocator (a sanitizer build "
+        "replaces it)"};
+  }
   if (::mallopt(M_MMAP_MAX, 0) != 1) return Error{"mallopt(M_MMAP_MAX, 0) failed"};
   if (::mallopt(M_ARENA_MAX, 1) != 1) return Error{"mallopt(M_ARENA_MAX, 1) failed"};
   return Status::okStatus();

@@ -247,7 +247,9 @@ TEST(RtSetup, ThreadsCreatedAfterwardsGetTheStackSizeAsked) {
 }
 
 TEST(RtSetup, LockMemoryLocksOrSaysWhy) {
-  ASSERT_TRUE(configureAllocatorForLockedMemory().ok());
+  // The sanitizers' allocators are not glibc's: their mallopt refuses, and says why.
+  const Status allocator = configureAllocatorForLockedMemory();
+  EXPECT_EQ(allocator.ok(), !kSanitized) << (allocator.ok() ? "" : allocator.error().message);
   const Status s = lockMemory();
   std::cout << "[rt_setup] mlockall: " << (s.ok() ? "locked" : s.error().message) << "\n";
   if (s.ok()) {
