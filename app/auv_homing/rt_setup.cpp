@@ -128,15 +128,19 @@ std::string schedulingProblem(const ThreadPolicy& policy) {
   return why;
 }
 
-// A "Vm...:  1234 kB" line of /proc/self/status in bytes, or nullopt if absent.
-std::optional<std::uint64_t> statusBytes(const char* key) {
-  std::ifstream status("/proc/self/status");
+// A "Key:  1234 kB" line of a /proc file (status, smaps_rollup) in bytes, or nullopt if absent.
+std::optional<std::uint64_t> kibField(const char* file, const char* key) {
+  std::ifstream in(file);
   std::string line;
   const std::string prefix = std::string(key) + ":";
-  while (std::getline(status, line)) {
+  while (std::getline(in, line)) {
     if (line.rfind(prefix, 0) == 0) return std::stoull(line.substr(prefix.size())) * 1024U;
   }
   return std::nullopt;
+}
+
+std::optional<std::uint64_t> statusBytes(const char* key) {
+  return kibField("/proc/self/status", key);
 }
 
 // VmSize of the process in bytes (what mlockall(MCL_CURRENT) must lock), 0 if unknown.
@@ -213,12 +217,7 @@ Status setThreadStackSize(std::size_t bytes) {
 std::optional<std::uint64_t> lockedBytes() { return statusBytes("VmLck"); }
 
 std::optional<std::uint64_t> lockedResidentBytes() {
-  std::ifstream rollup("/proc/self/smaps_rollup");
-  std::string line;
-  while (std::getline(rollup, line)) {
-    if (line.rfind("Locked:", 0) == 0) return std::stoull(line.substr(7)) * 1024U;
-  }
-  return std::nullopt;
+  return kibField("/proc/self/smaps_rollup", "Locked");
 }
 
 Status unlockMemory() {

@@ -123,17 +123,17 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
   auto started = [&](const char* name) {
     if (options.on_thread_start) options.on_thread_start(name);
   };
-  // The test hook (RunOptions::starved): unset in the program, so one branch per pass.
+  // The test hook (RunOptions::starved): unset in the program, so one branch per pass. A
+  // starved thread skips its step (and its heartbeat) and looks again after a pause.
   auto starved = [&](ServiceThread t) {
-    return options.starved && options.starved(t, clock.nowNs());
+    if (!options.starved || !options.starved(t, clock.nowNs())) return false;
+    sleepNs(kIdleSleepNs);
+    return true;
   };
   std::thread vision([&] {
     started("vision");
     while (!stop_pipeline.load(std::memory_order_relaxed)) {
-      if (starved(ServiceThread::kVision)) {
-        sleepNs(kIdleSleepNs);
-        continue;
-      }
+      if (starved(ServiceThread::kVision)) continue;
       // No frame: a timeout (already waited) or a camera error, which returns at once (a
       // camera unplugged and being reopened): the pause keeps that from spinning a core.
       if (!service.visionStep(kVisionAcquireTimeoutNs, clock.nowNs())) sleepNs(kIdleSleepNs);
@@ -154,10 +154,7 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
     Wakeup& wake = service.trackerWakeup();
     while (!stop_pipeline.load(std::memory_order_relaxed)) {
       const std::uint32_t seen = wake.value();
-      if (starved(ServiceThread::kTracker)) {
-        sleepNs(kIdleSleepNs);
-        continue;
-      }
+      if (starved(ServiceThread::kTracker)) continue;
       // On the handoff; the 1 ms is for the attitude samples, which the CAN thread pushes
       // without a notify (1 kHz, into a 256-sample ring).
       if (!service.trackerStep()) wake.waitFor(seen, kIdleSleepNs);
@@ -173,10 +170,7 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
       // Read before the stop flag: the stop's notify then ends the wait below.
       const std::uint32_t seen = wake.value();
       if (stop_pipeline.load(std::memory_order_relaxed)) break;
-      if (starved(ServiceThread::kControl)) {
-        sleepNs(kIdleSleepNs);
-        continue;
-      }
+      if (starved(ServiceThread::kControl)) continue;
       const std::int64_t now = clock.nowNs();
       if (schedule.due(now, service.estimatePending(), control_summary)) {
         service.controlStep(now, control_summary.control_deadline_misses);
@@ -197,10 +191,7 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
     for (;;) {
       const std::uint32_t seen = wake.value();
       if (stop_can.load(std::memory_order_relaxed)) break;
-      if (starved(ServiceThread::kCan)) {
-        sleepNs(kIdleSleepNs);
-        continue;
-      }
+      if (starved(ServiceThread::kCan)) continue;
       // On the bus's grid (a cycle), and at once on a new demand (a step off the grid, which
       // begins no cycle: LoopTimer ignores its end).
       const std::int64_t now = clock.nowNs();

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstddef>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -17,28 +18,44 @@
 
 namespace ssl::test {
 
-// Binds a fresh path under the temp directory and points NOTIFY_SOCKET at it (unset again,
-// and the path removed, on destruction). One at a time per process: NOTIFY_SOCKET is global.
+// Binds a fresh name and points NOTIFY_SOCKET at it (unset again, and a path removed, on
+// destruction): a path under the temp directory, or with `abstract` a Linux abstract socket
+// ("@name" in NOTIFY_SOCKET, as systemd also writes it). One at a time per process:
+// NOTIFY_SOCKET is global.
 class NotifySocket {
  public:
-  NotifySocket() {
+  explicit NotifySocket(bool abstract = false) {
     static std::atomic<int> serial{0};
-    path_ = (std::filesystem::temp_directory_path() / ("ssl-notify-" + std::to_string(::getpid()) +
-                                                       "-" + std::to_string(serial++) + ".sock"))
-                .string();
-    std::filesystem::remove(path_);
+    const std::string name =
+        "ssl-notify-" + std::to_string(::getpid()) + "-" + std::to_string(serial++);
     fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
     sockaddr_un addr{};
     addr.sun_family = AF_UNIX;
-    const std::size_t n = std::min(path_.size(), sizeof(addr.sun_path) - 1);  // NUL-ended
-    for (std::size_t i = 0; i < n; ++i) addr.sun_path[i] = path_[i];
-    bound_ = fd_ >= 0 && ::bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof(addr)) == 0;
-    ::setenv("NOTIFY_SOCKET", path_.c_str(), 1);
+    // Names are copied character by character, bounded by sun_path: g++ -O3 takes a memcpy
+    // out of a std::string for one out of its bounds (-Wstringop-overflow, -Warray-bounds), a
+    // false positive that fails the release preset.
+    socklen_t len = sizeof(addr);
+    std::string env;
+    if (abstract) {
+      // Abstract names start with a NUL byte; the length says where they end.
+      const std::size_t n = std::min(name.size(), sizeof(addr.sun_path) - 1);
+      for (std::size_t i = 0; i < n; ++i) addr.sun_path[1 + i] = name[i];
+      len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + n);
+      env = "@" + name;
+    } else {
+      path_ = (std::filesystem::temp_directory_path() / (name + ".sock")).string();
+      std::filesystem::remove(path_);
+      const std::size_t n = std::min(path_.size(), sizeof(addr.sun_path) - 1);  // NUL-ended
+      for (std::size_t i = 0; i < n; ++i) addr.sun_path[i] = path_[i];
+      env = path_;
+    }
+    bound_ = fd_ >= 0 && ::bind(fd_, reinterpret_cast<const sockaddr*>(&addr), len) == 0;
+    ::setenv("NOTIFY_SOCKET", env.c_str(), 1);
   }
   ~NotifySocket() {
     ::unsetenv("NOTIFY_SOCKET");
     if (fd_ >= 0) ::close(fd_);
-    std::filesystem::remove(path_);
+    if (!path_.empty()) std::filesystem::remove(path_);
   }
   NotifySocket(const NotifySocket&) = delete;
   NotifySocket& operator=(const NotifySocket&) = delete;

@@ -2,71 +2,26 @@
 #include "auv_homing/systemd_notify.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/socket.h>
-#include <sys/un.h>
 #include <unistd.h>
 
-#include <algorithm>
+#include <chrono>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <string>
+
+#include "notify_socket.hpp"
 
 namespace ssl::auv_homing::systemd {
 namespace {
 
-// A datagram socket bound where systemd's would be, standing in for PID 1.
-class FakeManager {
+// A datagram socket bound where systemd's would be, standing in for PID 1; receive() is the
+// next datagram, or "<none>" if nothing is waiting.
+class FakeManager : public ssl::test::NotifySocket {
  public:
-  // `abstract`: a Linux abstract socket ("@name" in NOTIFY_SOCKET), else a path.
-  explicit FakeManager(bool abstract) {
-    fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    sockaddr_un addr{};
-    addr.sun_family = AF_UNIX;
-    const std::string name = "ssl-notify-test-" + std::to_string(::getpid());
-    socklen_t len = 0;
-    if (abstract) {
-      // Abstract names start with a NUL byte; the length says where they end. Copied
-      // character by character, bounded by sun_path (the name is ~25 bytes): g++ -O3 takes a
-      // memcpy out of a std::string for one out of its bounds (-Wstringop-overflow,
-      // -Warray-bounds), a false positive that fails the release preset.
-      const std::size_t n = std::min(name.size(), sizeof(addr.sun_path) - 1);
-      for (std::size_t i = 0; i < n; ++i) addr.sun_path[1 + i] = name[i];
-      len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + n);
-      env_ = "@" + name;
-    } else {
-      path_ = (std::filesystem::temp_directory_path() / (name + ".sock")).string();
-      std::filesystem::remove(path_);
-      const std::size_t n = std::min(path_.size(), sizeof(addr.sun_path) - 1);  // NUL-ended
-      for (std::size_t i = 0; i < n; ++i) addr.sun_path[i] = path_[i];
-      len = sizeof(addr);
-      env_ = path_;
-    }
-    bound_ = ::bind(fd_, reinterpret_cast<const sockaddr*>(&addr), len) == 0;
-    ::setenv("NOTIFY_SOCKET", env_.c_str(), 1);
-  }
-  ~FakeManager() {
-    ::unsetenv("NOTIFY_SOCKET");
-    ::close(fd_);
-    if (!path_.empty()) std::filesystem::remove(path_);
-  }
-  FakeManager(const FakeManager&) = delete;
-  FakeManager& operator=(const FakeManager&) = delete;
-
-  [[nodiscard]] bool bound() const { return bound_; }
-  // The next datagram, or "<none>" if nothing is waiting.
+  explicit FakeManager(bool abstract) : NotifySocket(abstract) {}
   std::string receive() {
-    char buf[4096];
-    const ssize_t n = ::recv(fd_, buf, sizeof(buf), MSG_DONTWAIT);
-    if (n < 0) return "<none>";
-    return {buf, static_cast<std::size_t>(n)};
+    return NotifySocket::receive(std::chrono::milliseconds(0)).value_or("<none>");
   }
-
- private:
-  int fd_ = -1;
-  bool bound_ = false;
-  std::string path_;
-  std::string env_;
 };
 
 void expectSent(const Result<bool>& r) {
