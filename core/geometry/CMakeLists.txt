@@ -1,6 +1,7 @@
 # ssl::geometry: camera models (pinhole + plumb_bob, equidistant fish-eye), P3P, landmark pose.
 add_library(ssl_geometry
   camera_model.cpp
+  circle_pose.cpp
   p3p.cpp
   landmark_pose.cpp
   outline_ellipse.cpp

@@ -46,6 +46,8 @@ void outlineEllipse(const render::PinholeIntrinsics& cam, const Eigen::Isometry3
   if (angle < 0.0) angle += 3.14159265358979323846;
   if (angle >= 3.14159265358979323846) angle -= 3.14159265358979323846;
   out.axis_angle_rad = angle;
+  out.ellipse_u = mean(0) + scale * c0.x();
+  out.ellipse_v = mean(1) + scale * c0.y();
 }
 
 }  // namespace ssl::testing

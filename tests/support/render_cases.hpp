@@ -22,6 +22,10 @@ struct Truth {
   double major_px = 0.0;
   double minor_px = 0.0;
   double axis_angle_rad = 0.0;
+  // The outline ellipse's own centre (px), which perspective moves off the projected centre
+  // (u, v) towards the nearer side of a tilted circle.
+  double ellipse_u = 0.0;
+  double ellipse_v = 0.0;
 };
 
 // The image of a circle of `radius_m` centred at `centre_target` (target plane z = 0):
