@@ -55,7 +55,8 @@ Status circlePoses(const CameraModel& camera, const Landmark& l, double radius_m
   if (!w_opt) return Error{"circlePoses: the landmark's centre is outside the camera model"};
   // The fit's frame: z along the centre's ray, scaled so that the outline spans ~1.
   const Eigen::Vector3d w = w_opt->normalized();
-  const Eigen::Vector3d a = std::abs(w.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d a =
+      std::abs(w.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d e1 = w.cross(a).normalized();
   const Eigen::Vector3d e2 = w.cross(e1);
   const double s = major / camera.intrinsics().fx;  // ~ the outline's angular radius
@@ -111,8 +112,7 @@ Status circlePoses(const CameraModel& camera, const Landmark& l, double radius_m
   const double ka = std::sqrt(std::max(0.0, l1 - l2));
   const double kb = std::sqrt(l2 - l3);
   for (int sign = 0; sign < 2; ++sign) {
-    const Eigen::Vector3d n_e =
-        Eigen::Vector3d(ka, 0.0, sign == 0 ? kb : -kb).normalized();
+    const Eigen::Vector3d n_e = Eigen::Vector3d(ka, 0.0, sign == 0 ? kb : -kb).normalized();
     Eigen::Vector3d centre_e;
     double radius_e = 0.0;
     if (!sectionAtUnitDistance(lambda, n_e, centre_e, radius_e)) continue;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <span>
 
 #include "geometry/outline_ellipse.hpp"
 #include "geometry/p3p.hpp"
@@ -25,6 +26,8 @@ constexpr double kSeparationRelativeSigma = 0.15;
 // Refined candidates closer than this are the same minimum (far below distinct P3P roots).
 constexpr double kSamePoseRad = 1e-4;
 constexpr double kSamePoseRelative = 1e-5;
+// Case 2: two circle sections further apart than this are not one plane.
+constexpr double kMaxPlaneDisagreementRad = 25.0 * std::numbers::pi / 180.0;
 
 struct TargetIndices {
   int large = -1;
@@ -97,7 +100,131 @@ Status singleLandmark(const CameraModel& camera, const TargetGeometry& target,
   out.bearing_cam = rr->bearing_cam;
   out.range_m = rr->range_m;
   out.range_sigma_m = rr->sigma_m;
+  out.circle_role = l.role == LandmarkRole::kSmall ? PatternRole::kSmall : PatternRole::kLarge;
+  if (l.minor_px > 0.0F && !circlePoses(camera, l, roleRadius(target, idx, l.role), out.circle)) {
+    out.circle = CirclePoses{};  // no outline pose; range and bearing stand
+  }
   return Status::okStatus();
+}
+
+// Scores the pose X_cam = R X_target + t against the landmarks lm[i] of the patterns
+// pattern_idx[i] and adds it to out.candidates[n++], unless a pattern leaves the camera model
+// or the refinement took it to a candidate already there (the same minimum).
+void addCandidate(const CameraModel& camera, const TargetGeometry& target,
+                  std::span<const int> pattern_idx, std::span<const Landmark* const> lm,
+                  const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
+                  const RefinementResult& refined, PoseEstimate& out, int& n) {
+  if (n >= static_cast<int>(out.candidates.size())) return;
+  double reproj_px = 0.0;
+  double radius_err = 0.0;
+  double shape_err = 0.0;
+  int num_radii = 0;
+  for (std::size_t i = 0; i < pattern_idx.size(); ++i) {
+    const Pattern& pat = patternAt(target, pattern_idx[i]);
+    const auto ell = predictOutline(camera, R, t, centreOf(pat), pat.radius_m);
+    if (!ell) return;
+    reproj_px += (ell->centre_px - Eigen::Vector2d(lm[i]->x, lm[i]->y)).norm();
+    if (lm[i]->radius_px > 0.0F) {
+      radius_err += std::abs(double{lm[i]->radius_px} - ell->major_px) / ell->major_px;
+      shape_err += outlineError(*lm[i], *ell);
+      ++num_radii;
+    }
+  }
+  const Eigen::Quaterniond q(R);
+  for (int j = 0; j < n; ++j) {
+    const PoseCandidate& o = out.candidates[static_cast<std::size_t>(j)];
+    if (o.q_cam_target.angularDistance(q) < kSamePoseRad &&
+        (o.t_cam_target - t).norm() < kSamePoseRelative * t.norm()) {
+      return;
+    }
+  }
+  PoseCandidate& c = out.candidates[static_cast<std::size_t>(n++)];
+  c.q_cam_target = q.normalized();
+  c.t_cam_target = t;
+  c.refined = refined.ok;
+  c.covariance = refined.covariance;
+  const auto count = static_cast<double>(pattern_idx.size());
+  c.reprojection_px = reproj_px / count;
+  c.radius_error = num_radii > 0 ? radius_err / num_radii : 0.0;
+  c.shape_error = num_radii > 0 ? shape_err / num_radii : 0.0;
+  c.cost = c.reprojection_px + kShapeWeightPx * c.shape_error;
+}
+
+void sortCandidates(PoseEstimate& out, int n) {
+  const auto first = out.candidates.begin();
+  std::sort(first, first + n,
+            [](const PoseCandidate& a, const PoseCandidate& b) { return a.cost < b.cost; });
+  out.num_candidates = n;
+}
+
+// The rotation taking the target's +z to `normal` and the target-plane direction d_target to
+// the direction of d_cam within the plane normal to `normal`.
+std::optional<Eigen::Matrix3d> planeRotation(const Eigen::Vector3d& normal,
+                                             const Eigen::Vector3d& d_cam,
+                                             const Eigen::Vector3d& d_target) {
+  const Eigen::Vector3d dc = d_cam - normal.dot(d_cam) * normal;
+  if (dc.norm() < 1e-9 || d_target.norm() < 1e-9) return std::nullopt;
+  const Eigen::Vector3d dcu = dc.normalized();
+  const Eigen::Vector3d dtu = d_target.normalized();
+  Eigen::Matrix3d B_cam;
+  B_cam << dcu, normal.cross(dcu), normal;
+  Eigen::Matrix3d B_target;
+  B_target << dtu, Eigen::Vector3d::UnitZ().cross(dtu), Eigen::Vector3d::UnitZ();
+  return B_cam * B_target.transpose();
+}
+
+// Case 2's full poses: each landmark's circle poses, paired section by section, give the
+// plane (the mean normal) and the two centres the rotation about it; both assignments of
+// the pattern seen. Leaves out.num_candidates 0 when an outline is missing or nothing holds.
+void twoLandmarkPoses(const CameraModel& camera, const TargetGeometry& target,
+                      const TargetIndices& idx, const Landmark& a, const Landmark& b,
+                      const PoseOptions& options, PoseEstimate& out) {
+  if (!(a.minor_px > 0.0F) || !(b.minor_px > 0.0F)) return;
+  // (pattern of a, pattern of b): b is a small landmark, a the large or the other small one.
+  std::array<std::array<int, 2>, 2> hyp{};
+  if (a.role == LandmarkRole::kSmall) {
+    hyp = {{{idx.small[0], idx.small[1]}, {idx.small[1], idx.small[0]}}};
+  } else {
+    hyp = {{{idx.large, idx.small[0]}, {idx.large, idx.small[1]}}};
+  }
+  const std::array<const Landmark*, 2> lm{&a, &b};
+  int n = 0;
+  for (const std::array<int, 2>& h : hyp) {
+    const Pattern& pa = patternAt(target, h[0]);
+    const Pattern& pb = patternAt(target, h[1]);
+    CirclePoses ca;
+    CirclePoses cb;
+    if (!circlePoses(camera, a, pa.radius_m, ca) || !circlePoses(camera, b, pb.radius_m, cb)) {
+      continue;
+    }
+    for (int i = 0; i < ca.count; ++i) {
+      for (int j = 0; j < cb.count; ++j) {
+        const CirclePose& sa = ca.solutions[static_cast<std::size_t>(i)];
+        const CirclePose& sb = cb.solutions[static_cast<std::size_t>(j)];
+        // Sections that disagree this much are not the same plane (the outlines are good to
+        // a few degrees of normal: circle_pose_test).
+        if (sa.normal_cam.dot(sb.normal_cam) < std::cos(kMaxPlaneDisagreementRad)) continue;
+        const Eigen::Vector3d normal = (sa.normal_cam + sb.normal_cam).normalized();
+        const auto R0 =
+            planeRotation(normal, sb.centre_cam - sa.centre_cam, centreOf(pb) - centreOf(pa));
+        if (!R0) continue;
+        Eigen::Matrix3d R = *R0;
+        Eigen::Vector3d t =
+            0.5 * (sa.centre_cam - R * centreOf(pa) + sb.centre_cam - R * centreOf(pb));
+        RefinementResult refined;
+        if (options.refine) {
+          std::array<PatternObservation, 2> obs;
+          obs[0] = {centreOf(pa), pa.radius_m, a};
+          obs[1] = {centreOf(pb), pb.radius_m, b};
+          refined =
+              refinePose(camera, std::span<const PatternObservation>(obs), R, t, options.noise);
+        }
+        if (!(R.col(2).dot(t) > 0.0)) continue;
+        addCandidate(camera, target, h, lm, R, t, refined, out, n);
+      }
+    }
+  }
+  if (n > 0) sortCandidates(out, n);
 }
 
 // Case 2. Returns false when neither radius nor separation gives a range.
@@ -177,51 +304,11 @@ bool threeLandmarks(const CameraModel& camera, const TargetGeometry& target,
       }
       // The printed face must look at the camera: the target's +z (into the sheet) points away.
       if (!(R.col(2).dot(t) > 0.0)) continue;
-      double reproj_px = 0.0;
-      double radius_err = 0.0;
-      double shape_err = 0.0;
-      int num_radii = 0;
-      bool valid = true;
-      for (std::size_t i = 0; i < 3 && valid; ++i) {
-        const Pattern& pat = patternAt(target, pattern_idx[i]);
-        const auto ell = predictOutline(camera, R, t, points_target[i], pat.radius_m);
-        if (!ell) {
-          valid = false;
-          break;
-        }
-        reproj_px += (ell->centre_px - Eigen::Vector2d(lm[i]->x, lm[i]->y)).norm();
-        if (lm[i]->radius_px > 0.0F) {
-          radius_err += std::abs(double{lm[i]->radius_px} - ell->major_px) / ell->major_px;
-          shape_err += outlineError(*lm[i], *ell);
-          ++num_radii;
-        }
-      }
-      if (!valid) continue;
-      // Roots that the refinement took to the same minimum are one candidate.
-      const Eigen::Quaterniond q(R);
-      bool duplicate = false;
-      for (int j = 0; j < n && !duplicate; ++j) {
-        const PoseCandidate& o = out.candidates[static_cast<std::size_t>(j)];
-        duplicate = o.q_cam_target.angularDistance(q) < kSamePoseRad &&
-                    (o.t_cam_target - t).norm() < kSamePoseRelative * t.norm();
-      }
-      if (duplicate) continue;
-      PoseCandidate& c = out.candidates[static_cast<std::size_t>(n++)];
-      c.q_cam_target = q.normalized();
-      c.t_cam_target = t;
-      c.refined = refined.ok;
-      c.covariance = refined.covariance;
-      c.reprojection_px = reproj_px / 3.0;
-      c.radius_error = num_radii > 0 ? radius_err / num_radii : 0.0;
-      c.shape_error = num_radii > 0 ? shape_err / num_radii : 0.0;
-      c.cost = c.reprojection_px + kShapeWeightPx * c.shape_error;
+      addCandidate(camera, target, pattern_idx, lm, R, t, refined, out, n);
     }
   }
   if (n == 0) return false;
-  const auto first = out.candidates.begin();
-  std::sort(first, first + n,
-            [](const PoseCandidate& a, const PoseCandidate& b) { return a.cost < b.cost; });
-  out.num_candidates = n;
+  sortCandidates(out, n);
   out.landmark_case = 3;
   const PoseCandidate& best = out.candidates[0];
   out.range_m = best.t_cam_target.norm();
@@ -271,6 +358,7 @@ Status estimatePose(const CameraModel& camera, const TargetGeometry& target,
     if (!has_two_small_patterns) return Error{"estimatePose: target lacks two small patterns"};
     const Landmark* other = large != nullptr ? large : small1;
     if (other != nullptr && twoLandmarks(camera, target, idx, *other, *small0, out)) {
+      twoLandmarkPoses(camera, target, idx, *other, *small0, options, out);
       return Status::okStatus();
     }
     out = PoseEstimate{};

@@ -7,6 +7,7 @@
 
 #include "base/result.hpp"
 #include "geometry/camera_model.hpp"
+#include "geometry/circle_pose.hpp"
 #include "geometry/pose_refinement.hpp"
 #include "target/landmark.hpp"
 #include "target/target.hpp"
@@ -49,10 +50,19 @@ struct PoseEstimate {
   Eigen::Vector3d bearing_cam = Eigen::Vector3d::Zero();
   double range_m = 0.0;
   double range_sigma_m = 0.0;  // 1-sigma of range_m
-  // Case 3 only: the physically plausible P3P solutions (both assignments of the two small
-  // patterns, every root), best (lowest cost) first.
+  // Full-pose candidates, best (lowest cost) first. Case 3: the physically plausible P3P
+  // solutions (both assignments of the two small patterns, every root). Case 2, when both
+  // landmarks have a measured outline: poses from the two patterns' circle poses (both
+  // assignments of the pattern seen, both sections of each circle), refined on the two
+  // centres and outlines; the third pattern's absence leaves the mirror ambiguity to the
+  // ranking and to later frames, as P3P's does. The range and bearing fields stay those of
+  // the radii and separation in case 2 (they need no outline).
   std::array<PoseCandidate, 8> candidates{};
   int num_candidates = 0;
+  // Case 1, when the landmark's outline was measured: the lone pattern's centre and plane,
+  // two-fold (circle_pose.hpp); the rotation about the plane's normal is not observable.
+  CirclePoses circle{};
+  PatternRole circle_role = PatternRole::kLarge;  // the pattern the circle was taken for
 };
 
 // Weight of the outline shape error in the candidate cost (px per unit relative error).
@@ -71,9 +81,10 @@ inline constexpr double kShapeWeightPx = 20.0;
 //    +z, into the sheet, points away from it), which rejects the mirrored assignment; falls
 //    back to one landmark (the large) when a centre cannot be unprojected or nothing survives;
 //  - two landmarks with known roles (large + small or small + small): range from both radii
-//    and from their angular separation, fused by inverse variance;
+//    and from their angular separation, fused by inverse variance, and full-pose candidates
+//    from their outlines (see PoseEstimate::candidates);
 //  - otherwise the strongest landmark with a known role, else the strongest taken as large:
-//    range from its angular radius.
+//    range from its angular radius, and its circle pose.
 // Writes `out` completely. Errors: a target without a large pattern (or a small one when a
 // small landmark is used), or a single landmark whose radius or bearing cannot be measured.
 // Allocates nothing on success; no exceptions.

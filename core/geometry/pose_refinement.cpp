@@ -21,10 +21,11 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 constexpr int kMaxIterations = 20;
 
 // Whitened residuals; false if a pattern leaves the camera model at this pose.
-bool residuals(const CameraModel& camera, const std::array<PatternObservation, 3>& patterns,
+bool residuals(const CameraModel& camera, std::span<const PatternObservation> patterns,
                const Eigen::Matrix3d& R, const Eigen::Vector3d& t, const RefinementNoise& noise,
                Residuals& r) {
-  for (std::size_t i = 0; i < 3; ++i) {
+  r.setZero();  // the rows of absent patterns (two-pattern poses) stay 0
+  for (std::size_t i = 0; i < patterns.size(); ++i) {
     const PatternObservation& p = patterns[i];
     const auto e = predictOutline(camera, R, t, p.centre_target, p.radius_m);
     if (!e) return false;
@@ -64,7 +65,13 @@ void applyStep(const Vector6& d, const Eigen::Matrix3d& R, const Eigen::Vector3d
 RefinementResult refinePose(const CameraModel& camera,
                             const std::array<PatternObservation, 3>& patterns, Eigen::Matrix3d& R,
                             Eigen::Vector3d& t, const RefinementNoise& noise) {
+  return refinePose(camera, std::span<const PatternObservation>(patterns), R, t, noise);
+}
+
+RefinementResult refinePose(const CameraModel& camera, std::span<const PatternObservation> patterns,
+                            Eigen::Matrix3d& R, Eigen::Vector3d& t, const RefinementNoise& noise) {
   RefinementResult out;
+  if (patterns.size() < 2 || patterns.size() > 3) return out;
   Residuals r;
   if (!residuals(camera, patterns, R, t, noise, r)) return out;
   double cost = r.squaredNorm();

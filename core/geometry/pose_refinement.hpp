@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <span>
 
 #include "geometry/camera_model.hpp"
 #include "target/landmark.hpp"
@@ -47,5 +48,11 @@ struct RefinementResult {
 RefinementResult refinePose(const CameraModel& camera,
                             const std::array<PatternObservation, 3>& patterns, Eigen::Matrix3d& R,
                             Eigen::Vector3d& t, const RefinementNoise& noise = {});
+// The same on two or three patterns (not ok for another count). Two patterns with their
+// outlines give 10 residuals for the 6 unknowns: the outlines fix each pattern's depth and
+// plane, the two centres the rotation about the plane's normal (landmark_pose's case 2).
+RefinementResult refinePose(const CameraModel& camera, std::span<const PatternObservation> patterns,
+                            Eigen::Matrix3d& R, Eigen::Vector3d& t,
+                            const RefinementNoise& noise = {});
 
 }  // namespace ssl::geometry

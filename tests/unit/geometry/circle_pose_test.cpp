@@ -45,9 +45,7 @@ class CirclePoseTest : public ::testing::Test {
     const Pattern& p = target_.patterns[i];
     return pose * Eigen::Vector3d(p.centre_m.x(), p.centre_m.y(), 0.0);
   }
-  static Eigen::Vector3d trueNormal(const Eigen::Isometry3d& pose) {
-    return pose.linear().col(2);
-  }
+  static Eigen::Vector3d trueNormal(const Eigen::Isometry3d& pose) { return pose.linear().col(2); }
 
   // The solution nearest the truth: its normal's angle (rad) and centre error (m).
   static std::pair<double, double> bestError(const CirclePoses& c, const Eigen::Vector3d& centre,
@@ -83,14 +81,15 @@ TEST_F(CirclePoseTest, ExactOutlineGivesTheTruePoseAmongTwo) {
             render::poseFacingCamera(range, roll * kDeg, tilt * kDeg, 0.04 * range, -0.02 * range);
         for (std::size_t i = 0; i < 3; ++i) {
           CirclePoses c;
-          ASSERT_TRUE(circlePoses(*camera_, exactLandmark(pose, i), target_.patterns[i].radius_m, c))
+          ASSERT_TRUE(
+              circlePoses(*camera_, exactLandmark(pose, i), target_.patterns[i].radius_m, c))
               << "range " << range << " tilt " << tilt;
           const Eigen::Vector3d centre = trueCentre(pose, i);
           const auto [angle, d] = bestError(c, centre, trueNormal(pose));
           worst_angle = std::max(worst_angle, angle);
           worst_rel = std::max(worst_rel, d / centre.norm());
-          EXPECT_LT(angle, 0.2 * kDeg) << "range " << range << " tilt " << tilt << " roll " << roll
-                                       << " pattern " << i;
+          EXPECT_LT(angle, 0.2 * kDeg)
+              << "range " << range << " tilt " << tilt << " roll " << roll << " pattern " << i;
           EXPECT_LT(d, 2e-3 * centre.norm()) << "range " << range << " tilt " << tilt;
           // Each solution explains the outline: the circle it describes projects onto it. To
           // 3%: predictOutline linearises the projection at the centre and centres the outline
@@ -102,9 +101,8 @@ TEST_F(CirclePoseTest, ExactOutlineGivesTheTruePoseAmongTwo) {
             R.col(2) = s.normal_cam;
             R.col(0) = s.normal_cam.unitOrthogonal();
             R.col(1) = R.col(2).cross(R.col(0));
-            const auto ell =
-                predictOutline(*camera_, R, s.centre_cam, Eigen::Vector3d::Zero(),
-                               target_.patterns[i].radius_m);
+            const auto ell = predictOutline(*camera_, R, s.centre_cam, Eigen::Vector3d::Zero(),
+                                            target_.patterns[i].radius_m);
             ASSERT_TRUE(ell);
             EXPECT_LT(outlineError(l, *ell), 0.03) << "range " << range << " tilt " << tilt;
           }
@@ -118,9 +116,10 @@ TEST_F(CirclePoseTest, ExactOutlineGivesTheTruePoseAmongTwo) {
       }
     }
   }
-  std::printf("exact outlines, %d patterns, 0.5-8 m, tilt 0-80: worst normal %.4f deg, "
-              "worst centre %.4f%% of range\n",
-              cases, worst_angle / kDeg, 100.0 * worst_rel);
+  std::printf(
+      "exact outlines, %d patterns, 0.5-8 m, tilt 0-80: worst normal %.4f deg, "
+      "worst centre %.4f%% of range\n",
+      cases, worst_angle / kDeg, 100.0 * worst_rel);
 }
 
 // Head-on the two sections coincide: one solution, the normal along the line of sight.
@@ -165,14 +164,16 @@ TEST_F(CirclePoseTest, RemovesThePerspectiveBiasOfTheCentre) {
         ASSERT_TRUE(p);
         best_px = std::min(best_px, (*p - truth).norm());
       }
-      worst_ellipse_px = std::max(worst_ellipse_px, (Eigen::Vector2d(ell.ellipse_u, ell.ellipse_v) - truth).norm());
+      worst_ellipse_px = std::max(worst_ellipse_px,
+                                  (Eigen::Vector2d(ell.ellipse_u, ell.ellipse_v) - truth).norm());
       worst_pose_px = std::max(worst_pose_px, best_px);
       EXPECT_LT(best_px, 0.05) << "range " << range << " tilt " << tilt;
     }
   }
-  std::printf("centre bias 0.5-2 m, tilt 30-75: ellipse centre up to %.3f px off, "
-              "circle pose's centre up to %.4f px\n",
-              worst_ellipse_px, worst_pose_px);
+  std::printf(
+      "centre bias 0.5-2 m, tilt 30-75: ellipse centre up to %.3f px off, "
+      "circle pose's centre up to %.4f px\n",
+      worst_ellipse_px, worst_pose_px);
   EXPECT_GT(worst_ellipse_px, 10.0 * worst_pose_px) << "the bias is there to remove";
 }
 
@@ -192,8 +193,9 @@ TEST_F(CirclePoseTest, RefusesAnOutlineWithoutMinorAxis) {
 TEST_F(CirclePoseTest, RenderedOutlinesThroughTheDetector) {
   auto det = detect::Detector::create(detect::DetectorConfig{}, target_, cam_.width, cam_.height);
   ASSERT_TRUE(det) << det.error().message;
-  std::printf("rendered, large pattern, 1-4 m, 6 rolls: normal error of the better solution "
-              "(median / worst deg), centre error (median %% of range)\n");
+  std::printf(
+      "rendered, large pattern, 1-4 m, 6 rolls: normal error of the better solution "
+      "(median / worst deg), centre error (median %% of range)\n");
   for (const double tilt : {0.0, 20.0, 40.0, 60.0}) {
     std::vector<double> angles;
     std::vector<double> rel;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -282,6 +283,82 @@ TEST_F(LandmarkPose, TwoLandmarksRange) {
     EXPECT_NEAR(e.range_m, range, 0.05 * range);
     EXPECT_GT(e.range_sigma_m, 0.0);
   }
+}
+
+// Two landmarks with their outlines give full poses: with exact outlines the true pose is
+// among the candidates for every pair (large + small, small + small) at 1-6 m, tilt 0-75.
+TEST_F(LandmarkPose, TwoLandmarksGiveFullPoseCandidates) {
+  int frames = 0;
+  int found = 0;
+  int first = 0;
+  for (double range = 1.0; range <= 6.01; range += 1.0) {
+    for (double roll = 0.0; roll < 360.0; roll += 45.0) {
+      for (double tilt = 0.0; tilt <= 75.01; tilt += 15.0) {
+        const Eigen::Isometry3d pose =
+            render::poseFacingCamera(range, roll * kDeg, tilt * kDeg, 0.05, -0.03);
+        const LandmarkList all = synthetic(pose);
+        for (const auto& [i, j] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}}) {
+          LandmarkList two;
+          two.push(all[i]);
+          two.push(all[j]);
+          PoseEstimate e;
+          ASSERT_TRUE(estimatePose(*camera_, target_, two, e));
+          ASSERT_EQ(e.landmark_case, 2);
+          ASSERT_GE(e.num_candidates, 1) << "range " << range << " tilt " << tilt;
+          // To 5e-3 (rad, relative): the refinement's outline model is linearised at the
+          // centres, off by up to ~(R / depth)^2 at 1 m, and two patterns leave it less to
+          // average than three (measured: up to 2.7e-3 rad and 3.6e-3 of the range at 1 m).
+          const int rank = rankOf(e, pose, 5e-3, 5e-3);
+          ++frames;
+          found += rank >= 0 ? 1 : 0;
+          first += rank == 0 ? 1 : 0;
+          EXPECT_GE(rank, 0) << "range " << range << " roll " << roll << " tilt " << tilt
+                             << " pair " << i << j << " closest: " << closest(e, pose);
+        }
+      }
+    }
+  }
+  std::printf(
+      "two landmarks, exact outlines, 1-6 m, tilt 0-75: true pose among the candidates "
+      "%d/%d, first %d/%d\n",
+      found, frames, first, frames);
+  EXPECT_EQ(found, frames);
+}
+
+// Without outlines (minor axis not measured) case 2 stays range and bearing only.
+TEST_F(LandmarkPose, TwoLandmarksWithoutOutlinesHaveNoCandidates) {
+  const Eigen::Isometry3d pose = render::poseFacingCamera(2.0, 0.3, 30.0 * kDeg);
+  LandmarkList all = synthetic(pose);
+  LandmarkList two;
+  two.push(all[0]);
+  two.push(all[1]);
+  two[1].minor_px = 0.0F;
+  PoseEstimate e;
+  ASSERT_TRUE(estimatePose(*camera_, target_, two, e));
+  EXPECT_EQ(e.landmark_case, 2);
+  EXPECT_EQ(e.num_candidates, 0);
+}
+
+// One landmark with its outline: the circle pose, one of whose sections is the truth.
+TEST_F(LandmarkPose, OneLandmarkGivesItsCirclePose) {
+  const Eigen::Isometry3d pose = render::poseFacingCamera(3.0, 0.5, 45.0 * kDeg);
+  LandmarkList one;
+  one.push(synthetic(pose)[0]);
+  PoseEstimate e;
+  ASSERT_TRUE(estimatePose(*camera_, target_, one, e));
+  ASSERT_EQ(e.landmark_case, 1);
+  ASSERT_EQ(e.circle.count, 2);
+  EXPECT_EQ(e.circle_role, PatternRole::kLarge);
+  double best = 1e9;
+  for (int k = 0; k < e.circle.count; ++k) {
+    best = std::min(
+        best, std::acos(std::clamp(e.circle.solutions[static_cast<std::size_t>(k)].normal_cam.dot(
+                                       pose.linear().col(2)),
+                                   -1.0, 1.0)));
+  }
+  // The synthetic landmark's outline is centred on the projected centre, not the ellipse's own
+  // centre: a little off the exact cone.
+  EXPECT_LT(best, 1.0 * kDeg);
 }
 
 TEST_F(LandmarkPose, RoiCropGivesTheSamePose) {
