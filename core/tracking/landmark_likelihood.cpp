@@ -21,6 +21,9 @@ LandmarkLikelihood::LandmarkLikelihood(const TrackerConfig& config, int image_wi
   const double s_r = config.radius_log_sigma;
   inv_two_sigma_px2_ = 1.0 / (2.0 * s_px * s_px);
   inv_two_sigma_r2_ = 1.0 / (2.0 * s_r * s_r);
+  const double s_s = config.outline_sigma;
+  // (|dS|_F / sqrt 2)^2 / (2 s^2) = |dS|_F^2 / (4 s^2).
+  inv_four_sigma_s2_ = s_s > 0.0 ? 1.0 / (4.0 * s_s * s_s) : 0.0;
   const double area = static_cast<double>(image_width) * static_cast<double>(image_height);
   position_scale_ =
       area / (2.0 * std::numbers::pi * s_px * s_px * config.false_landmarks_per_frame);
@@ -38,6 +41,10 @@ double LandmarkLikelihood::ratio(const ProjectedPattern& p, const Observation& o
     e += dr * dr * inv_two_sigma_r2_;
     if (e > kMaxExponent) return 0.0;
     scale *= radius_scale_;
+  }
+  if (inv_four_sigma_s2_ > 0.0 && o.has_shape && p.has_shape) {
+    e += (o.shape - p.shape).squaredNorm() * inv_four_sigma_s2_;
+    if (e > kMaxExponent) return 0.0;
   }
   if (o.role != LandmarkRole::kUnknown) {
     const bool same = (o.role == LandmarkRole::kLarge) == isLarge(p.role);

@@ -16,6 +16,10 @@ struct Observation {
   Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();
   double log_radius = 0.0;
   bool has_radius = false;  // the detector measured a radius (radius_px > 0)
+  // The outline's axes matrix over its major axis (outline_ellipse.hpp), when the detector
+  // measured a minor axis.
+  Eigen::Matrix2d shape = Eigen::Matrix2d::Identity();
+  bool has_shape = false;
   LandmarkRole role = LandmarkRole::kUnknown;
 };
 
@@ -51,6 +55,8 @@ struct ObservationSet {
 //    or small equally often), e = role_error_probability;
 //  - radii: the apparent radius measures each pattern's depth independently, which is what
 //    tells the large pattern from a small one and the P3P mirror solutions apart;
+//  - outlines (TrackerConfig::outline_sigma): a factor exp(-|S_j - S_i|^2 / (4 sigma_s^2)) on
+//    r_ij, S the axes matrix over the major axis, where both shapes are known;
 //  - negative information: a particle that puts a detectable pattern where nothing was seen
 //    loses (1 - d_i) against one that puts it out of view, so an empty frame is evidence too.
 // The posterior probability that pattern i was detected (the matchings in which it is
@@ -80,8 +86,9 @@ class LandmarkLikelihood {
 
   double inv_two_sigma_px2_ = 0.0;
   double inv_two_sigma_r2_ = 0.0;
-  double position_scale_ = 0.0;  // A / (2 pi sigma_px^2 lambda)
-  double radius_scale_ = 0.0;    // kClutterLogRadiusRange / (sqrt(2 pi) sigma_r)
+  double inv_four_sigma_s2_ = 0.0;  // 0: the outline term is off
+  double position_scale_ = 0.0;     // A / (2 pi sigma_px^2 lambda)
+  double radius_scale_ = 0.0;       // kClutterLogRadiusRange / (sqrt(2 pi) sigma_r)
   double role_match_ = 0.0;
   double role_mismatch_ = 0.0;
 };

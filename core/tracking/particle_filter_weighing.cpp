@@ -60,6 +60,16 @@ void ParticleFilter::prepareObservations(const LandmarkList& landmarks) {
     o.has_radius = std::isfinite(l.radius_px) && l.radius_px > 0.0F;
     o.log_radius = o.has_radius ? std::log(double{l.radius_px}) : 0.0;
     o.role = l.role;
+    o.has_shape = o.has_radius && std::isfinite(l.minor_px) && l.minor_px > 0.0F &&
+                  l.minor_px <= l.radius_px && std::isfinite(l.axis_angle_rad);
+    if (o.has_shape) {
+      const double c = std::cos(double{l.axis_angle_rad});
+      const double s = std::sin(double{l.axis_angle_rad});
+      const double ratio = double{l.minor_px} / double{l.radius_px};
+      // V diag(1, ratio) V^T, V the rotation by the major axis' angle.
+      o.shape << c * c + ratio * s * s, (1.0 - ratio) * c * s, (1.0 - ratio) * c * s,
+          s * s + ratio * c * c;
+    }
   }
   obs_.count = m;
 }

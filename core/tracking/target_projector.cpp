@@ -44,7 +44,46 @@ Result<TargetProjector> TargetProjector::create(const geometry::CameraModel& cam
   p.detection_probability_ = config.detection_probability;
   p.min_radius_px_ = config.min_detectable_radius_px;
   p.marginal_ = config.marginal_detectability;
+  p.outlines_ = config.outline_sigma > 0.0;
   return p;
+}
+
+bool TargetProjector::outlineShape(const Eigen::Matrix3d& R_cam_target,
+                                   const Eigen::Vector3d& p_cam, const Eigen::Vector2d& centre_px,
+                                   Eigen::Matrix2d& shape) const noexcept {
+  // J: the image of the sheet's unit x and y at the centre (2 x 2), so the outline is
+  // {J u : |u| = 1}. Pinhole: the projection's derivative, exact; with distortion, the
+  // difference of two more projections (distortion stretches the outline too).
+  Eigen::Matrix2d J;
+  if (camera_.model() == geometry::DistortionModel::kNone) {
+    const double iz = 1.0 / p_cam.z();
+    const geometry::CameraIntrinsics& in = camera_.intrinsics();
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector3d d = R_cam_target.col(k);
+      J(0, k) = in.fx * iz * (d.x() - p_cam.x() * iz * d.z());
+      J(1, k) = in.fy * iz * (d.y() - p_cam.y() * iz * d.z());
+    }
+  } else {
+    const double h = 1e-3 * p_cam.norm();
+    for (int k = 0; k < 2; ++k) {
+      const auto q = camera_.project(p_cam + h * R_cam_target.col(k));
+      if (!q) return false;
+      J.col(k) = (*q - centre_px) / h;
+    }
+  }
+  // The axes matrix is sqrt(J J^T) (closed form for 2 x 2: (A + sqrt(det) I) / sqrt(tr + 2
+  // sqrt(det))); over its larger eigenvalue, the major axis.
+  const Eigen::Matrix2d A = J * J.transpose();
+  const double det = std::max(0.0, A.determinant());
+  const double sd = std::sqrt(det);
+  const double denom = std::sqrt(A.trace() + 2.0 * sd);
+  if (!(denom > 0.0)) return false;
+  const Eigen::Matrix2d S = (A + sd * Eigen::Matrix2d::Identity()) / denom;
+  const double half_tr = 0.5 * S.trace();
+  const double major = half_tr + std::sqrt(std::max(0.0, half_tr * half_tr - S.determinant()));
+  if (!(major > 0.0)) return false;
+  shape = S / major;
+  return shape.allFinite();
 }
 
 void TargetProjector::project(const Eigen::Quaterniond& q_vehicle_target,
@@ -68,6 +107,7 @@ void TargetProjector::project(const Eigen::Quaterniond& q_vehicle_target,
     o.centre_px = *px;
     o.radius_px = fx_ * target_.radius_m[i] / p_cam.z();
     o.log_radius = std::log(o.radius_px);
+    o.has_shape = outlines_ && outlineShape(R_cam_target, p_cam, o.centre_px, o.shape);
     const bool in_image = o.centre_px.x() >= u_min_ && o.centre_px.x() <= u_max_ &&
                           o.centre_px.y() >= v_min_ && o.centre_px.y() <= v_max_;
     const double cos_view = z_target_cam.dot(p_cam) / p_cam.norm();

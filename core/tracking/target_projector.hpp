@@ -17,7 +17,11 @@ struct ProjectedPattern {
   Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();  // full-frame pixel
   double radius_px = 0.0;   // fx * radius_m / depth (camera z) of the centre
   double log_radius = 0.0;  // log(radius_px), when projects
-  double depth_m = 0.0;     // camera z of the centre
+  // The outline's axes matrix over its major axis (the circle's image under the projection
+  // linearised at the centre), when projects and the tracker uses outlines.
+  Eigen::Matrix2d shape = Eigen::Matrix2d::Identity();
+  bool has_shape = false;
+  double depth_m = 0.0;  // camera z of the centre
   PatternRole role = PatternRole::kLarge;
   bool projects = false;  // in front and inside the camera model's field of view
   // Probability that the detector reports it: 0 when its centre is off the image (edge
@@ -63,6 +67,11 @@ class TargetProjector {
  private:
   explicit TargetProjector(const geometry::CameraModel& camera) : camera_(camera) {}
 
+  // The outline's shape (axes over major) of a pattern centred at p_cam (camera frame) on a
+  // sheet of orientation R_cam_target; false when it cannot be computed.
+  bool outlineShape(const Eigen::Matrix3d& R_cam_target, const Eigen::Vector3d& p_cam,
+                    const Eigen::Vector2d& centre_px, Eigen::Matrix2d& shape) const noexcept;
+
   geometry::CameraModel camera_;
   TargetModel target_{};
   Eigen::Isometry3d T_vehicle_cam_ = Eigen::Isometry3d::Identity();
@@ -74,6 +83,7 @@ class TargetProjector {
   double detection_probability_ = 0.0;
   double min_radius_px_ = 0.0;
   double marginal_ = 0.0;
+  bool outlines_ = false;  // compute ProjectedPattern::shape
 };
 
 }  // namespace ssl::tracking

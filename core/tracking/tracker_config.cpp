@@ -30,6 +30,7 @@ std::optional<std::string> validateConfig(const TrackerConfig& c) {
   if (auto e = outside("num_particles", c.num_particles, 1, 1000000)) return e;
   if (auto e = outside("pixel_sigma_px", c.pixel_sigma_px, 0.0, 1000.0, true)) return e;
   if (auto e = outside("radius_log_sigma", c.radius_log_sigma, 0.0, 10.0, true)) return e;
+  if (auto e = outside("outline_sigma", c.outline_sigma, 0.0, 10.0)) return e;
   if (auto e = outside("detection_probability", c.detection_probability, 0.0, 0.99, true)) return e;
   if (auto e = outside("false_landmarks_per_frame", c.false_landmarks_per_frame, 0.0, 1000.0, true))
     return e;

@@ -26,6 +26,18 @@ struct TrackerConfig {
   // 5.2% of range (at 8 m, where the large pattern's radius is all there is) against 2.9%,
   // the other sequences within their seed-to-seed noise.
   double radius_log_sigma = 0.07;
+  // 1-sigma of a landmark's outline shape about the predicted one: the Frobenius distance of
+  // their axes matrices, each over its own major axis, over sqrt(2) (outline_ellipse.hpp's
+  // measure, on shapes only: the size is radius_log_sigma's). The outline is the only per-frame
+  // evidence of the target's tilt when fewer than three patterns are seen (the last metre,
+  // steep views): a circle's image fixes its plane up to a reflection (circle_pose.hpp), so
+  // with it the particles' tilt follows the data instead of the initial draw. A factor with
+  // peak 1 on r_ij (a penalty for a shape that disagrees, not a reward for one that agrees),
+  // so detection, support and clutter keep the balance they were tuned with. 0.08: the
+  // refinement's best 0.05 (pose_refinement.hpp) with a margin for blur and turbidity, which
+  // round the outline. 0 turns the term off (landmarks without a measured minor axis never
+  // use it).
+  double outline_sigma = 0.08;
   // Probability that a pattern predicted detectable is detected (the rest are misses).
   double detection_probability = 0.8;
   // Expected number of false landmarks per frame, spread uniformly over the image.

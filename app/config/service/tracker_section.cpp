@@ -19,6 +19,7 @@ yaml::Fail readTracker(const yaml::Section& root, tracking::TrackerConfig* t) {
   const std::vector<RealField> reals = {
       {"pixel_sigma_px", &t->pixel_sigma_px},
       {"radius_log_sigma", &t->radius_log_sigma},
+      {"outline_sigma", &t->outline_sigma},
       {"detection_probability", &t->detection_probability},
       {"false_landmarks_per_frame", &t->false_landmarks_per_frame},
       {"role_error_probability", &t->role_error_probability},

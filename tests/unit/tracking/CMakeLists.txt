@@ -20,3 +20,6 @@ ssl_add_test(ssl_tracking_vehicle_motion_test
   SOURCES vehicle_motion_test.cpp LIBS ssl::tracking LABELS unit)
 ssl_add_test(ssl_tracking_roi_schedule_test
   SOURCES roi_schedule_test.cpp LIBS ssl::tracking LABELS unit)
+# The outline term of the likelihood in the last metre (one or two patterns in view).
+ssl_add_test(ssl_tracker_outline_test
+  SOURCES tracker_outline_test.cpp LIBS ssl::tracking LABELS unit)

@@ -200,3 +200,43 @@ TEST(LandmarkLikelihood, OneLandmarkCannotServeTwoPatterns) {
 
 }  // namespace
 }  // namespace ssl::tracking
+
+namespace ssl::tracking {
+namespace {
+
+// The outline factor: a landmark whose outline disagrees with the pattern's predicted one
+// weighs less, by exp(-|dS|^2 / (4 sigma^2)); without a shape on either side nothing changes.
+TEST(LandmarkLikelihood, OutlineShapePenalisesADisagreeingOutline) {
+  TrackerConfig config;
+  config.outline_sigma = 0.08;
+  const LandmarkLikelihood lik(config, kWidth, kHeight);
+  ProjectedTarget t = threePatterns();
+  for (std::size_t i = 1; i < 3; ++i) t[i].detect_probability = 0.0;
+  t[0].has_shape = true;
+  t[0].shape << 1.0, 0.0, 0.0, 0.7;  // major along x, axis ratio 0.7
+  ObservationSet obs;
+  obs.count = 1;
+  obs.items[0] = observe(t[0], LandmarkRole::kLarge);
+  const double no_shape = lik.logLikelihood(t, obs, nullptr);
+  obs.items[0].has_shape = true;
+  obs.items[0].shape = t[0].shape;
+  const double same = lik.logLikelihood(t, obs, nullptr);
+  EXPECT_NEAR(same, no_shape, 1e-12) << "peak 1: an agreeing outline is not a reward";
+  obs.items[0].shape << 0.7, 0.0, 0.0, 1.0;  // major along y
+  const double turned = lik.logLikelihood(t, obs, nullptr);
+  EXPECT_LT(turned, same - 1.0);
+  // The ratio r itself: L = (1 - d) + d r; r falls by exp(-|dS|^2 / (4 sigma^2)).
+  const double d = t[0].detect_probability;
+  const double r_same = (std::exp(same) - (1.0 - d)) / d;
+  const double r_turned = (std::exp(turned) - (1.0 - d)) / d;
+  const double dS2 = 2.0 * 0.3 * 0.3;
+  EXPECT_NEAR(r_turned / r_same, std::exp(-dS2 / (4.0 * 0.08 * 0.08)), 1e-9);
+  // Off: the shapes are ignored.
+  TrackerConfig off = config;
+  off.outline_sigma = 0.0;
+  const LandmarkLikelihood lik_off(off, kWidth, kHeight);
+  EXPECT_NEAR(lik_off.logLikelihood(t, obs, nullptr), no_shape, 1e-12);
+}
+
+}  // namespace
+}  // namespace ssl::tracking

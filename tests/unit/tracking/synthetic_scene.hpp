@@ -2,18 +2,21 @@
 // landmarks by projection (noise, misses, false landmarks, role errors), IMU-like motion deltas.
 #pragma once
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <numbers>
 #include <optional>
 #include <random>
 #include <vector>
 
 #include "geometry/camera_model.hpp"
 #include "geometry/landmark_pose.hpp"
+#include "geometry/outline_ellipse.hpp"
 #include "target/landmark.hpp"
 #include "target/target.hpp"
 #include "tracking/motion_delta.hpp"
@@ -81,12 +84,16 @@ struct DetectionModel {
   double role_wrong_probability = 0.02;
   double min_radius_px = 4.0;
   double max_view_angle_rad = 70.0 * kDeg;
+  // > 0: landmarks carry an outline (minor axis and angle), the true projected outline with
+  // its axes matrix perturbed by this relative sigma per entry; 0: radius only, as before.
+  double outline_rel_sigma = 0.0;
 };
 
 struct TruthPattern {
   bool visible = false;  // detectable: in the image, large enough, facing the camera
   Eigen::Vector2d px = Eigen::Vector2d::Zero();
   double radius_px = 0.0;
+  Eigen::Matrix2d axes = Eigen::Matrix2d::Zero();  // the projected outline (outline_ellipse.hpp)
 };
 
 // One frame's record.
@@ -231,6 +238,11 @@ class Scene {
       if (!px) continue;
       out[i].px = *px;
       out[i].radius_px = 500.0 * p.radius_m / c.z();
+      if (const auto e = geometry::predictOutline(
+              camera_, T_cam_target.linear(), T_cam_target.translation(),
+              Eigen::Vector3d(p.centre_m.x(), p.centre_m.y(), 0.0), p.radius_m)) {
+        out[i].axes = e->axes;
+      }
       const bool in_image = px->x() >= 3 && px->x() <= 636 && px->y() >= 3 && px->y() <= 476;
       const bool facing = z_cam.dot(c.normalized()) > std::cos(det_.max_view_angle_rad);
       out[i].visible = in_image && facing && out[i].radius_px >= det_.min_radius_px;
@@ -250,6 +262,25 @@ class Scene {
       l.radius_px =
           static_cast<float>(truth[i].radius_px * std::exp(det_.radius_log_sigma * n01(rng_)));
       l.score = static_cast<float>(0.5 + 0.4 * u01(rng_));
+      if (det_.outline_rel_sigma > 0.0 && truth[i].axes.norm() > 0.0) {
+        const double s = det_.outline_rel_sigma * truth[i].radius_px;
+        Eigen::Matrix2d a = truth[i].axes;
+        const double off = s * n01(rng_);
+        a(0, 0) += s * n01(rng_);
+        a(1, 1) += s * n01(rng_);
+        a(0, 1) += off;
+        a(1, 0) += off;
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(a);
+        const double major = std::max(eig.eigenvalues()(1), 1e-3);
+        const double minor = std::clamp(eig.eigenvalues()(0), 1e-3, major);
+        const Eigen::Vector2d dir = eig.eigenvectors().col(1);
+        double angle = std::atan2(dir.y(), dir.x());
+        if (angle < 0.0) angle += std::numbers::pi;
+        if (angle >= std::numbers::pi) angle -= std::numbers::pi;
+        l.radius_px = static_cast<float>(major * std::exp(det_.radius_log_sigma * n01(rng_)));
+        l.minor_px = static_cast<float>(minor * double{l.radius_px} / major);
+        l.axis_angle_rad = static_cast<float>(angle);
+      }
       const bool large = target_.patterns[i].role == PatternRole::kLarge;
       const double r = u01(rng_);
       if (r < det_.role_unknown_probability) {

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "geometry/outline_ellipse.hpp"
 #include "synthetic_scene.hpp"
 
 namespace ssl::tracking {
@@ -50,6 +51,51 @@ TEST(TargetProjector, ProjectsThroughTheExtrinsics) {
     EXPECT_NEAR(out[i].detect_probability, TrackerConfig{}.detection_probability, 1e-12);
     EXPECT_EQ(out[i].role, target.patterns[i].role);
   }
+}
+
+// The predicted outline's shape is geometry::predictOutline's axes over its major axis, for
+// a pinhole camera (closed form) and a distorted one (differences), tilted and off-centre.
+TEST(TargetProjector, OutlineShapeIsThePredictedOutlines) {
+  const TargetGeometry target = TargetGeometry::defaultA3();
+  const auto distorted = [] {
+    const geometry::CameraIntrinsics in{640, 480, 500.0, 500.0, 319.5, 239.5};
+    const std::array<double, 5> k{-0.25, 0.08, 0.001, -0.001, 0.0};
+    return geometry::CameraModel::create(in, geometry::DistortionModel::kPlumbBob, k).value();
+  };
+  for (const bool with_distortion : {false, true}) {
+    const geometry::CameraModel camera = with_distortion ? distorted() : testCamera();
+    const TargetProjector p =
+        TargetProjector::create(camera, target, forwardCamera(), TrackerConfig{}).value();
+    for (const double yaw_deg : {0.0, 30.0, 60.0}) {
+      const Eigen::Quaterniond q =
+          Eigen::Quaterniond(Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ())) *
+          facingVehicle();
+      const Eigen::Vector3d t_v(2.4, 0.5, 0.3);
+      ProjectedTarget out;
+      p.project(q, t_v, out);
+      const Eigen::Matrix3d R_cv = p.R_cam_vehicle();
+      const Eigen::Matrix3d R = R_cv * q.toRotationMatrix();
+      const Eigen::Vector3d t = R_cv * t_v + p.t_cam_vehicle();
+      for (std::size_t i = 0; i < 3; ++i) {
+        ASSERT_TRUE(out[i].projects);
+        ASSERT_TRUE(out[i].has_shape);
+        const Eigen::Vector3d c(target.patterns[i].centre_m.x(), target.patterns[i].centre_m.y(),
+                                0.0);
+        const auto e = geometry::predictOutline(camera, R, t, c, target.patterns[i].radius_m);
+        ASSERT_TRUE(e);
+        // 1e-3: both sides take forward differences under distortion, with other steps (and
+        // sigma_s is 0.08).
+        EXPECT_LT((out[i].shape - e->axes / e->major_px).norm(), 1e-3)
+            << "distortion " << with_distortion << " yaw " << yaw_deg << " pattern " << i;
+      }
+    }
+  }
+  // Off: no shape.
+  TrackerConfig off;
+  off.outline_sigma = 0.0;
+  ProjectedTarget out;
+  makeProjector(off).project(facingVehicle(), Eigen::Vector3d(4.4, 0.0, 0.0), out);
+  EXPECT_FALSE(out[0].has_shape);
 }
 
 TEST(TargetProjector, Detectability) {

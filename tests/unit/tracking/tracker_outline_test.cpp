@@ -1,0 +1,128 @@
+// The tracker's outline term (TrackerConfig::outline_sigma): in the last metre, where one or
+// two patterns are in view, the target's tilt follows the outlines instead of the first draw.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "synthetic_scene.hpp"
+
+namespace ssl::tracking {
+namespace {
+
+using testing::DetectionModel;
+using testing::FrameRecord;
+using testing::kDeg;
+using testing::Scene;
+
+constexpr double kRateHz = 10.0;
+constexpr int kSeeds = 6;
+
+// The target's normal (its +z) error of the estimate, from the target-frame rotation error:
+// the angle between R z and R_true z, whatever the roll about z.
+double normalError(const FrameRecord& r) {
+  const double a = r.rotation_error_target.norm();
+  if (a < 1e-12) return 0.0;
+  const Eigen::AngleAxisd d(a, r.rotation_error_target / a);
+  return std::acos(std::clamp((d * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+}
+
+struct Figures {
+  double mean_normal_deg = 0.0;  // over the frames with at most two patterns in view
+  double worst_normal_deg = 0.0;
+  int frames = 0;
+};
+
+// An approach (camera range start_m to end_m in 10 s) of a target turned 35 degrees from the line
+// of approach, aimed at the large pattern, so that the small ones leave the view first.
+Figures lastMetre(double outline_sigma, std::uint64_t seed, double start_m, double end_m) {
+  TrackerConfig config;
+  config.seed = seed;
+  config.outline_sigma = outline_sigma;
+  DetectionModel det;
+  det.outline_rel_sigma = 0.03;
+  Scene scene(config, det, 900 + seed);
+  const Eigen::Isometry3d target = testing::targetPose({10.0, 0.0, 2.0}, 0.0, 35.0 * kDeg);
+  const Eigen::Vector3d large =
+      target * Eigen::Vector3d(scene.target().patterns[0].centre_m.x(),
+                               scene.target().patterns[0].centre_m.y(), 0.0);
+  const auto vehicle = [&](double t) {
+    const double range = start_m - (start_m - end_m) * std::min(t / 10.0, 1.0);
+    // The camera is 0.4 m ahead of the vehicle origin (synthetic_scene.hpp): range is the
+    // camera's, along x.
+    const Eigen::Vector3d p(large.x() - 0.4 - range, large.y(), large.z() + 0.1);
+    return testing::vehiclePose(p, 0.0);
+  };
+  const auto rec = scene.run(
+      14.0, kRateHz, vehicle, [&](double) { return target; }, [](double) { return true; });
+  EXPECT_EQ(scene.call_errors, 0);
+  Figures f;
+  for (const FrameRecord& r : rec) {
+    if (std::getenv("SSL_OUTLINE_TRACE") != nullptr) {
+      std::printf("  t %.1f visible %d landmarks %d case %d status %d normal err %.1f\n", r.t_s,
+                  r.num_visible, r.num_landmarks, r.landmark_case, static_cast<int>(r.status),
+                  normalError(r) / kDeg);
+    }
+    if (r.t_s < 2.0 || r.num_visible > 2 || r.num_visible == 0) continue;
+    if (r.status != TrackStatus::kTracking) continue;
+    const double e = normalError(r) / kDeg;
+    f.mean_normal_deg += e;
+    f.worst_normal_deg = std::max(f.worst_normal_deg, e);
+    ++f.frames;
+  }
+  if (f.frames > 0) f.mean_normal_deg /= f.frames;
+  return f;
+}
+
+struct Comparison {
+  double with_mean = 0.0;
+  double without_mean = 0.0;
+  int better = 0;
+};
+
+Comparison compare(const char* what, double start_m, double end_m) {
+  Comparison c;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const auto s = static_cast<std::uint64_t>(seed);
+    const Figures with = lastMetre(TrackerConfig{}.outline_sigma, s, start_m, end_m);
+    const Figures without = lastMetre(0.0, s, start_m, end_m);
+    EXPECT_GE(with.frames, 10) << what << " seed " << seed << ": frames with one or two patterns";
+    std::printf(
+        "[tracker] %s seed %d: target normal error with outlines %.1f (worst %.1f) deg "
+        "over %d frames, without %.1f (worst %.1f) deg over %d\n",
+        what, seed, with.mean_normal_deg, with.worst_normal_deg, with.frames,
+        without.mean_normal_deg, without.worst_normal_deg, without.frames);
+    c.with_mean += with.mean_normal_deg / kSeeds;
+    c.without_mean += without.mean_normal_deg / kSeeds;
+    c.better += with.mean_normal_deg < without.mean_normal_deg ? 1 : 0;
+  }
+  std::printf("[tracker] %s, %d seeds: mean normal error %.1f deg with outlines, %.1f without\n",
+              what, kSeeds, c.with_mean, c.without_mean);
+  return c;
+}
+
+// Acquired in the last metre (0.5 m, the small patterns leaving the view within seconds):
+// without outlines the tilt is whatever the first draws and a few frames of centres give.
+TEST(TrackerOutline, ATrackAcquiredInTheLastMetreFindsTheTilt) {
+  const Comparison c = compare("acquired at 0.5 m", 0.5, 0.3);
+  // Measured (6 seeds): 4.5 deg with outlines, 8.7 without, better in 6 of 6; one seed
+  // without outlines held a tilt 29 deg off (11 deg with them).
+  EXPECT_LT(c.with_mean, 7.0);
+  EXPECT_LT(c.with_mean, 0.75 * c.without_mean);
+  EXPECT_GE(c.better, kSeeds - 1);
+}
+
+// Acquired with three patterns in view, then closing in: the track already knows the tilt,
+// and the outlines must not spoil it.
+TEST(TrackerOutline, ATrackFromThreePatternsKeepsItsTilt) {
+  const Comparison c = compare("approach from 1.6 m", 1.6, 0.3);
+  // Measured (6 seeds): 3.0 deg with outlines, 3.1 without.
+  EXPECT_LT(c.with_mean, 5.0);
+  EXPECT_LT(c.with_mean, c.without_mean + 2.0);
+}
+
+}  // namespace
+}  // namespace ssl::tracking
