@@ -70,6 +70,7 @@ const std::map<std::string, Setter>& setters() {
       {"motion_sigma", [](P& p, double v) { p.motion_speed_sigma_m_s = v; }},
       {"particles", [](P& p, double v) { p.tracker.num_particles = static_cast<int>(v); }},
       {"loss_timeout", [](P& p, double v) { p.tracker.loss_timeout_s = v; }},
+      {"outline_sigma", [](P& p, double v) { p.tracker.outline_sigma = v; }},
       {"full_every", [](P& p, double v) { p.vision.full_frame_every = static_cast<int>(v); }},
       {"identification", [](P& p, double v) { p.identification.enabled = v != 0.0; }},
   };
