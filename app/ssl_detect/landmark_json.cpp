@@ -130,7 +130,7 @@ std::string poseJson(const geometry::PoseEstimate& pose) {
   out += ", \"bearing\": " + vectorJson({b.x(), b.y(), b.z()}, 6) +
          ", \"range_m\": " + jsonNumber(pose.range_m, 4) +
          ", \"range_sigma_m\": " + jsonNumber(pose.range_sigma_m, 4);
-  if (pose.landmark_case == 3) {
+  if (pose.num_candidates > 0) {  // case 3 (P3P), or case 2 with both outlines measured
     out += ", \"candidates\": [";
     for (int i = 0; i < pose.num_candidates; ++i) {
       const geometry::PoseCandidate& c = pose.candidates[static_cast<std::size_t>(i)];
@@ -143,6 +143,21 @@ std::string poseJson(const geometry::PoseEstimate& pose) {
              ", \"outline_error\": " + jsonNumber(c.shape_error, 4) + "}";
     }
     out += "]";
+  }
+  if (pose.landmark_case == 1 && pose.circle.count > 0) {
+    // The lone pattern's centre and plane normal (target +z, into the sheet), two-fold.
+    out += ", \"circle\": {\"pattern\": \"";
+    out += pose.circle_role == PatternRole::kSmall ? "small" : "large";
+    out += "\", \"solutions\": [";
+    for (int i = 0; i < pose.circle.count; ++i) {
+      const geometry::CirclePose& c = pose.circle.solutions[static_cast<std::size_t>(i)];
+      if (i > 0) out += ", ";
+      out +=
+          "{\"centre\": " + vectorJson({c.centre_cam.x(), c.centre_cam.y(), c.centre_cam.z()}, 4) +
+          ", \"normal\": " + vectorJson({c.normal_cam.x(), c.normal_cam.y(), c.normal_cam.z()}, 5) +
+          "}";
+    }
+    out += "]}";
   }
   return out + "}";
 }

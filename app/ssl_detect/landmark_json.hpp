@@ -25,9 +25,13 @@ std::string jsonNumber(double value, int decimals);
 // With `pose` (ssl-detect --camera), a last field
 //   "pose": {"case": 1|2|3, "bearing": [x, y, z], "range_m": r, "range_sigma_m": s,
 //            "candidates": [{"q": [w, x, y, z], "t": [x, y, z], "reprojection_px": e,
-//                            "outline_error": o}, ...]}
+//                            "outline_error": o}, ...],
+//            "circle": {"pattern": "large"|"small",
+//                       "solutions": [{"centre": [x, y, z], "normal": [x, y, z]}, ...]}}
 // where q, t give the target frame in the camera frame (X_cam = R(q) X_target + t), best
-// candidate first ("candidates" only in case 3); {"case": 0} when nothing was seen.
+// candidate first ("candidates" in case 3, and in case 2 when both outlines were measured);
+// "circle" (case 1 with a measured outline) is the lone pattern's centre and plane normal
+// (the target's +z), one or two solutions; {"case": 0} when nothing was seen.
 std::string landmarksJson(std::string_view image, int width, int height,
                           const LandmarkList& landmarks,
                           const geometry::PoseEstimate* pose = nullptr);

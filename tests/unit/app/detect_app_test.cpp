@@ -176,6 +176,31 @@ TEST(LandmarkJson, LineFormat) {
   EXPECT_EQ(line.find('\n'), std::string::npos);
 }
 
+TEST(LandmarkJson, PoseWithCirclePoses) {
+  geometry::PoseEstimate pose;
+  pose.landmark_case = 1;
+  pose.bearing_cam = Eigen::Vector3d::UnitZ();
+  pose.range_m = 2.0;
+  pose.range_sigma_m = 0.1;
+  pose.circle.count = 2;
+  pose.circle.solutions[0] = {Eigen::Vector3d(0.0, 0.0, 2.0), Eigen::Vector3d(0.0, 0.6, 0.8)};
+  pose.circle.solutions[1] = {Eigen::Vector3d(0.0, 0.0, 2.0), Eigen::Vector3d(0.0, -0.6, 0.8)};
+  const std::string json = poseJson(pose);
+  EXPECT_EQ(json,
+            "{\"case\": 1, \"bearing\": [0.000000, 0.000000, 1.000000], \"range_m\": 2.0000, "
+            "\"range_sigma_m\": 0.1000, \"circle\": {\"pattern\": \"large\", \"solutions\": "
+            "[{\"centre\": [0.0000, 0.0000, 2.0000], \"normal\": [0.00000, 0.60000, 0.80000]}, "
+            "{\"centre\": [0.0000, 0.0000, 2.0000], \"normal\": [0.00000, -0.60000, 0.80000]}]}}");
+  // Case 2 with candidates lists them, as case 3 does.
+  geometry::PoseEstimate two;
+  two.landmark_case = 2;
+  two.bearing_cam = Eigen::Vector3d::UnitZ();
+  two.range_m = 2.0;
+  two.num_candidates = 1;
+  two.candidates[0].t_cam_target = Eigen::Vector3d(0.0, 0.0, 2.0);
+  EXPECT_NE(poseJson(two).find("\"candidates\": [{\"q\""), std::string::npos) << poseJson(two);
+}
+
 TEST(DebugOverlay, ResponseScaling) {
   Image<float> r(4, 2, 0.0F);
   r.at(0, 0) = 1.0F;
