@@ -35,7 +35,7 @@ struct TrackerConfig {
   // peak 1 on r_ij (a penalty for a shape that disagrees, not a reward for one that agrees),
   // so detection, support and clutter keep the balance they were tuned with. 0.08: about 3
   // times the detector's RMS shape error on rendered 1-4 m, 0-60 degree targets (0.020 clean,
-  // 0.015 blurred 1.5 px, 0.028 murky, worst single outline 0.10: circle_pose_test's
+  // 0.015 blurred 1.5 px, 0.028 murky, worst single outline 0.10: circle_pose_quality_test's
   // DetectorOutlineShapeError), so a blurred or turbid outline is down-weighted, not vetoed.
   // 0 turns the term off (landmarks without a measured minor axis never use it).
   double outline_sigma = 0.08;
