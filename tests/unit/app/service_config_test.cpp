@@ -211,8 +211,10 @@ TEST(ServiceConfig, EveryTrackerFieldIsRead) {
                                 "  max_landmarks: 8\n"
                                 "  loss_timeout_s: 4.0\n"
                                 "  init_tilt_sigma_rad: 0.2\n"
-                                "  confidence_relative_sigma: 0.1\n"));
+                                "  confidence_relative_sigma: 0.1\n"
+                                "  outline_sigma: 0.0\n"));
   ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_DOUBLE_EQ(r->tracker.outline_sigma, 0.0);  // off: the default is not 0
   EXPECT_EQ(r->tracker.num_particles, 500);
   EXPECT_EQ(r->tracker.seed, 42U);
   EXPECT_DOUBLE_EQ(r->tracker.pixel_sigma_px, 2.5);
@@ -478,6 +480,8 @@ std::vector<Refusal> refusals() {
       // tracker
       {"tracker particles", linuxDoc({}, "tracker:\n  num_particles: 0 #<\n"),
        "tracker.num_particles: must be in [1, 1000000], got 0"},
+      {"tracker outline", linuxDoc({}, "tracker:\n  outline_sigma: -0.1 #<\n"),
+       "tracker.outline_sigma: must be in [0, 10], got -0.1"},
       {"tracker typo", linuxDoc({}, "tracker:\n  pixel_sigma: 1 #<\n"),
        "tracker.pixel_sigma: unknown key"},
       {"tracker number", linuxDoc({}, "tracker:\n  detection_probability: high #<\n"),
