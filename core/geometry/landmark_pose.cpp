@@ -202,7 +202,7 @@ void twoLandmarkPoses(const CameraModel& camera, const TargetGeometry& target,
         const CirclePose& sa = ca.solutions[static_cast<std::size_t>(i)];
         const CirclePose& sb = cb.solutions[static_cast<std::size_t>(j)];
         // Sections that disagree this much are not the same plane (the outlines are good to
-        // a few degrees of normal: circle_pose_test).
+        // a few degrees of normal: circle_pose_quality_test).
         if (sa.normal_cam.dot(sb.normal_cam) < std::cos(kMaxPlaneDisagreementRad)) continue;
         const Eigen::Vector3d normal = (sa.normal_cam + sb.normal_cam).normalized();
         const auto R0 =
