@@ -7,6 +7,7 @@ add_library(ssl_control
   failsafe.cpp
   depth_stuck_monitor.cpp
   controller_config.cpp
+  current_observer.cpp
   homing_controller.cpp
   target_identification.cpp
   euler_attitude.cpp

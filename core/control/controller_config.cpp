@@ -164,6 +164,13 @@ Status ControllerConfig::validate() const {
   SSL_CHECK(detail::requirePositive(docked.backoff_surge_n, "docked.backoff_surge_n"));
   SSL_CHECK(detail::requireNonNegative(docked.backoff_s, "docked.backoff_s"));
   SSL_CHECK(detail::requirePositive(lost.timeout_s, "lost.timeout_s"));
+  SSL_CHECK(detail::requireNonNegative(lost.return_range_m, "lost.return_range_m"));
+  SSL_CHECK(detail::requireNonNegative(lost.return_speed_m_s, "lost.return_speed_m_s"));
+  SSL_CHECK(detail::requireNonNegative(lost.return_gain_per_s, "lost.return_gain_per_s"));
+  SSL_CHECK(detail::requirePositive(lost.max_position_sigma_m, "lost.max_position_sigma_m"));
+  SSL_CHECK(detail::requireNonNegative(search.hold_gain_per_s, "search.hold_gain_per_s"));
+  SSL_CHECK(detail::requireNonNegative(search.hold_speed_m_s, "search.hold_speed_m_s"));
+  SSL_CHECK(current.validate("current"));
   SSL_CHECK(detail::requireNonNegative(target.lost_grace_s, "target.lost_grace_s"));
   SSL_CHECK(detail::requirePositive(safe.surface_heave_n, "safe.surface_heave_n"));
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "base/result.hpp"
+#include "control/current_observer.hpp"
 #include "control/failsafe.hpp"
 #include "control/pid.hpp"
 #include "control/thruster_allocator.hpp"
@@ -54,6 +55,15 @@ struct SearchConfig {
   // SEARCH lasting longer than this (s; 0: never) gives up: the failsafe's abort (SAFE with
   // failsafe.abort_action, latched), so a vehicle that cannot find its target comes home.
   double give_up_s = 0.0;
+  // Once the current observer (controller.current) knows the current and the vehicle's
+  // position relative to the last target, the spins hold that position (the current's drag
+  // fed forward, turned into the body frame as the vehicle turns, plus hold_gain_per_s
+  // towards the point, at most hold_speed_m_s) and the legs are driven over the ground, the
+  // current's drag cancelled: a spin in 0.35 m/s used to end ~10 m downstream. false: the
+  // spins and legs ignore the current, as before.
+  bool hold_position = true;
+  double hold_gain_per_s = 0.2;
+  double hold_speed_m_s = 0.3;
 };
 
 struct TargetConfig {
@@ -131,6 +141,16 @@ struct DockedConfig {
 
 struct LostConfig {
   double timeout_s = 10.0;  // hold this long after the target is lost, then SEARCH
+  // With the current observer's dead-reckoned target (its position sigma at most
+  // max_position_sigma_m), LOST steers back to it instead of drifting: heading at it, over
+  // the ground at return_gain_per_s x (range - return_range_m), at most return_speed_m_s,
+  // the current's drag cancelled by surge and sway (crabbing into it). return_range_m is
+  // where the camera sees the whole target again (the blind range is ~1.1 m on the simulated
+  // Starbug). return_speed_m_s 0: hold heading and depth only, as before.
+  double return_range_m = 2.0;
+  double return_speed_m_s = 0.3;
+  double return_gain_per_s = 0.3;
+  double max_position_sigma_m = 2.0;
 };
 
 struct SafeConfig {
@@ -159,6 +179,7 @@ struct ControllerConfig {
   LostConfig lost;
   SafeConfig safe;
   DepthLimits depth;
+  CurrentObserverConfig current;  // the water current's observer and its vehicle model
   // yaw: rad -> N m (must have wrap_angle); depth: m -> N (heave, + down); surge: range
   // error m -> N; sway: lateral offset m -> N. The defaults were tuned on the tests' plant
   // (a 30 kg vehicle with linear drag, see tests/unit/control/plant.hpp): a starting point,

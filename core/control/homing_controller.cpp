@@ -55,7 +55,8 @@ HomingController::HomingController(const ControllerConfig& config,
       yaw_pid_(config.yaw_pid),
       depth_pid_(config.depth_pid),
       surge_pid_(config.surge_pid),
-      sway_pid_(config.sway_pid) {}
+      sway_pid_(config.sway_pid),
+      observer_(config.current) {}
 
 void HomingController::reset() {
   state_ = HomingState::kSearch;
@@ -63,6 +64,10 @@ void HomingController::reset() {
   depth_index_ = 0;
   heave_demand_fraction_ = 0.0;
   resetPids();
+  observer_.reset();
+  observed_ = false;
+  last_achieved_.setZero();
+  hold_valid_ = false;
 }
 
 void HomingController::resetPids() {
@@ -86,6 +91,7 @@ void HomingController::enter(HomingState s, std::int64_t now_ns, double yaw_rad)
       transit_ = false;
       stop_turned_rad_ = 0.0;
       leg_index_ = 0;
+      hold_valid_ = false;  // the position held is where the search starts
       surge_pid_.reset();
       sway_pid_.reset();
       break;
@@ -253,6 +259,17 @@ HomingController::StateDemand HomingController::runSearch(std::int64_t now_ns, d
       if (std::isfinite(error) && std::abs(error) < config_.home.max_bearing_for_surge_rad) {
         d.surge_n = s.transit_surge_n * std::cos(error);
       }
+      if (s.hold_position && config_.current.enabled && observer_.hasPosition()) {
+        // Over the ground: the leg's heading at the still-water speed of its force, the
+        // current's drag cancelled; the corner's spin holds where the leg ends.
+        const double speed = observer_.surgeSpeedFor(d.surge_n);
+        const Eigen::Vector2d f = forceForGroundVelocity(
+            speed * Eigen::Vector2d(std::cos(leg_heading_rad_), std::sin(leg_heading_rad_)),
+            yaw_rad);
+        d.surge_n = f.x();
+        d.sway_n = f.y();
+        hold_valid_ = false;
+      }
       depth_demand_m_ = s.depths_m[depth_index_];
       return d;
     }
@@ -298,7 +315,11 @@ HomingController::StateDemand HomingController::runSearch(std::int64_t now_ns, d
     depth_index_ = static_cast<std::uint32_t>((depth_index_ + 1) % s.depths_m.size());
   }
   depth_demand_m_ = s.depths_m[depth_index_];
-  return {};
+  StateDemand d;
+  const Eigen::Vector2d hold = searchHoldForce(yaw_rad);
+  d.surge_n = hold.x();
+  d.sway_n = hold.y();
+  return d;
 }
 
 HomingController::StateDemand HomingController::runAlign(const TargetView& v, double yaw_rad) {
@@ -418,11 +439,89 @@ HomingController::StateDemand HomingController::runDocked(double time_in_state_s
   return d;
 }
 
-HomingController::StateDemand HomingController::runLost(std::int64_t now_ns) const {
-  // Hold the yaw and depth demands, no surge or sway; reverse first after a lost dock.
+HomingController::StateDemand HomingController::runLost(std::int64_t now_ns, double yaw_rad) {
+  // Reverse first after a lost dock; then, with a dead-reckoned target, steer back to it;
+  // without one hold the yaw and depth demands, no surge or sway (a current carries the
+  // vehicle away: 14 m downstream in 0.35 m/s, issue 16).
   StateDemand d;
-  if (now_ns < backoff_until_ns_) d.surge_n = -config_.docked.backoff_surge_n;
+  if (now_ns < backoff_until_ns_) {
+    d.surge_n = -config_.docked.backoff_surge_n;
+    return d;
+  }
+  const LostConfig& l = config_.lost;
+  if (!config_.current.enabled || !observer_.hasPosition() ||
+      observer_.positionSigma() > l.max_position_sigma_m || l.return_speed_m_s <= 0.0 ||
+      !std::isfinite(yaw_rad)) {
+    return d;
+  }
+  const Eigen::Vector2d to = observer_.targetFromVehicle();
+  const double range = to.norm();
+  if (!(range > 1e-3)) return d;
+  // Heading at the target (the camera must see it to leave LOST); over the ground towards
+  // the return range along the line to it, once roughly pointed at it (as HOME gates its
+  // surge); meanwhile only the current's drag cancelled, which holds the vehicle where it is.
+  yaw_demand_rad_ = std::atan2(to.y(), to.x());
+  const double error = wrapPi(yaw_demand_rad_ - yaw_rad);
+  double speed = std::clamp(l.return_gain_per_s * (range - l.return_range_m), -l.return_speed_m_s,
+                            l.return_speed_m_s);
+  speed = std::abs(error) < config_.home.max_bearing_for_surge_rad ? speed * std::cos(error) : 0.0;
+  const Eigen::Vector2d f = forceForGroundVelocity(to / range * speed, yaw_rad);
+  d.surge_n = f.x();
+  d.sway_n = f.y();
   return d;
+}
+
+Eigen::Vector2d HomingController::forceForGroundVelocity(const Eigen::Vector2d& v_ground_world,
+                                                         double yaw_rad) const {
+  // Through the water at v_ground - current, turned into the body frame; the force is the
+  // model's drag at that velocity (its steady state): the current's share of it is the
+  // feed-forward that makes the vehicle crab into the current.
+  const Eigen::Vector2d v_r_world = v_ground_world - observer_.usableCurrent();
+  const double c = std::cos(yaw_rad);
+  const double s = std::sin(yaw_rad);
+  const Eigen::Vector2d v_r_body(c * v_r_world.x() + s * v_r_world.y(),
+                                 -s * v_r_world.x() + c * v_r_world.y());
+  Eigen::Vector2d f = observer_.dragForce(v_r_body);
+  if (!f.allFinite()) return Eigen::Vector2d::Zero();
+  f.x() = std::clamp(f.x(), config_.surge_pid.output_min, config_.surge_pid.output_max);
+  f.y() = std::clamp(f.y(), config_.sway_pid.output_min, config_.sway_pid.output_max);
+  return f;
+}
+
+Eigen::Vector2d HomingController::searchHoldForce(double yaw_rad) {
+  const SearchConfig& s = config_.search;
+  if (!s.hold_position || !config_.current.enabled || !observer_.hasPosition() ||
+      !std::isfinite(yaw_rad)) {
+    return Eigen::Vector2d::Zero();
+  }
+  Eigen::Vector2d v_ground = Eigen::Vector2d::Zero();
+  if (observer_.positionSigma() <= config_.lost.max_position_sigma_m) {
+    if (!hold_valid_) {
+      hold_point_ = observer_.position();
+      hold_valid_ = true;
+    }
+    v_ground = s.hold_gain_per_s * (hold_point_ - observer_.position());
+    const double speed = v_ground.norm();
+    if (speed > s.hold_speed_m_s) v_ground *= s.hold_speed_m_s / speed;
+  }
+  return forceForGroundVelocity(v_ground, yaw_rad);
+}
+
+void HomingController::updateObserver(const TargetView& v, const ControllerInputs& in,
+                                      double dt_s) {
+  // Pressed on the board the model (thrust against drag) does not apply: the board holds
+  // the vehicle, which is where it was at contact; nothing is integrated.
+  if (state_ == HomingState::kDocked) return;
+  const double yaw = in.attitude.yaw_rad;
+  observer_.predict(dt_s, yaw, in.attitude.yaw_rate_rad_s, last_achieved_[kSurge],
+                    last_achieved_[kSway]);
+  if (v.seen && (!observed_ || v.t_ns != observed_t_ns_)) {
+    observed_ = true;
+    observed_t_ns_ = v.t_ns;
+    observer_.update(
+        Eigen::Vector2d(v.range_m * std::cos(v.bearing_rad), v.range_m * std::sin(v.bearing_rad)),
+        yaw);
+  }
 }
 
 HomingController::StateDemand HomingController::runSafe(const FailsafeStatus& fs) const {
@@ -515,7 +614,7 @@ HomingController::StateDemand HomingController::runState(const TargetView& view,
     case HomingState::kHome:
       return runHome(view, yaw, dt_s);
     case HomingState::kLost:
-      return runLost(now);
+      return runLost(now, yaw);
     case HomingState::kDocked:
       return runDocked(time_in_state_s);
     case HomingState::kSafe:
@@ -570,6 +669,7 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
   out.failsafe = fs;
   out.thruster_count = allocator_.thrusterCount();
   const TargetView view = viewOf(in);
+  updateObserver(view, in, dt_s);
 
   transition(view, in, fs);
   const double time_in_state = seconds(now - state_since_ns_);
@@ -586,11 +686,17 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
   out.range_m = view.range_m;
   out.search_depth_index = depth_index_;
   out.time_in_state_s = time_in_state;
+  out.current_world_m_s = observer_.current();
+  out.current_sigma_m_s = observer_.currentSigma();
+  out.target_position_valid = observer_.hasPosition();
+  out.target_from_vehicle_world_m = observer_.targetFromVehicle();
+  out.target_position_sigma_m = observer_.positionSigma();
 
   heave_demand_fraction_ = 0.0;
   if (d.thrusters_off) {
     // Kill, SAFE stop, DOCKED stop: exactly zero, no rate limit, no allocation rounding.
     resetPids();
+    last_achieved_.setZero();
     return out;
   }
   Wrench w = Wrench::Zero();
@@ -623,6 +729,7 @@ ControllerOutput HomingController::step(const ControllerInputs& in) {
   const Allocation a = allocator_.allocate(w);
   out.wrench = w;
   out.achieved = a.achieved;
+  last_achieved_ = a.achieved;
   out.thrusters = a.commands;
   out.saturated = a.saturated;
   return out;

@@ -8,6 +8,7 @@
 
 #include "base/result.hpp"
 #include "control/controller_config.hpp"
+#include "control/current_observer.hpp"
 #include "control/failsafe.hpp"
 #include "control/pid.hpp"
 #include "control/thruster_allocator.hpp"
@@ -77,6 +78,14 @@ struct ControllerOutput {
   std::uint32_t search_depth_index = 0;
   double time_in_state_s = 0.0;
   FailsafeStatus failsafe;
+  // The current observer (CurrentObserver): the water current (world NED, m/s) and its
+  // sigma; the target from the vehicle (world NED, m), measured or dead-reckoned, when
+  // target_position_valid (a target was seen since the start).
+  Eigen::Vector2d current_world_m_s = Eigen::Vector2d::Zero();
+  double current_sigma_m_s = 0.0;
+  bool target_position_valid = false;
+  Eigen::Vector2d target_from_vehicle_world_m = Eigen::Vector2d::Zero();
+  double target_position_sigma_m = 0.0;
 };
 
 // The homing controller. create() validates the configuration and builds the allocator;
@@ -86,8 +95,9 @@ struct ControllerOutput {
 // States (the paper's three, and what a real vehicle needs):
 //   SEARCH  spin about z at search.yaw_rate_rad_s, stepping through search.depths_m after
 //           each full turn or on a timer; with search.pattern expanding_square, timed legs
-//           between spins. -> ALIGN when the target is seen; SAFE (abort) after
-//           search.give_up_s.
+//           between spins. With search.hold_position and a known current, the spins hold
+//           their position against it and the legs are made good over the ground. -> ALIGN when the
+//           target is seen; SAFE (abort) after search.give_up_s.
 //   ALIGN   yaw towards the target centre; depth follows the target (home.track_target_depth).
 //           -> HOME after |bearing| <= align.tolerance_rad for align.dwell_s; -> LOST once
 //           the target has been unseen for target.lost_grace_s (meanwhile as LOST).
@@ -98,8 +108,11 @@ struct ControllerOutput {
 //           docked.press_surge_n, heading and depth held, no sway), stop, hold,
 //           or back off then hold. Stays until reset(), a failsafe, or (press only) contact
 //           lost for more than docked.contact_loss_s -> LOST, backing off first.
-//   LOST    hold heading and depth, no surge/sway (after a lost dock: reverse for
-//           docked.backoff_s first). -> ALIGN if seen again; -> SEARCH after lost.timeout_s.
+//   LOST    steer back to the target's dead-reckoned position (CurrentObserver), heading at
+//           it, to lost.return_range_m from it, crabbing into the estimated current; without
+//           a position (or its sigma too large) hold heading and depth, no surge/sway (after
+//           a lost dock: reverse for docked.backoff_s first). -> ALIGN if seen again;
+//           -> SEARCH after lost.timeout_s.
 //   SAFE    a failsafe tripped (see Failsafe for the precedence): thrusters zero (kill: at
 //           once, every command exactly 0) or surface (up-thrust). -> SEARCH when every cause
 //           has cleared (a latched one needs clearFailsafeLatches()).
@@ -121,6 +134,7 @@ class HomingController {
   [[nodiscard]] HomingState state() const { return state_; }
   [[nodiscard]] const ControllerConfig& config() const { return config_; }
   [[nodiscard]] const ThrusterAllocator& allocator() const { return allocator_; }
+  [[nodiscard]] const CurrentObserver& currentObserver() const { return observer_; }
 
  private:
   HomingController(const ControllerConfig& config, const ThrusterAllocator& allocator);
@@ -160,7 +174,17 @@ class HomingController {
   // The last stretch's speed governor: the surge force capped to hold the closing speed.
   double governSurge(const TargetView& v, double surge_n, double dt_s);
   StateDemand runDocked(double time_in_state_s);
-  [[nodiscard]] StateDemand runLost(std::int64_t now_ns) const;
+  StateDemand runLost(std::int64_t now_ns, double yaw_rad);
+  // The surge and sway forces (N, within the surge and sway PIDs' limits) that move the
+  // vehicle over the ground at v_ground_world (NED, m/s) in the observer's current, at
+  // heading yaw_rad, in steady state.
+  [[nodiscard]] Eigen::Vector2d forceForGroundVelocity(const Eigen::Vector2d& v_ground_world,
+                                                       double yaw_rad) const;
+  // SEARCH: the surge and sway forces that hold hold_point_ (or, its position unknown, only
+  // cancel the current); zero without a known current or position.
+  Eigen::Vector2d searchHoldForce(double yaw_rad);
+  // Feeds the observer this step's motion and, when new, the tracker's estimate.
+  void updateObserver(const TargetView& v, const ControllerInputs& in, double dt_s);
   [[nodiscard]] StateDemand runSafe(const FailsafeStatus& fs) const;
 
   // The step's transition and the control law of the state it ends in.
@@ -237,6 +261,15 @@ class HomingController {
   double last_bearing_rad_ = 0.0;
   std::int64_t last_estimate_ns_ = 0;
   bool los_valid_ = false;
+
+  // The water current and the vehicle's position relative to the target (LOST, SEARCH).
+  CurrentObserver observer_;
+  Wrench last_achieved_ = Wrench::Zero();  // what the last step's thrusters produced
+  std::int64_t observed_t_ns_ = 0;         // the last estimate fed to the observer
+  bool observed_ = false;
+  // SEARCH: the position held (relative to the target, world NED, m).
+  Eigen::Vector2d hold_point_ = Eigen::Vector2d::Zero();
+  bool hold_valid_ = false;
 };
 
 }  // namespace ssl::control
