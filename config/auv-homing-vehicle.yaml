@@ -107,7 +107,16 @@ controller:                # app/config/controller_yaml.hpp (data/config/control
   align: {tolerance_rad: 0.0873, dwell_s: 1.0}
   home: {standoff_m: 2.0}  # 0: dock
   docked: {collision_threshold_adc: 300, action: press, press_surge_n: 1.5, contact_loss_s: 2.0}
-  lost: {timeout_s: 10.0}
+  # LOST steers back to the dead-reckoned target (the current observer's), to 2 m from it,
+  # crabbing into the current, instead of drifting away (issue 16: 8-16 m in 0.2-0.35 m/s).
+  lost: {timeout_s: 10.0, return_range_m: 2.0, return_speed_m_s: 0.3}
+  # The current observer's nominal model of THIS vehicle (mass with added mass, linear and
+  # quadratic drag, surge and sway): the values here are the simulated Starbug's
+  # (sim/config/starbug.yaml), a starting point. Identify them on the vehicle (a step in surge
+  # and in sway, the terminal speeds): a 20% error in drag shows as a current along the
+  # direction of motion. enabled: false turns off its use in LOST and SEARCH.
+  current: {enabled: true, surge_mass_kg: 28.6, sway_mass_kg: 52.0, surge_linear_damping: 6.0,
+            sway_linear_damping: 25.0, surge_quadratic_damping: 22.0, sway_quadratic_damping: 90.0}
   depth: {min_depth_m: 0.3, max_depth_m: 10.0}
   allocation:
     thrusters:             # the vehicle's thruster geometry, in ESC order

@@ -58,6 +58,11 @@ controller:               # app/config/controller_yaml.hpp; the allocation comes
   surge_pid: {output_min: -8.0, output_max: 8.0}   # ~0.47 m/s: faster pitches it nose-up
   yaw_pid: {kp: 20.0, ki: 2.0, kd: 12.0}           # stiff against current and Munk yaw moment
   docked: {collision_threshold_adc: 300, action: press}   # keep the bumper on the board
+  # The current observer's model: the simulated Starbug's nominal values (sim/config/starbug.yaml,
+  # mass + added mass, linear and quadratic drag), kept here so the service reads its own
+  # configuration, not the simulator's (LOST and SEARCH use the estimated current).
+  current: {surge_mass_kg: 28.6, sway_mass_kg: 52.0, surge_linear_damping: 6.0,
+            sway_linear_damping: 25.0, surge_quadratic_damping: 22.0, sway_quadratic_damping: 90.0}
   failsafe:
     esc_timeout_s: 1.0     # the simulated ESCs report esc.Status at 10 Hz
     # Stuck depth sensor: reading within 2 cm for 3 s while the heave demand stays above half

@@ -115,6 +115,11 @@ struct HomeConfig {
   // centres itself, which this would learn as a current (tried on the whole approach:
   // scenario C, in still water, slid 0.2-0.8 m along the board while DOCKED).
   double dock_current_gain_n_per_m = 8.0;
+  // DOCK only, blind: steer at the current observer's dead-reckoned target and sway with the
+  // estimated current's feed-forward instead of the line of sight's last rate and the learnt
+  // force (controller.current; used only once the current's sigma is small). Off: on
+  // scenario D it was no better (docs/measurements.md, The water current).
+  bool dock_blind_use_current = false;
 };
 
 struct DockedConfig {

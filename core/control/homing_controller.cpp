@@ -377,6 +377,7 @@ HomingController::StateDemand HomingController::runHome(const TargetView& v, dou
     }
     d.sway_n = std::clamp(sway_pid_.output() + current_sway_n_, config_.sway_pid.output_min,
                           config_.sway_pid.output_max);
+    if (h.dock_blind_use_current) steerBlindWithCurrent(yaw_rad, &d);
   }
   return d;
 }
@@ -469,6 +470,21 @@ HomingController::StateDemand HomingController::runLost(std::int64_t now_ns, dou
   d.surge_n = f.x();
   d.sway_n = f.y();
   return d;
+}
+
+void HomingController::steerBlindWithCurrent(double yaw_rad, StateDemand* d) {
+  // The dead-reckoned target instead of the line of sight's last rate, and the sway that
+  // makes the ground track run along the line to it at the closing speed (the current's
+  // cross component cancelled) instead of the learnt force.
+  if (!config_.current.enabled || !observer_.hasPosition() || observer_.usableCurrent().isZero() ||
+      !std::isfinite(yaw_rad)) {
+    return;
+  }
+  const Eigen::Vector2d to = observer_.targetFromVehicle();
+  const double range = to.norm();
+  if (!(range > 1e-3)) return;
+  yaw_demand_rad_ = std::atan2(to.y(), to.x());
+  d->sway_n = forceForGroundVelocity(to / range * std::max(closing_speed_m_s_, 0.0), yaw_rad).y();
 }
 
 Eigen::Vector2d HomingController::forceForGroundVelocity(const Eigen::Vector2d& v_ground_world,

@@ -180,6 +180,9 @@ class HomingController {
   // heading yaw_rad, in steady state.
   [[nodiscard]] Eigen::Vector2d forceForGroundVelocity(const Eigen::Vector2d& v_ground_world,
                                                        double yaw_rad) const;
+  // HOME, docking blind (home.dock_blind_use_current): heading at the dead-reckoned target and
+  // the sway that cancels the current's cross component, when the current is known.
+  void steerBlindWithCurrent(double yaw_rad, StateDemand* d);
   // SEARCH: the surge and sway forces that hold hold_point_ (or, its position unknown, only
   // cancel the current); zero without a known current or position.
   Eigen::Vector2d searchHoldForce(double yaw_rad);

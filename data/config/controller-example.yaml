@@ -21,6 +21,9 @@ search:
   transit_surge_n: 5.0   # expanding_square: forward force on a leg
   max_legs: 12           # expanding_square: then spin where it is
   give_up_s: 0.0         # SEARCH longer than this -> SAFE (abort_action); 0: never
+  hold_position: true    # with a known current: spins hold their place, legs made good over ground
+  hold_gain_per_s: 0.2   # ground speed (m/s) per m off the held point...
+  hold_speed_m_s: 0.3    # ...at most this
 align:
   tolerance_rad: 0.0873  # 5 degrees...
   dwell_s: 1.0           # ...for this long -> HOME
@@ -36,6 +39,7 @@ home:
   dock_contact_speed_m_s: 0.25    # ...to this (0: off), so the bumper touches gently
   dock_speed_gain_n_per_m: 40.0   # the governor's PI gain (integral time 4 s)
   dock_current_gain_n_per_m: 8.0  # the cross current's sway force, learnt there (0: off)
+  dock_blind_use_current: false   # blind: steer on the current observer's dead-reckoning
 docked:
   collision_threshold_adc: 300
   action: press          # press | stop | hold | back_off
@@ -45,6 +49,32 @@ docked:
   backoff_s: 3.0
 lost:
   timeout_s: 10.0
+  # Steer back to the dead-reckoned target (the current observer's), crabbing into the
+  # current, instead of drifting: to return_range_m from it, over the ground at
+  # return_gain_per_s x the range error, at most return_speed_m_s (0: hold, no surge/sway);
+  # only while the dead-reckoned position's sigma is below max_position_sigma_m.
+  return_range_m: 2.0
+  return_speed_m_s: 0.3
+  return_gain_per_s: 0.3
+  max_position_sigma_m: 2.0
+current:                 # the water current's observer (core/control/current_observer.hpp)
+  enabled: true
+  # The nominal horizontal model, from the thrust to the velocity through the water: masses
+  # with added mass (kg), linear (N per m/s) and quadratic (N per (m/s)^2) drag. The defaults
+  # are the simulated Starbug's (sim/config/starbug.yaml); put your vehicle's here.
+  surge_mass_kg: 28.6
+  sway_mass_kg: 52.0
+  surge_linear_damping: 6.0
+  sway_linear_damping: 25.0
+  surge_quadratic_damping: 22.0
+  sway_quadratic_damping: 90.0
+  current_walk_m_s_sqrt_s: 0.01  # how fast the current may change
+  model_walk_m_s_sqrt_s: 0.05    # what the model misses (position random walk)
+  position_sigma_m: 0.05         # the tracker's position error: this...
+  position_sigma_per_m: 0.03     # ...plus this x range
+  initial_sigma_m_s: 0.3         # the current's sigma before a sighting (and its bound)
+  max_current_m_s: 1.0
+  use_below_sigma_m_s: 0.1       # fed forward (LOST, SEARCH) once its sigma is below this
 safe:
   surface_heave_n: 20.0
 depth:

@@ -12,3 +12,4 @@ scenarios:
   d_dock_current_turbid: {world: d_dock_current_turbid.yaml, standoff_m: 0.0, duration_s: 40}
   e_false_targets:       {world: e_false_targets.yaml, standoff_m: 2.0, duration_s: 90}
   f_search_far:          {world: f_search_far.yaml, standoff_m: 2.0, duration_s: 160, search: expanding_square}
+  g_lost_in_current:     {world: g_lost_in_current.yaml, standoff_m: 2.0, duration_s: 130}

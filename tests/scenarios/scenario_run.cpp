@@ -2,10 +2,16 @@
 // timeline.
 //
 // usage: scenario-run NAME [SEED] [--every S] [--out DIR] [--plots] [--list FILE] [--set K=V]...
+//                     [--world FILE [--standoff M] [--duration S]] [--current]
 //   Prints every state change and, every S seconds (default 1), the state, the truth
 //   (range, bearing, nose distance) and the tracker's estimate; writes the telemetry CSV
 //   (and the plots) to DIR when given; --set overrides a service parameter (tuning
-//   experiments; `--set help` lists them). A tool for looking into a scenario, not a test.
+//   experiments; `--set help` lists them). --world runs a world file that is not in the list
+//   (e.g. one scenario-family drew: build/default/scenarios/family/dock_current-9.yaml; stand-off
+//   default 0, duration 60 s; scenario-family also sets search.depth=2). --current adds the
+//   current observer's report: its error against the simulator's current after the first
+//   sighting, and how far the vehicle drifted in each LOST and SEARCH. A tool for looking
+//   into a scenario, not a test.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -72,8 +78,67 @@ const std::map<std::string, Setter>& setters() {
       {"loss_timeout", [](P& p, double v) { p.tracker.loss_timeout_s = v; }},
       {"full_every", [](P& p, double v) { p.vision.full_frame_every = static_cast<int>(v); }},
       {"identification", [](P& p, double v) { p.identification.enabled = v != 0.0; }},
+      {"current.enabled", [](P& p, double v) { p.controller.current.enabled = v != 0.0; }},
+      {"lost.return_speed", [](P& p, double v) { p.controller.lost.return_speed_m_s = v; }},
+      {"lost.return_range", [](P& p, double v) { p.controller.lost.return_range_m = v; }},
+      {"blind_current",
+       [](P& p, double v) { p.controller.home.dock_blind_use_current = v != 0.0; }},
+      {"search.hold", [](P& p, double v) { p.controller.search.hold_position = v != 0.0; }},
+      {"search.depth", [](P& p, double v) { p.controller.search.depths_m = {v}; }},
   };
   return m;
+}
+
+// The current observer against the truth: from the first sighting, the estimate's error
+// (to the mean current and to the instantaneous one, gusts included) and its sigma at a few
+// times, and the mean error over the run's second half; then each LOST and SEARCH episode
+// after the first sighting: how far the vehicle went from where it began, and the
+// dead-reckoned target's error at its end.
+void printCurrentReport(const ssl::scenarios::RunResult& run) {
+  const std::vector<ssl::scenarios::Sample>& v = run.samples;
+  std::size_t first = 0;
+  while (first < v.size() && !v[first].seen) ++first;
+  if (first == v.size()) {
+    std::printf("current: never seen\n");
+    return;
+  }
+  const double t0 = v[first].t_s;
+  std::printf("current: true mean (%.3f %.3f) m/s |%.3f|, first sighting %.1f s\n",
+              v[first].true_mean_current_m_s.x(), v[first].true_mean_current_m_s.y(),
+              v[first].true_mean_current_m_s.norm(), t0);
+  std::size_t k = first;
+  for (const double after : {1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 30.0, 45.0, 60.0, 90.0}) {
+    while (k < v.size() && v[k].t_s < t0 + after) ++k;
+    if (k == v.size()) break;
+    const ssl::scenarios::Sample& s = v[k];
+    std::printf(
+        "current: +%4.0f s %-6s est (%6.3f %6.3f) |err to mean| %.3f |err to now| %.3f sigma "
+        "%.3f\n",
+        after, ssl::control::stateName(s.state), s.est_current_m_s.x(), s.est_current_m_s.y(),
+        (s.est_current_m_s - s.true_mean_current_m_s).norm(),
+        (s.est_current_m_s - s.true_current_m_s).norm(), s.est_current_sigma_m_s);
+  }
+  for (std::size_t i = first; i < v.size();) {
+    const ssl::control::HomingState st = v[i].state;
+    if (st != ssl::control::HomingState::kLost && st != ssl::control::HomingState::kSearch) {
+      ++i;
+      continue;
+    }
+    const std::size_t begin = i;
+    double worst = 0.0;
+    while (i < v.size() && v[i].state == st) {
+      worst = std::max(worst, (v[i].true_vehicle_world_m - v[begin].true_vehicle_world_m).norm());
+      ++i;
+    }
+    const ssl::scenarios::Sample& e = v[i - 1];
+    const Eigen::Vector2d to_target = e.true_target_world_m - e.true_vehicle_world_m;
+    std::printf(
+        "current: %-6s %6.1f-%6.1f s: drift <= %.2f m, ends %.2f m from the target (dead-reckoned "
+        "error %.2f m)%s\n",
+        ssl::control::stateName(st), v[begin].t_s, e.t_s, worst, to_target.norm(),
+        e.est_target_valid ? (e.est_target_from_vehicle_m - to_target).norm() : -1.0,
+        i < v.size() ? (std::string(" -> ") + ssl::control::stateName(v[i].state)).c_str() : "");
+  }
 }
 
 }  // namespace
@@ -91,6 +156,10 @@ int main(int argc, char** argv) {
   double every_s = 1.0;
   scenarios::RunOutput out;
   std::string list = std::string(SSL_SOURCE_DIR) + "/sim/scenarios/scenarios.yaml";
+  std::string world;
+  double standoff_m = 0.0;
+  double duration_s = 60.0;
+  bool current_report = false;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--every" && i + 1 < argc) {
@@ -112,12 +181,29 @@ int main(int argc, char** argv) {
       sets.emplace_back(it->second, std::atof(kv.c_str() + eq + 1));
     } else if (a == "--list" && i + 1 < argc) {
       list = argv[++i];
+    } else if (a == "--world" && i + 1 < argc) {
+      world = argv[++i];
+    } else if (a == "--standoff" && i + 1 < argc) {
+      standoff_m = std::atof(argv[++i]);
+    } else if (a == "--duration" && i + 1 < argc) {
+      duration_s = std::atof(argv[++i]);
+    } else if (a == "--current") {
+      current_report = true;
     } else {
       seed = std::strtoull(a.c_str(), nullptr, 10);
     }
   }
   out.plot_script = std::string(SSL_SOURCE_DIR) + "/scripts/plot-telemetry.py";
-  Result<scenarios::ScenarioSpec> spec = scenarios::loadScenario(list, name);
+  Result<scenarios::ScenarioSpec> spec =
+      world.empty() ? scenarios::loadScenario(list, name) : Result<scenarios::ScenarioSpec>([&] {
+        scenarios::ScenarioSpec w;
+        w.name = name;
+        w.world_path = world;
+        w.vehicle_path = std::string(SSL_SOURCE_DIR) + "/sim/config/starbug.yaml";
+        w.standoff_m = standoff_m;
+        w.duration_s = duration_s;
+        return w;
+      }());
   if (!spec) {
     std::fprintf(stderr, "scenario-run: %s\n", spec.error().message.c_str());
     return 2;
@@ -190,6 +276,7 @@ int main(int argc, char** argv) {
       std::printf("summary: the stand-off band was never reached in HOME\n");
     }
   }
+  if (current_report) printCurrentReport(*run);
   const auv_homing::ServiceStats& st = run->stats;
   std::printf("frames %llu (full %llu, ROI %llu, three %llu), detect errors %llu\n",
               static_cast<unsigned long long>(st.frames),

@@ -262,6 +262,14 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
       s.on_distractor =
           !s.target_present || (!distractors.empty() && s.est_to_distractor_m < to_target);
     }
+    s.true_current_m_s = truth.current_world_m_s.head<2>();
+    s.true_mean_current_m_s = world->current().params().mean_world_m_s.head<2>();
+    s.est_current_m_s = r.out.current_world_m_s;
+    s.est_current_sigma_m_s = r.out.current_sigma_m_s;
+    s.true_vehicle_world_m = p.head<2>();
+    s.true_target_world_m = target_world.head<2>();
+    s.est_target_valid = r.out.target_position_valid;
+    s.est_target_from_vehicle_m = r.out.target_from_vehicle_world_m;
     if (first || s.state != last_state) {
       if (!first) run.changes.push_back(StateChange{s.t_s, last_state, s.state});
       last_state = s.state;

@@ -73,6 +73,18 @@ struct Sample {
   double est_to_distractor_m = std::numeric_limits<double>::infinity();
   // True when the estimate is nearer a distractor than the target (or the target is out).
   bool on_distractor = false;
+  // The water current (issue 16): the simulator's, horizontal, at the vehicle (world NED,
+  // m/s, gusts included) and its mean, and the controller's estimate and sigma
+  // (control::CurrentObserver). The vehicle's and the target's horizontal positions (world,
+  // m), and the controller's target from the vehicle (world, dead-reckoned when unseen).
+  Eigen::Vector2d true_current_m_s = Eigen::Vector2d::Zero();
+  Eigen::Vector2d true_mean_current_m_s = Eigen::Vector2d::Zero();
+  Eigen::Vector2d est_current_m_s = Eigen::Vector2d::Zero();
+  double est_current_sigma_m_s = 0.0;
+  Eigen::Vector2d true_vehicle_world_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d true_target_world_m = Eigen::Vector2d::Zero();
+  bool est_target_valid = false;
+  Eigen::Vector2d est_target_from_vehicle_m = Eigen::Vector2d::Zero();
 };
 
 struct StateChange {

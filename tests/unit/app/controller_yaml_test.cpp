@@ -56,6 +56,28 @@ TEST(ControllerYaml, ExampleEqualsTheTestedConfiguration) {
   EXPECT_EQ(got.docked.press_surge_n, want.docked.press_surge_n);
   EXPECT_EQ(got.docked.contact_loss_s, want.docked.contact_loss_s);
   EXPECT_EQ(got.lost.timeout_s, want.lost.timeout_s);
+  EXPECT_EQ(got.home.dock_blind_use_current, want.home.dock_blind_use_current);
+  EXPECT_EQ(got.lost.return_range_m, want.lost.return_range_m);
+  EXPECT_EQ(got.lost.return_speed_m_s, want.lost.return_speed_m_s);
+  EXPECT_EQ(got.lost.return_gain_per_s, want.lost.return_gain_per_s);
+  EXPECT_EQ(got.lost.max_position_sigma_m, want.lost.max_position_sigma_m);
+  EXPECT_EQ(got.search.hold_position, want.search.hold_position);
+  EXPECT_EQ(got.search.hold_gain_per_s, want.search.hold_gain_per_s);
+  EXPECT_EQ(got.search.hold_speed_m_s, want.search.hold_speed_m_s);
+  EXPECT_EQ(got.current.enabled, want.current.enabled);
+  EXPECT_EQ(got.current.surge_mass_kg, want.current.surge_mass_kg);
+  EXPECT_EQ(got.current.sway_mass_kg, want.current.sway_mass_kg);
+  EXPECT_EQ(got.current.surge_linear_damping, want.current.surge_linear_damping);
+  EXPECT_EQ(got.current.sway_linear_damping, want.current.sway_linear_damping);
+  EXPECT_EQ(got.current.surge_quadratic_damping, want.current.surge_quadratic_damping);
+  EXPECT_EQ(got.current.sway_quadratic_damping, want.current.sway_quadratic_damping);
+  EXPECT_EQ(got.current.current_walk_m_s_sqrt_s, want.current.current_walk_m_s_sqrt_s);
+  EXPECT_EQ(got.current.model_walk_m_s_sqrt_s, want.current.model_walk_m_s_sqrt_s);
+  EXPECT_EQ(got.current.position_sigma_m, want.current.position_sigma_m);
+  EXPECT_EQ(got.current.position_sigma_per_m, want.current.position_sigma_per_m);
+  EXPECT_EQ(got.current.initial_sigma_m_s, want.current.initial_sigma_m_s);
+  EXPECT_EQ(got.current.max_current_m_s, want.current.max_current_m_s);
+  EXPECT_EQ(got.current.use_below_sigma_m_s, want.current.use_below_sigma_m_s);
   EXPECT_EQ(got.failsafe.imu_timeout_s, want.failsafe.imu_timeout_s);
   EXPECT_EQ(got.failsafe.sensor_silent_action, want.failsafe.sensor_silent_action);
   EXPECT_EQ(got.failsafe.abort_action, want.failsafe.abort_action);
@@ -112,6 +134,11 @@ TEST(ControllerYaml, ErrorsNameFileLineAndField) {
             "(depth.min_depth_m..depth.max_depth_m), got 15");
   EXPECT_EQ(errorOf(std::string(kMinimal) + "surge_pid:\n  kp: -2\n"),
             "c.yaml:8: surge_pid.kp: must be finite and >= 0, got -2");
+  // The current observer's model (its own section, validated by CurrentObserverConfig).
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "current:\n  enabled: true\n  sway_mass_kg: 0\n"),
+            "c.yaml:9: current.sway_mass_kg: must be finite and > 0, got 0");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "lost: {return_speed_m_s: -0.1}\n"),
+            "c.yaml:7: lost.return_speed_m_s: must be finite and >= 0, got -0.1");
   EXPECT_EQ(errorOf("allocation:\n  thrusters:\n    - {wrench: [25, 0, 0, 0, 0]}\n"),
             "c.yaml:3: allocation.thrusters[0].wrench: expected a list of 6 numbers, got 5 "
             "elements");

@@ -49,6 +49,8 @@ controller:               # app/config/controller_yaml.hpp; the allocation comes
   search: {yaw_rate_rad_s: 0.2, depths_m: [1.0]}
   home: {standoff_m: 2.0}   # the paper's experiment A
   docked: {collision_threshold_adc: 300}
+  current: {surge_mass_kg: 28.6, sway_mass_kg: 52.0, surge_linear_damping: 6.0,
+            sway_linear_damping: 25.0, surge_quadratic_damping: 22.0, sway_quadratic_damping: 90.0}
 
 telemetry:
   path: ../build/auv-homing-telemetry.csv   # plot: scripts/plot-telemetry.py FILE OUTDIR
