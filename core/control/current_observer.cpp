@@ -176,10 +176,7 @@ double CurrentObserver::currentSigma() const { return std::sqrt(std::max(P_(2, 2
 double CurrentObserver::positionSigma() const { return std::sqrt(std::max(P_(0, 0), P_(1, 1))); }
 
 Eigen::Vector2d CurrentObserver::usableCurrent() const {
-  if (!config_.enabled || !has_position_ || currentSigma() >= config_.use_below_sigma_m_s) {
-    return Eigen::Vector2d::Zero();
-  }
-  return current();
+  return currentUsable() ? current() : Eigen::Vector2d::Zero();
 }
 
 Eigen::Vector2d CurrentObserver::dragForce(const Eigen::Vector2d& v_r_body_m_s) const {

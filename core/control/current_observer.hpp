@@ -76,6 +76,9 @@ class CurrentObserver {
   // The current if its sigma is below use_below_sigma_m_s and the observer is enabled, else 0:
   // what the controller feeds forward.
   [[nodiscard]] Eigen::Vector2d usableCurrent() const;
+  [[nodiscard]] bool currentUsable() const {
+    return config_.enabled && has_position_ && currentSigma() < config_.use_below_sigma_m_s;
+  }
   // The target from the vehicle (world NED, m): measured, or dead-reckoned since.
   [[nodiscard]] Eigen::Vector2d targetFromVehicle() const { return -x_.head<2>(); }
   // The vehicle's position relative to the target (world NED, m).

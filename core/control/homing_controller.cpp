@@ -449,10 +449,13 @@ HomingController::StateDemand HomingController::runLost(std::int64_t now_ns, dou
     d.surge_n = -config_.docked.backoff_surge_n;
     return d;
   }
+  // Only with a settled current: before it, the position is dead-reckoned with a current of
+  // 0 and its error grows with the real one (measured: 3.7 m after 7 s in 0.25 m/s, on a
+  // target seen a few times before it was lost), so holding is the better guess.
   const LostConfig& l = config_.lost;
   if (!config_.current.enabled || !observer_.hasPosition() ||
       observer_.positionSigma() > l.max_position_sigma_m || l.return_speed_m_s <= 0.0 ||
-      !std::isfinite(yaw_rad)) {
+      !observer_.currentUsable() || !std::isfinite(yaw_rad)) {
     return d;
   }
   const Eigen::Vector2d to = observer_.targetFromVehicle();
@@ -476,7 +479,7 @@ void HomingController::steerBlindWithCurrent(double yaw_rad, StateDemand* d) {
   // The dead-reckoned target instead of the line of sight's last rate, and the sway that
   // makes the ground track run along the line to it at the closing speed (the current's
   // cross component cancelled) instead of the learnt force.
-  if (!config_.current.enabled || !observer_.hasPosition() || observer_.usableCurrent().isZero() ||
+  if (!config_.current.enabled || !observer_.hasPosition() || !observer_.currentUsable() ||
       !std::isfinite(yaw_rad)) {
     return;
   }
@@ -510,8 +513,10 @@ Eigen::Vector2d HomingController::searchHoldForce(double yaw_rad) {
       !std::isfinite(yaw_rad)) {
     return Eigen::Vector2d::Zero();
   }
+  // The position is held only with a settled current (as LOST returns), else the current
+  // alone is cancelled (nothing, while it is unknown).
   Eigen::Vector2d v_ground = Eigen::Vector2d::Zero();
-  if (observer_.positionSigma() <= config_.lost.max_position_sigma_m) {
+  if (observer_.positionSigma() <= config_.lost.max_position_sigma_m && observer_.currentUsable()) {
     if (!hold_valid_) {
       hold_point_ = observer_.position();
       hold_valid_ = true;

@@ -926,6 +926,27 @@ TEST(HomingClosedLoop, LostHoldsAgainstTheCurrentInsteadOfDrifting) {
   }
 }
 
+// Lost before the current has settled (a target seen for one step): the dead-reckoned
+// position is not trusted, and LOST holds heading and depth with no surge or sway, as without
+// the observer.
+TEST(HomingClosedLoop, LostHoldsWhileTheCurrentIsUnknown) {
+  ControllerConfig c = plantModelConfig();
+  Sim sim(c);
+  sim.plant.current_m_s = {0.0, 0.2};
+  placeTarget(sim, 20 * kDeg, 5.0);
+  ASSERT_EQ(sim.step().state, HomingState::kAlign);
+  EXPECT_TRUE(sim.history.back().out.target_position_valid);
+  EXPECT_GT(sim.history.back().out.current_sigma_m_s, c.current.use_below_sigma_m_s);
+  sim.world.target_present = false;
+  ASSERT_TRUE(sim.runUntil(HomingState::kLost, c.target.lost_grace_s + 0.1));
+  for (int i = 0; i < 40; ++i) {
+    const auto& r = sim.step();
+    ASSERT_EQ(r.state, HomingState::kLost);
+    EXPECT_EQ(r.out.wrench[kSurge], 0.0);
+    EXPECT_EQ(r.out.wrench[kSway], 0.0);
+  }
+}
+
 // Lost 4.5 m from the target (the stand-off beyond the return range), LOST steers back
 // towards the dead-reckoned target: heading at it, closing to lost.return_range_m, in a
 // current across the line.
