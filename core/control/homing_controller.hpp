@@ -110,7 +110,8 @@ struct ControllerOutput {
 //           lost for more than docked.contact_loss_s -> LOST, backing off first.
 //   LOST    steer back to the target's dead-reckoned position (CurrentObserver), heading at
 //           it, to lost.return_range_m from it, crabbing into the estimated current; without
-//           a position (or its sigma too large) hold heading and depth, no surge/sway (after
+//           a settled current or a position (or its sigma too large) hold heading and depth,
+//           no surge/sway (after
 //           a lost dock: reverse for docked.backoff_s first). -> ALIGN if seen again;
 //           -> SEARCH after lost.timeout_s.
 //   SAFE    a failsafe tripped (see Failsafe for the precedence): thrusters zero (kill: at
