@@ -12,6 +12,7 @@
 #include "control/euler_attitude.hpp"
 #include "geometry/landmark_pose.hpp"
 #include "status_light.hpp"
+#include "tracking/face_normal.hpp"
 #include "tracking/vehicle_motion.hpp"
 
 namespace ssl::auv_homing {
@@ -246,6 +247,11 @@ void HomingService::controlStep(std::int64_t now_ns, std::uint64_t deadline_miss
   in.target.status = tracking ? control::TrackStatus::kTracking : control::TrackStatus::kNone;
   in.target.p_vehicle_target_m = e.estimate.t_vehicle_target_m;
   in.target.confidence = e.estimate.confidence;
+  // The face's normal, for the controller's approach on the target's axis (it gates on the
+  // sigma itself: one or two patterns leave the tilt to the particles' spread).
+  const tracking::FaceNormal face = tracking::faceNormalOf(e.estimate);
+  in.target.n_vehicle_face = face.n_vehicle;
+  in.target.normal_sigma_rad = face.sigma_rad;
   // The estimate is as fresh as its last support: frames in which no landmark supports the
   // track only carry it forward (IMU rotation, no translation: the vehicle's motion is not
   // measured), so a target the camera has stopped seeing (too close when docking) reads as
@@ -289,6 +295,8 @@ void HomingService::controlStep(std::int64_t now_ns, std::uint64_t deadline_miss
   r.sensors = s;
   r.track_status = e.estimate.status;
   r.target_vehicle_m = e.estimate.t_vehicle_target_m;
+  r.face_normal_vehicle = in.target.n_vehicle_face;
+  r.face_normal_sigma_rad = in.target.normal_sigma_rad;
   r.range_m = e.estimate.range_m;
   r.confidence = e.estimate.confidence;
   r.landmarks = e.estimate.num_supported;

@@ -80,6 +80,9 @@ struct ControlRecord {
   SensorSnapshot sensors;
   tracking::TrackStatus track_status = tracking::TrackStatus::kNoTarget;
   Eigen::Vector3d target_vehicle_m = Eigen::Vector3d::Zero();
+  // The face's normal the controller was given (control::TargetEstimate).
+  Eigen::Vector3d face_normal_vehicle = Eigen::Vector3d::Zero();
+  double face_normal_sigma_rad = 0.0;
   double range_m = 0.0;
   double confidence = 0.0;
   int landmarks = 0;

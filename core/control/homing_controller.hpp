@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "base/result.hpp"
 #include "control/controller_config.hpp"
@@ -32,6 +33,13 @@ struct TargetEstimate {
   Eigen::Vector3d p_vehicle_target_m = Eigen::Vector3d::Zero();
   double confidence = 0.0;  // [0, 1]
   std::int64_t t_ns = 0;    // time the estimate refers to (controller clock)
+  // The target's printed face: its outward normal (unit, vehicle frame), pointing from the
+  // face towards the side it is printed on (a vehicle squarely in front of it reads about
+  // (-1, 0, 0)), and the 1-sigma uncertainty of its direction (rad; infinite: no
+  // orientation, the normal is not to be used). From the tracker's q_vehicle_target and the
+  // tilt block of its rotation covariance (see tracking::TrackEstimate).
+  Eigen::Vector3d n_vehicle_face = Eigen::Vector3d::Zero();
+  double normal_sigma_rad = std::numeric_limits<double>::infinity();
 };
 
 // IMU attitude (ZYX Euler: yaw about down, then pitch, then roll; rad) and body rates (rad/s).

@@ -3,6 +3,7 @@
 add_library(ssl_tracking
   tracker_config.cpp
   track_estimate.cpp
+  face_normal.cpp
   quaternion_mean.cpp
   target_projector.cpp
   landmark_likelihood.cpp

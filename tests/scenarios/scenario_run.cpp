@@ -76,6 +76,47 @@ const std::map<std::string, Setter>& setters() {
   return m;
 }
 
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return std::nan("");
+  const auto k = static_cast<std::size_t>(std::lround(p * static_cast<double>(v.size() - 1)));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+// The face normal the controller was given against the truth, by true range (0.5 m bins):
+// the error of its horizontal direction (what the approach on the axis steers by) and of the
+// 3-D direction, and the sigma the tracker claimed. Steps with the target seen, in HOME.
+void printNormalQuality(const ssl::scenarios::RunResult& run) {
+  constexpr double kBinM = 0.5;
+  std::map<int, std::vector<double>> horizontal, full, sigma;
+  std::map<int, int> within_2sigma;
+  for (const ssl::scenarios::Sample& s : run.samples) {
+    if (!s.seen || s.state != ssl::control::HomingState::kHome || !s.target_present ||
+        !std::isfinite(s.face_normal_sigma_rad)) {
+      continue;
+    }
+    const int bin = static_cast<int>(std::floor(s.true_range_m / kBinM));
+    const Eigen::Vector3d& e = s.est_face_normal_body;
+    const Eigen::Vector3d& t = s.true_face_normal_body;
+    const double h = std::remainder(std::atan2(e.y(), e.x()) - std::atan2(t.y(), t.x()), 2 * M_PI);
+    const double f = std::acos(std::clamp(e.normalized().dot(t.normalized()), -1.0, 1.0));
+    horizontal[bin].push_back(std::abs(h) * 180.0 / M_PI);
+    full[bin].push_back(f * 180.0 / M_PI);
+    sigma[bin].push_back(s.face_normal_sigma_rad * 180.0 / M_PI);
+    within_2sigma[bin] += f <= 2.0 * s.face_normal_sigma_rad ? 1 : 0;
+  }
+  if (horizontal.empty()) return;
+  std::printf(
+      "normal (HOME, seen): range m | steps | horizontal error deg p50 p90 | 3-D p50 p90 |"
+      " sigma deg p50 | 3-D error <= 2 sigma\n");
+  for (const auto& [bin, h] : horizontal) {
+    std::printf("normal %4.1f-%4.1f | %4zu | %5.2f %5.2f | %5.2f %5.2f | %5.2f | %3.0f%%\n",
+                bin * kBinM, (bin + 1) * kBinM, h.size(), percentile(h, 0.5), percentile(h, 0.9),
+                percentile(full[bin], 0.5), percentile(full[bin], 0.9), percentile(sigma[bin], 0.5),
+                100.0 * within_2sigma[bin] / static_cast<double>(h.size()));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -190,6 +231,7 @@ int main(int argc, char** argv) {
       std::printf("summary: the stand-off band was never reached in HOME\n");
     }
   }
+  printNormalQuality(*run);
   const auv_homing::ServiceStats& st = run->stats;
   std::printf("frames %llu (full %llu, ROI %llu, three %llu), detect errors %llu\n",
               static_cast<unsigned long long>(st.frames),

@@ -226,6 +226,8 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
     s.confidence = r.confidence;
     s.bearing_est_rad = r.out.bearing_rad;
     s.est_target_body_m = r.target_vehicle_m;
+    s.est_face_normal_body = r.face_normal_vehicle;
+    s.face_normal_sigma_rad = r.face_normal_sigma_rad;
     s.collision_adc = r.sensors.collision_adc;
     s.wrench = r.out.wrench;
     s.depth_m = r.sensors.depth_m;
@@ -235,6 +237,9 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
     const Eigen::Vector3d& p = truth.vehicle.p_world_m;
     const Eigen::Vector3d target_world = truth.target.T_world_target.translation();
     s.true_target_body_m = truth.target_in_body_m;
+    // The target's z points into the sheet (core/target), so the printed side looks along -z.
+    s.true_face_normal_body =
+        q.conjugate() * (truth.target.T_world_target.linear() * -Eigen::Vector3d::UnitZ());
     s.true_depth_m = p.z();
     const Eigen::Vector3d x_axis = q * Eigen::Vector3d::UnitX();
     s.true_pitch_rad = std::asin(std::clamp(-x_axis.z(), -1.0, 1.0));

@@ -46,6 +46,10 @@ struct Sample {
   double confidence = 0.0;
   double bearing_est_rad = 0.0;  // the controller's bearing (0 when not seen)
   Eigen::Vector3d est_target_body_m = Eigen::Vector3d::Zero();  // the tracker's estimate
+  // The face's outward normal the controller was given (body frame) and its sigma (rad;
+  // infinite: none).
+  Eigen::Vector3d est_face_normal_body = Eigen::Vector3d::Zero();
+  double face_normal_sigma_rad = 0.0;
   int collision_adc = 0;                             // as the controller read it (counts)
   control::Wrench wrench = control::Wrench::Zero();  // the controller's demand [X Y Z K M N]
   double depth_m = 0.0;                              // measured (the depth sensor's)
@@ -57,6 +61,8 @@ struct Sample {
   double true_range_m = kNone;
   double true_bearing_rad = kNone;
   Eigen::Vector3d true_target_body_m = Eigen::Vector3d::Zero();
+  // The face's outward normal (from the printed side towards the viewer), body frame.
+  Eigen::Vector3d true_face_normal_body = Eigen::Vector3d::Zero();
   double nose_to_target_m = kNone;  // the nose to the target centroid, 3-D
   double true_depth_m = 0.0;        // the vehicle's CG
   double true_pitch_rad = 0.0;      // nose up > 0

@@ -20,3 +20,6 @@ ssl_add_test(ssl_tracking_vehicle_motion_test
   SOURCES vehicle_motion_test.cpp LIBS ssl::tracking LABELS unit)
 ssl_add_test(ssl_tracking_roi_schedule_test
   SOURCES roi_schedule_test.cpp LIBS ssl::tracking LABELS unit)
+# The face normal the controller steers by (sign, frame, sigma; against a synthetic truth).
+ssl_add_test(ssl_tracking_face_normal_test
+  SOURCES face_normal_test.cpp LIBS ssl::tracking LABELS unit)
