@@ -154,6 +154,8 @@ Status ControllerConfig::validate() const {
   SSL_CHECK(detail::requirePositive(home.dock_speed_gain_n_per_m, "home.dock_speed_gain_n_per_m"));
   SSL_CHECK(
       detail::requireNonNegative(home.dock_current_gain_n_per_m, "home.dock_current_gain_n_per_m"));
+  SSL_CHECK(inRange(home.axis_sigma_rad, 0.0, kPi / 2, "home.axis_sigma_rad", "0..pi/2"));
+  SSL_CHECK(detail::requireNonNegative(home.axis_ki_n_per_m_s, "home.axis_ki_n_per_m_s"));
 
   if (docked.collision_threshold_adc < 0) {
     return Error{"docked.collision_threshold_adc: must be >= 0, got " +

@@ -105,6 +105,20 @@ struct HomeConfig {
   // centres itself, which this would learn as a current (tried on the whole approach:
   // scenario C, in still water, slid 0.2-0.8 m along the board while DOCKED).
   double dock_current_gain_n_per_m = 8.0;
+  // On the target's axis (the line through the target centre along its face normal): with
+  // the tracker's face normal known to within this (rad, 1 sigma; 0: off), the sway loop
+  // regulates the vehicle's offset from that axis instead of the target's offset from the
+  // vehicle's x axis (which the yaw already nulls), so the stand-off holds the viewing
+  // angle and the dock arrives square to the board. Full weight at half the sigma, none at
+  // the sigma, ramped in time (no kick when the tracker's orientation firms up); the yaw
+  // keeps the target centred throughout. Without it a cross current carried the vehicle
+  // round the target at constant range until the view was too steep to see the patterns
+  // (scenario-family standoff: 9 of 16 seeds).
+  double axis_sigma_rad = 0.1;
+  // The axis offset's integral gain (N per m s): the steady force a cross current needs
+  // (the sway loop alone leaves F / kp, 0.9 m at 0.2 m/s on the Starbug). Bounded by the
+  // sway PID's limits; only while the axis weighs fully.
+  double axis_ki_n_per_m_s = 2.0;
 };
 
 struct DockedConfig {
@@ -121,6 +135,13 @@ struct DockedConfig {
   // at 1.5 N, 0.04-0.14 m over the three seeds (1 N, no better, leaves little margin over
   // the spring: the unit tests' plant bounced off and lost the contact).
   double press_surge_n = 1.5;
+  // kPress: with the board's normal known from the approach (home.axis_sigma_rad), the
+  // heading is held square to the board and the press pushes along its normal, and the
+  // along-board force that held the vehicle on the axis in the last stretch is kept: with
+  // the heading held as it was at contact the press times the heading error slid the nose
+  // along the frictionless board (scenario C: 0.04-0.16 m in 10 s). False: the heading as
+  // at contact, sway the current's learnt force (the earlier law).
+  bool square_to_board = true;
   // kPress: contact (ADC above the threshold) absent for longer than this (s) ends the dock:
   // the vehicle backs off (backoff_surge_n for backoff_s) in LOST and re-approaches when it
   // sees the target again. Long enough to ride out a bounce off the board.

@@ -20,6 +20,28 @@ constexpr double kMaxLosRateRadS = 0.5;
 
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
+// The axis law's weight ramps at most this fast (per s): the sway loop's measurement moves
+// from the target's offset (~0 while the yaw centres it) to the axis's, which may be metres,
+// and its derivative must not see a step.
+constexpr double kAxisWeightRatePerS = 0.5;
+// The face is used only while its printed side looks at the vehicle within this angle (the
+// tracker sees no pattern beyond ~70 degrees) and it stands within this of vertical.
+constexpr double kMaxViewAngleRad = 75.0 * std::numbers::pi / 180.0;
+constexpr double kMinHorizontalNormal = 0.7;
+// The board's heading and the along-board force are low-pass filtered over this (s): the
+// tracker's normal is noisy, and the moored target sways by a few degrees.
+constexpr double kBoardFilterS = 1.0;
+// Docking off the axis (dockHoldRange()): the range held per metre of axis offset, the band
+// above it that counts as waiting, and the most waiting per approach.
+constexpr double kDockRangePerAxisOffset = 2.0;
+constexpr double kAxisWaitBandM = 0.3;
+// The axis integral acts within this of the axis or while the offset is not shrinking:
+// integrating while the sway swung the vehicle round onto the axis from 30 degrees off, it
+// wound up and the unit plant overshot the axis by 24 degrees.
+constexpr double kAxisIntegralZoneM = 0.1;
+constexpr double kAxisSettledRateMS = 0.02;
+constexpr double kMaxAxisWaitS = 20.0;
+
 }  // namespace
 
 const char* stateName(HomingState state) {
@@ -105,6 +127,14 @@ void HomingController::enter(HomingState s, std::int64_t now_ns, double yaw_rad)
       speed_integral_n_ = std::numeric_limits<double>::infinity();
       last_surge_n_ = 0.0;
       closest_range_m_ = std::numeric_limits<double>::infinity();
+      axis_weight_ = 0.0;
+      axis_integral_n_ = 0.0;
+      last_axis_lateral_m_ = 0.0;
+      axis_wait_s_ = 0.0;
+      axis_rate_m_s_ = 0.0;
+      board_valid_ = false;
+      along_valid_ = false;
+      along_force_n_ = 0.0;
       surge_pid_.reset();
       sway_pid_.reset();
       break;
@@ -141,6 +171,7 @@ HomingController::TargetView HomingController::viewOf(const ControllerInputs& in
     v.range_m = std::hypot(p.x(), p.y());
     v.target_depth_m = in.depth_m + p.z();
     v.seen = std::isfinite(v.bearing_rad) && std::isfinite(v.target_depth_m);
+    axisOf(in, p, v);
   }
   if (!v.seen) {
     v.bearing_rad = 0.0;
@@ -150,6 +181,30 @@ HomingController::TargetView HomingController::viewOf(const ControllerInputs& in
   v.lateral_m = v.range_m * std::sin(v.bearing_rad);
   v.t_ns = t.t_ns;
   return v;
+}
+
+void HomingController::axisOf(const ControllerInputs& in, const Eigen::Vector3d& p_level,
+                              TargetView& v) {
+  const TargetEstimate& t = in.target;
+  if (!std::isfinite(t.normal_sigma_rad) || !t.n_vehicle_face.allFinite()) return;
+  const Eigen::Vector3d n =
+      Eigen::AngleAxisd(in.attitude.pitch_rad, Eigen::Vector3d::UnitY()) *
+      (Eigen::AngleAxisd(in.attitude.roll_rad, Eigen::Vector3d::UnitX()) * t.n_vehicle_face);
+  const Eigen::Vector2d n_h(n.x(), n.y());
+  const Eigen::Vector2d to_vehicle(-p_level.x(), -p_level.y());
+  const double range = to_vehicle.norm();
+  if (!(n_h.norm() >= kMinHorizontalNormal) || !(range > 0.0)) return;
+  const Eigen::Vector2d u = n_h.normalized();
+  if (!(u.dot(to_vehicle) >= std::cos(kMaxViewAngleRad) * range)) return;
+  // The vehicle relative to the target is along the axis (u) plus across it (w, u turned a
+  // quarter to the right in the x-forward y-right frame); the foot of the perpendicular is
+  // -(to_vehicle . w) w away. Facing the printed side, w points along the vehicle's -y, so
+  // the offset to the axis along the vehicle's y is (to_vehicle . w).
+  const Eigen::Vector2d w(-u.y(), u.x());
+  v.face_valid = true;
+  v.axis_lateral_m = to_vehicle.dot(w);
+  v.face_bearing_rad = std::atan2(-u.y(), -u.x());
+  v.face_sigma_rad = t.normal_sigma_rad;
 }
 
 // ---- Transitions ----------------------------------------------------------------------------
@@ -320,12 +375,16 @@ HomingController::StateDemand HomingController::runHome(const TargetView& v, dou
     if (h.track_target_depth) depth_demand_m_ = clampDepth(v.target_depth_m + h.depth_offset_m);
     // Range error as "-range towards -standoff": the PID's derivative acts on the range
     // rate (braking while closing in) and its limits apply to the surge force as is.
-    const double pid = surge_pid_.update(-h.standoff_m, -v.range_m, dt_s);
+    // Docking off the target's axis, the range to close to is held while the sway brings
+    // the vehicle onto it (dockHoldRange()), without the minimum approach force.
+    const double hold_m = dock ? dockHoldRange(v, dt_s) : h.standoff_m;
+    const bool waiting = dock && hold_m > 0.0 && v.range_m < hold_m + kAxisWaitBandM;
+    const double pid = surge_pid_.update(-hold_m, -v.range_m, dt_s);
     const double gate =
         std::abs(v.bearing_rad) < h.max_bearing_for_surge_rad ? std::cos(v.bearing_rad) : 0.0;
-    d.surge_n = gate * (dock ? std::max(pid, h.dock_min_surge_n) : pid);
+    d.surge_n = gate * (dock && !waiting ? std::max(pid, h.dock_min_surge_n) : pid);
     if (dock) d.surge_n = governSurge(v, d.surge_n, dt_s);
-    d.sway_n = sway_pid_.update(0.0, -v.lateral_m, dt_s);
+    d.sway_n = sway_pid_.update(0.0, -lateralOffset(v, dt_s), dt_s) + axis_integral_n_;
     if (dock && v.range_m <= h.dock_final_range_m && los_valid_) {
       // The last stretch: pointed at the target and slowed, the line of sight turns only when
       // something carries the vehicle across it, -range x rate m/s (> 0: to the right): a
@@ -339,6 +398,7 @@ HomingController::StateDemand HomingController::runHome(const TargetView& v, dou
                           config_.sway_pid.output_max);
     closest_range_m_ = std::min(closest_range_m_, v.range_m);
     last_surge_n_ = d.surge_n;
+    if (dock) learnBoard(v, yaw_rad, d.surge_n, d.sway_n, dt_s);
   } else if (blind_) {
     // Dead reckoning of the last half metre: the depth demand held; the line of sight
     // keeps turning at its last rate (in a cross current the vehicle was turning to keep
@@ -358,6 +418,79 @@ HomingController::StateDemand HomingController::runHome(const TargetView& v, dou
                           config_.sway_pid.output_max);
   }
   return d;
+}
+
+// Docking off the axis: a range of kDockRangePerAxisOffset times the axis offset (a viewing
+// angle within ~27 degrees), so that the approach reaches the axis before the board and
+// arrives square (straight in from 30 degrees off, the unit plant touched 20 degrees off
+// square); 0 once on the axis, without a usable normal, or after kMaxAxisWaitS of waiting
+// in this approach (a current the sway cannot beat must not keep the vehicle off the board).
+double HomingController::dockHoldRange(const TargetView& v, double dt_s) {
+  if (axis_weight_ <= 0.0 || !v.face_valid || axis_wait_s_ >= kMaxAxisWaitS) return 0.0;
+  const double hold = axis_weight_ * kDockRangePerAxisOffset * std::abs(last_axis_lateral_m_);
+  if (v.range_m < hold + kAxisWaitBandM) axis_wait_s_ += dt_s;
+  return hold;
+}
+
+double HomingController::lateralOffset(const TargetView& v, double dt_s) {
+  const HomeConfig& h = config_.home;
+  // Full weight at half the gate's sigma, none at the gate.
+  double target = 0.0;
+  if (h.axis_sigma_rad > 0.0 && v.face_valid) {
+    target = std::clamp(2.0 - 2.0 * v.face_sigma_rad / h.axis_sigma_rad, 0.0, 1.0);
+  }
+  const double step = kAxisWeightRatePerS * dt_s;
+  axis_weight_ = std::clamp(target, axis_weight_ - step, axis_weight_ + step);
+  // The offset's rate, filtered (the normal is noisy): the integral acts near the axis, or
+  // where the offset is not shrinking (a current holds the vehicle off), not while the sway
+  // is bringing the vehicle round onto the axis.
+  if (v.face_valid && dt_s > 0.0) {
+    const double raw = (v.axis_lateral_m - last_axis_lateral_m_) / dt_s;
+    if (axis_weight_ > 0.0 && std::isfinite(raw)) {
+      axis_rate_m_s_ += dt_s / (kBoardFilterS + dt_s) * (raw - axis_rate_m_s_);
+    }
+  }
+  const bool near = std::abs(v.axis_lateral_m) <= kAxisIntegralZoneM;
+  const double shrinking_m_s = -std::copysign(1.0, v.axis_lateral_m) * axis_rate_m_s_;
+  if (axis_weight_ >= 1.0 && (near || shrinking_m_s < kAxisSettledRateMS)) {
+    axis_integral_n_ = std::clamp(axis_integral_n_ + h.axis_ki_n_per_m_s * v.axis_lateral_m * dt_s,
+                                  config_.sway_pid.output_min, config_.sway_pid.output_max);
+  }
+  // While the weight ramps down on a face no longer usable, the last offset stands in.
+  if (v.face_valid) last_axis_lateral_m_ = v.axis_lateral_m;
+  return axis_weight_ * last_axis_lateral_m_ + (1.0 - axis_weight_) * v.lateral_m;
+}
+
+// What DOCKED keeps of the approach: the board's heading, from the steps where the normal
+// weighed fully, and the force along the board that held the vehicle on the axis in the last
+// stretch (the thrust along the board balances the current there: the vehicle slows to the
+// contact speed straight along the normal, so only the current pushes sideways).
+void HomingController::learnBoard(const TargetView& v, double yaw_rad, double surge_n,
+                                  double sway_n, double dt_s) {
+  const HomeConfig& h = config_.home;
+  if (!v.face_valid || h.axis_sigma_rad <= 0.0 || v.face_sigma_rad > 0.5 * h.axis_sigma_rad ||
+      !std::isfinite(yaw_rad)) {
+    return;
+  }
+  const double a = dt_s / (kBoardFilterS + dt_s);
+  const double board_yaw = wrapPi(yaw_rad + v.face_bearing_rad);
+  if (!board_valid_) {
+    board_valid_ = true;
+    board_yaw_rad_ = board_yaw;
+  } else {
+    board_yaw_rad_ = wrapPi(board_yaw_rad_ + a * wrapPi(board_yaw - board_yaw_rad_));
+  }
+  if (v.range_m > h.dock_final_range_m) return;
+  // The demand's component along the board (to the right of a vehicle facing it).
+  const double delta = v.face_bearing_rad;
+  const double along =
+      (axis_integral_n_ + current_sway_n_) * std::cos(delta) + 0.0 * surge_n * sway_n;
+  if (!along_valid_) {
+    along_valid_ = true;
+    along_force_n_ = along;
+  } else {
+    along_force_n_ += a * (along - along_force_n_);
+  }
 }
 
 double HomingController::governSurge(const TargetView& v, double surge_n, double dt_s) {
@@ -393,11 +526,27 @@ double HomingController::governSurge(const TargetView& v, double surge_n, double
   return std::min(surge_n, surge_cap_n_);
 }
 
-HomingController::StateDemand HomingController::runDocked(double time_in_state_s) {
+HomingController::StateDemand HomingController::pressSquare(double yaw_rad) {
+  const DockedConfig& c = config_.docked;
+  StateDemand d;
+  yaw_demand_rad_ = board_yaw_rad_;
+  // The board's inward normal and the along-board direction (its quarter turn to the right)
+  // in the body frame; the demand is the press along the one and the learnt force along the
+  // other, whatever the heading error of the moment.
+  const double delta = std::isfinite(yaw_rad) ? wrapPi(board_yaw_rad_ - yaw_rad) : 0.0;
+  const double along = along_valid_ ? along_force_n_ : current_sway_n_;
+  d.surge_n = c.press_surge_n * std::cos(delta) - along * std::sin(delta);
+  d.sway_n = std::clamp(c.press_surge_n * std::sin(delta) + along * std::cos(delta),
+                        config_.sway_pid.output_min, config_.sway_pid.output_max);
+  return d;
+}
+
+HomingController::StateDemand HomingController::runDocked(double time_in_state_s, double yaw_rad) {
   const DockedConfig& c = config_.docked;
   StateDemand d;
   switch (c.action) {
     case DockedAction::kPress:
+      if (c.square_to_board && board_valid_) return pressSquare(yaw_rad);
       // Heading and depth demands held as they were at contact; sway only the current's
       // force learnt in the last stretch: the camera sees nothing this close, and the sway
       // PID's last output, held, pushed the nose along the board (scenario C in still water:
@@ -517,7 +666,7 @@ HomingController::StateDemand HomingController::runState(const TargetView& view,
     case HomingState::kLost:
       return runLost(now);
     case HomingState::kDocked:
-      return runDocked(time_in_state_s);
+      return runDocked(time_in_state_s, yaw);
     case HomingState::kSafe:
       return runSafe(fs);
   }

@@ -141,6 +141,15 @@ class HomingController {
     double lateral_m = 0.0;
     double target_depth_m = 0.0;
     std::int64_t t_ns = 0;  // the estimate's time
+    // The target's axis (the line through its centre along the face normal), when the face
+    // is usable (a finite sigma, roughly vertical, its printed side towards the vehicle):
+    // the vehicle's offset from it along the level y (m, > 0: the axis is to the right), the
+    // board's inward normal (the face's reversed) as a bearing in the level frame (rad), and
+    // the normal's sigma (rad, infinite without one).
+    bool face_valid = false;
+    double axis_lateral_m = 0.0;
+    double face_bearing_rad = 0.0;
+    double face_sigma_rad = std::numeric_limits<double>::infinity();
   };
   // What a state asks of the thrusters this step, besides the yaw and depth demands.
   struct StateDemand {
@@ -152,6 +161,8 @@ class HomingController {
   };
 
   [[nodiscard]] TargetView viewOf(const ControllerInputs& in) const;
+  // The target's axis in the view (p_level: the target centre in the level frame).
+  static void axisOf(const ControllerInputs& in, const Eigen::Vector3d& p_level, TargetView& v);
   [[nodiscard]] double clampDepth(double depth_m) const;
 
   // Transitions out of each state (at most one per step).
@@ -167,7 +178,16 @@ class HomingController {
   StateDemand runHome(const TargetView& v, double yaw_rad, double dt_s);
   // The last stretch's speed governor: the surge force capped to hold the closing speed.
   double governSurge(const TargetView& v, double surge_n, double dt_s);
-  StateDemand runDocked(double time_in_state_s);
+  // HOME: the lateral offset the sway loop regulates: the axis's (weighted by the normal's
+  // certainty, ramped) or else the target's offset from the x axis. Learns the board's
+  // heading and the along-board force for DOCKED.
+  double lateralOffset(const TargetView& v, double dt_s);
+  double dockHoldRange(const TargetView& v, double dt_s);
+  void learnBoard(const TargetView& v, double yaw_rad, double surge_n, double sway_n, double dt_s);
+  StateDemand runDocked(double time_in_state_s, double yaw_rad);
+  // DOCKED (press, square to the board): the press along the board's normal and the learnt
+  // along-board force, the heading square to the board.
+  StateDemand pressSquare(double yaw_rad);
   [[nodiscard]] StateDemand runLost(std::int64_t now_ns) const;
   [[nodiscard]] StateDemand runSafe(const FailsafeStatus& fs) const;
 
@@ -233,6 +253,21 @@ class HomingController {
   // HOME (dock), DOCKED: the sway force learnt against the cross current in the last stretch.
   double current_sway_n_ = 0.0;
   double speed_integral_n_ = 0.0;
+
+  // HOME: the axis law's weight in [0, 1] (ramped) and its integral (N).
+  double axis_weight_ = 0.0;
+  double axis_integral_n_ = 0.0;
+  double last_axis_lateral_m_ = 0.0;
+  double axis_wait_s_ = 0.0;
+  double axis_rate_m_s_ = 0.0;  // the axis offset's rate, filtered  // docking: time spent waiting to reach the axis
+  // HOME (dock), DOCKED: the board's inward normal as a world heading (rad, IMU yaw frame),
+  // filtered over the steps where the normal weighed fully, and the along-board force (N,
+  // > 0 to the right of a vehicle facing the board) that held the vehicle on the axis in
+  // the last stretch, filtered.
+  bool board_valid_ = false;
+  double board_yaw_rad_ = 0.0;
+  bool along_valid_ = false;
+  double along_force_n_ = 0.0;
 
   // DOCKED (press): the last step with the ADC above the threshold.
   std::int64_t contact_ns_ = 0;

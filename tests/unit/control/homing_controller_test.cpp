@@ -873,5 +873,138 @@ TEST(HomingClosedLoop, DockBlindApproachTimesOut) {
   ASSERT_TRUE(sim.runUntil(HomingState::kLost, 60.0));
 }
 
+// ---- On the target's axis (home.axis_sigma_rad) ----------------------------------------------
+
+// The angle between the face's normal and the line from the target to the vehicle (> 0: the
+// vehicle to the normal's right, seen from above).
+double viewingAngle(const Sim& sim) {
+  const Eigen::Vector2d to_vehicle(sim.plant.north_m - sim.world.target_m.x(),
+                                   sim.plant.east_m - sim.world.target_m.y());
+  const Eigen::Vector2d& n = sim.world.face_normal_world;
+  return std::atan2(n.x() * to_vehicle.y() - n.y() * to_vehicle.x(), n.dot(to_vehicle));
+}
+
+// The face turned so that the vehicle sees it 40 degrees off its normal: with a normal known
+// to 1 degree, the stand-off moves round onto the axis (the viewing angle goes to ~0) at the
+// 2 m range; with no orientation (sigma infinite) or one too uncertain to use (above the
+// gate) it holds the range where it is, the viewing angle unchanged.
+TEST(HomingClosedLoop, StandoffMovesOntoTheTargetsAxis) {
+  for (const double sigma : {1.0 * kDeg, 2.0 * testConfig().home.axis_sigma_rad,
+                             std::numeric_limits<double>::infinity()}) {
+    Sim sim(testConfig());
+    placeTarget(sim, 0.0, 4.0);
+    const double a = 40 * kDeg;  // the normal from south towards east: the vehicle is 40 deg off
+    sim.world.face_normal_world = {-std::cos(a), std::sin(a)};
+    sim.world.face_sigma_rad = sigma;
+    const double start = viewingAngle(sim);
+    ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
+    sim.run(60.0);
+    const auto& r = sim.history.back();
+    std::printf(
+        "[homing] axis, normal sigma %.1f deg: viewing angle %.1f -> %.1f deg, range "
+        "%.2f m, bearing %.2f deg\n",
+        sigma / kDeg, start / kDeg, viewingAngle(sim) / kDeg, r.range_m, r.bearing_rad / kDeg);
+    EXPECT_EQ(r.state, HomingState::kHome);
+    EXPECT_NEAR(r.range_m, 2.0, 0.1);
+    EXPECT_LT(std::abs(r.bearing_rad), 3 * kDeg);
+    if (sigma < testConfig().home.axis_sigma_rad) {
+      EXPECT_LT(std::abs(viewingAngle(sim)), 3 * kDeg);
+    } else {
+      EXPECT_GT(std::abs(viewingAngle(sim)), 30 * kDeg);
+    }
+  }
+}
+
+// A 0.15 m/s current across the axis: on the axis law the integral holds the vehicle on the
+// axis (the viewing angle within a few degrees); without it the sway loop's offset lets the
+// current carry it round the target.
+TEST(HomingClosedLoop, StandoffHoldsTheViewingAngleInACrossCurrent) {
+  double angle[2] = {0.0, 0.0};
+  for (const bool axis : {true, false}) {
+    Sim sim(testConfig());
+    sim.plant.current_m_s = {0.0, 0.15};
+    placeTarget(sim, 0.0, 5.0);
+    sim.world.face_sigma_rad = axis ? 1.0 * kDeg : std::numeric_limits<double>::infinity();
+    ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
+    sim.run(90.0);
+    angle[axis ? 0 : 1] = viewingAngle(sim);
+    EXPECT_EQ(sim.history.back().state, HomingState::kHome);
+    EXPECT_NEAR(sim.history.back().range_m, 2.0, 0.2);
+  }
+  std::printf(
+      "[homing] cross current 0.15 m/s: viewing angle %.1f deg on the axis law, %.1f "
+      "deg without\n",
+      angle[0] / kDeg, angle[1] / kDeg);
+  EXPECT_LT(std::abs(angle[0]), 2 * kDeg);
+  EXPECT_GT(std::abs(angle[1]), 4 * kDeg);
+}
+
+// Docking from 30 degrees off the axis: on the axis law it swings round onto the axis before
+// the board and touches much nearer square (the heading along the board's normal) than the
+// line-of-sight law, which comes straight in along the 30 degrees.
+TEST(HomingClosedLoop, DockArrivesSquareOnTheAxis) {
+  double heading[2] = {0.0, 0.0};
+  for (const bool axis : {true, false}) {
+    ControllerConfig c = testConfig();
+    c.home.standoff_m = 0.0;
+    Sim sim(c);
+    // The vehicle 5 m from the target, 30 degrees off its axis (the board faces south).
+    sim.world.target_m = {5.0 * std::cos(30 * kDeg), -5.0 * std::sin(30 * kDeg), 1.0};
+    sim.plant.yaw_rad = std::atan2(sim.world.target_m.y(), sim.world.target_m.x());
+    sim.world.face_sigma_rad = axis ? 1.0 * kDeg : std::numeric_limits<double>::infinity();
+    putBoard(sim);
+    sim.world.board_half_width_m = 1.0;
+    ASSERT_TRUE(sim.runUntil(HomingState::kDocked, 60.0));
+    heading[axis ? 0 : 1] = sim.plant.yaw_rad;
+    const double lateral = sim.plant.east_m - sim.world.target_m.y();
+    std::printf(
+        "[homing] dock from 30 deg off the axis, %s: heading %.1f deg, %.3f m off the "
+        "centre\n",
+        axis ? "axis law" : "line of sight", sim.plant.yaw_rad / kDeg, lateral);
+    EXPECT_LT(std::abs(lateral), 0.1);
+  }
+  EXPECT_LT(std::abs(heading[0]), 0.5 * std::abs(heading[1]));
+}
+
+// DOCKED with the board's normal known: kicked 6 degrees off square at contact (a gust, the
+// bumper's moment), square_to_board turns the heading back square to the board (not to the
+// heading of the contact) and presses along its normal; in still water the nose stays
+// where it touched. In a 0.15 m/s current along the board it slides (printed, not
+// asserted): the along-board force it keeps is the approach's integral of the axis offset
+// and the line of sight's drift, a few newtons off after a 13 s approach, and nothing
+// measures the slide once the camera is on the board.
+TEST(HomingClosedLoop, PressSquareToTheBoardHoldsTheNose) {
+  for (const double current : {0.0, 0.15}) {
+    ControllerConfig c = testConfig();
+    c.home.standoff_m = 0.0;
+    Sim sim(c);
+    sim.plant.current_m_s = {0.0, current};
+    placeTarget(sim, 0.0, 5.0);
+    putBoard(sim);
+    sim.world.face_sigma_rad = 1.0 * kDeg;
+    ASSERT_TRUE(sim.runUntil(HomingState::kDocked, 60.0));
+    sim.plant.yaw_rad += 6 * kDeg;
+    const double east_at_contact = sim.plant.east_m;
+    int in_contact = 0;
+    int docked = 0;
+    double drift = 0.0;
+    const int steps = static_cast<int>(std::llround(20.0 / c.period_s));
+    for (int i = 0; i < steps; ++i) {
+      docked += sim.step().state == HomingState::kDocked ? 1 : 0;
+      in_contact += sim.inputs().collision_adc > c.docked.collision_threshold_adc ? 1 : 0;
+      drift = std::max(drift, std::abs(sim.plant.east_m - east_at_contact));
+    }
+    std::printf(
+        "[homing] press square to the board, current %.2f m/s: 20 s: heading %.2f deg, "
+        "%d/%d in contact, drift along the board <= %.3f m\n",
+        current, sim.plant.yaw_rad / kDeg, in_contact, steps, drift);
+    if (current != 0.0) continue;
+    EXPECT_EQ(docked, steps);
+    EXPECT_GE(in_contact, steps - static_cast<int>(c.docked.contact_loss_s / c.period_s));
+    EXPECT_LT(std::abs(sim.plant.yaw_rad), 0.5 * kDeg);
+    EXPECT_LE(drift, 0.03);
+  }
+}
+
 }  // namespace
 }  // namespace ssl::control

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -107,6 +108,8 @@ struct Plant {
     }
   }
 
+  [[nodiscard]] Eigen::Vector3d positionWorld() const { return {north_m, east_m, depth_m}; }
+
   // A world point in the vehicle frame (x forward, y right, z down).
   [[nodiscard]] Eigen::Vector3d toVehicle(const Eigen::Vector3d& p_world) const {
     const double dn = p_world.x() - north_m;
@@ -127,6 +130,11 @@ struct World {
   double max_visible_m = 8.0;
   double contact_m = 0.15;          // the collision sensor touches at this range
   double board_half_width_m = 0.3;  // with Plant::wall: the board's extent across north
+  // The printed face's outward normal (north, east; unit): it looks south, as Plant::wall
+  // does. The tracker's sigma for it: infinite (the default) gives the controller no
+  // orientation, as with one or two patterns seen.
+  Eigen::Vector2d face_normal_world{-1.0, 0.0};
+  double face_sigma_rad = std::numeric_limits<double>::infinity();
 };
 
 struct Record {
@@ -173,6 +181,10 @@ class Sim {
       in.target.p_vehicle_target_m = p;
       in.target.confidence = 0.9;
       in.target.t_ns = now_ns_;
+      const Eigen::Vector3d n_world(world.face_normal_world.x(), world.face_normal_world.y(), 0);
+      in.target.n_vehicle_face =
+          plant.toVehicle(n_world + plant.positionWorld()) - plant.toVehicle(plant.positionWorld());
+      in.target.normal_sigma_rad = world.face_sigma_rad;
     }
     // With a board: contact while the bumper touches it and the nose is over it; without,
     // within contact_m of the target.
