@@ -105,8 +105,12 @@ controller:                # app/config/controller_yaml.hpp (data/config/control
            pattern: expanding_square, spins_per_stop: 3, leg_s: 20.0, transit_surge_n: 5.0,
            max_legs: 12, give_up_s: 1200.0}
   align: {tolerance_rad: 0.0873, dwell_s: 1.0}
-  home: {standoff_m: 2.0}  # 0: dock
-  docked: {collision_threshold_adc: 300, action: press, press_surge_n: 1.5, contact_loss_s: 2.0}
+  # 0: dock. axis_sigma_rad: sway onto the target's axis once its face normal is known within
+  # 0.1 rad, so the stand-off holds the viewing angle and a dock arrives square to the board.
+  home: {standoff_m: 2.0, axis_sigma_rad: 0.1, axis_ki_n_per_m_s: 2.0}
+  # square_to_board: the press along the board's normal, the heading square to it.
+  docked: {collision_threshold_adc: 300, action: press, press_surge_n: 1.5, contact_loss_s: 2.0,
+           square_to_board: true}
   lost: {timeout_s: 10.0}
   depth: {min_depth_m: 0.3, max_depth_m: 10.0}
   allocation:

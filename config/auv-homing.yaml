@@ -55,9 +55,16 @@ controller:               # app/config/controller_yaml.hpp; the allocation comes
     # the same values, tests/scenarios/scenario_runner.cpp applyStarbugTuning):
     dock_min_surge_n: 5.0   # 10 N pitches the hull past the camera's view (Munk moment)
     dock_blind_range_m: 1.1 # the patterns leave the view ~0.45 m from the board
+    # On the target's axis: sway to the line through the target along its face normal once the
+    # tracker knows the normal within 0.1 rad (full weight at half that), so the stand-off holds
+    # the viewing angle and the dock arrives square; the integral holds it in a cross current.
+    axis_sigma_rad: 0.1
+    axis_ki_n_per_m_s: 2.0
   surge_pid: {output_min: -8.0, output_max: 8.0}   # ~0.47 m/s: faster pitches it nose-up
   yaw_pid: {kp: 20.0, ki: 2.0, kd: 12.0}           # stiff against current and Munk yaw moment
-  docked: {collision_threshold_adc: 300, action: press}   # keep the bumper on the board
+  # Keep the bumper on the board; square_to_board: heading square to the board's normal (from
+  # the approach), pressing along it (the held heading's error slid the nose along the board).
+  docked: {collision_threshold_adc: 300, action: press, square_to_board: true}
   failsafe:
     esc_timeout_s: 1.0     # the simulated ESCs report esc.Status at 10 Hz
     # Stuck depth sensor: reading within 2 cm for 3 s while the heave demand stays above half

@@ -36,10 +36,13 @@ home:
   dock_contact_speed_m_s: 0.25    # ...to this (0: off), so the bumper touches gently
   dock_speed_gain_n_per_m: 40.0   # the governor's PI gain (integral time 4 s)
   dock_current_gain_n_per_m: 8.0  # the cross current's sway force, learnt there (0: off)
+  axis_sigma_rad: 0.1             # sway onto the target's axis when its normal is this sure (0: off)
+  axis_ki_n_per_m_s: 2.0          # the axis offset's integral: a cross current's steady force
 docked:
   collision_threshold_adc: 300
   action: press          # press | stop | hold | back_off
   press_surge_n: 1.5     # press: forward force that keeps the bumper on the board
+  square_to_board: true  # press: heading square to the board, pressing along its normal
   contact_loss_s: 2.0    # press: no contact this long -> back off (below), LOST, re-approach
   backoff_surge_n: 10.0
   backoff_s: 3.0

@@ -96,8 +96,8 @@ controller:                # app/config/controller_yaml.hpp (data/config/control
   target: {min_confidence: 0.5, max_age_s: 0.5}
   search: {yaw_rate_rad_s: 0.2, depths_m: [1.0, 2.0, 3.0], depth_step: full_turn}
   align: {tolerance_rad: 0.0873, dwell_s: 1.0}
-  home: {standoff_m: 2.0}  # 0: dock
-  docked: {collision_threshold_adc: 300, action: hold}
+  home: {standoff_m: 2.0, axis_sigma_rad: 0.1}  # 0: dock
+  docked: {collision_threshold_adc: 300, action: hold, square_to_board: true}
   lost: {timeout_s: 10.0}
   depth: {min_depth_m: 0.3, max_depth_m: 10.0}
   allocation:

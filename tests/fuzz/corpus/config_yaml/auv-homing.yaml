@@ -47,8 +47,8 @@ tracker:
 controller:               # app/config/controller_yaml.hpp; the allocation comes from the simulator
   period_s: 0.05          # 20 Hz
   search: {yaw_rate_rad_s: 0.2, depths_m: [1.0]}
-  home: {standoff_m: 2.0}   # the paper's experiment A
-  docked: {collision_threshold_adc: 300}
+  home: {standoff_m: 2.0, axis_sigma_rad: 0.1, axis_ki_n_per_m_s: 2.0}   # the paper's experiment A
+  docked: {collision_threshold_adc: 300, square_to_board: true}
 
 telemetry:
   path: ../build/auv-homing-telemetry.csv   # plot: scripts/plot-telemetry.py FILE OUTDIR

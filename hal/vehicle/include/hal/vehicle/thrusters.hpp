@@ -20,12 +20,12 @@ struct ThrustersConfig {
   // A new setpoint goes out at once instead of waiting for its slot (up to a period, 10 ms
   // at 100 Hz, of the frame-to-thruster latency), as ArduPilot sends esc.RawCommand when its
   // main loop pushes the outputs; the fixed-rate slots stay as the keep-alive. At most one
-  // such early send per half period, so the bus load stays below twice rate_hz. Off by
-  // default (a fixed command rate, which every ESC accepts); the vehicle's configuration
-  // turns it on. Why not on for the simulated runs too: the closed-loop scenarios were
-  // measured with the fixed rate, and scenario D (docking in a cross current) moves its
-  // contact point by ~1 cm with it (seed 2: 0.097 -> 0.106 m, over the 0.1 m criterion).
-  bool send_on_new_setpoint = false;
+  // such early send per half period, so the bus load stays below twice rate_hz. On by
+  // default, so the simulated runs command the thrusters as the vehicle does (its
+  // configuration sets it too); false gives a fixed command rate, which every ESC accepts.
+  // It was off for the simulated runs until the docking laws held scenario D with it (see
+  // docs/measurements.md, Closed-loop scenarios: early send).
+  bool send_on_new_setpoint = true;
   std::uint8_t priority = 8;  // high: setpoints must not wait behind telemetry
   // A setpoint older than this is replaced by zero: the controller died or stalled.
   std::int64_t setpoint_timeout_ns = 200'000'000;
