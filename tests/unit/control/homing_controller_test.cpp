@@ -62,6 +62,9 @@ TEST(ControllerConfig, ValidateNamesTheField) {
   c.target.min_confidence = 1.5;
   EXPECT_EQ(c.validate().error().message, "target.min_confidence: must be within 0..1, got 1.5");
   c = testConfig();
+  c.home.axis_sigma_rad = 2.0;
+  EXPECT_EQ(c.validate().error().message, "home.axis_sigma_rad: must be within 0..pi/2, got 2");
+  c = testConfig();
   c.failsafe.camera_timeout_s = -2.0;
   EXPECT_EQ(c.validate().error().message,
             "failsafe.camera_timeout_s: must be finite and > 0, got -2");
