@@ -24,6 +24,13 @@ double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 // from the target's offset (~0 while the yaw centres it) to the axis's, which may be metres,
 // and its derivative must not see a step.
 constexpr double kAxisWeightRatePerS = 0.5;
+// The axis law weighs nothing below kAxisViewOffRad of viewing angle, fully from
+// kAxisViewFullRad (see lateralOffset()).
+constexpr double kAxisViewOffRad = 5.0 * std::numbers::pi / 180.0;
+constexpr double kAxisViewFullRad = 10.0 * std::numbers::pi / 180.0;
+// The board's heading is learnt within this range only: nearer, the normal is better (scenario
+// C: 1.4-2.2 degrees median error within 1.5 m against 8-13 degrees at 1.5-2.5 m).
+constexpr double kBoardLearnRangeM = 1.5;
 // The face is used only while its printed side looks at the vehicle within this angle (the
 // tracker sees no pattern beyond ~70 degrees) and it stands within this of vertical.
 constexpr double kMaxViewAngleRad = 75.0 * std::numbers::pi / 180.0;
@@ -133,8 +140,6 @@ void HomingController::enter(HomingState s, std::int64_t now_ns, double yaw_rad)
       axis_wait_s_ = 0.0;
       axis_rate_m_s_ = 0.0;
       board_valid_ = false;
-      along_valid_ = false;
-      along_force_n_ = 0.0;
       surge_pid_.reset();
       sway_pid_.reset();
       break;
@@ -205,6 +210,7 @@ void HomingController::axisOf(const ControllerInputs& in, const Eigen::Vector3d&
   v.axis_lateral_m = to_vehicle.dot(w);
   v.face_bearing_rad = std::atan2(-u.y(), -u.x());
   v.face_sigma_rad = t.normal_sigma_rad;
+  v.view_angle_rad = std::atan2(std::abs(v.axis_lateral_m), u.dot(to_vehicle));
 }
 
 // ---- Transitions ----------------------------------------------------------------------------
@@ -398,7 +404,7 @@ HomingController::StateDemand HomingController::runHome(const TargetView& v, dou
                           config_.sway_pid.output_max);
     closest_range_m_ = std::min(closest_range_m_, v.range_m);
     last_surge_n_ = d.surge_n;
-    if (dock) learnBoard(v, yaw_rad, d.surge_n, d.sway_n, dt_s);
+    if (dock) learnBoard(v, yaw_rad, dt_s);
   } else if (blind_) {
     // Dead reckoning of the last half metre: the depth demand held; the line of sight
     // keeps turning at its last rate (in a cross current the vehicle was turning to keep
@@ -435,9 +441,17 @@ double HomingController::dockHoldRange(const TargetView& v, double dt_s) {
 double HomingController::lateralOffset(const TargetView& v, double dt_s) {
   const HomeConfig& h = config_.home;
   // Full weight at half the gate's sigma, none at the gate.
+  // And none near the axis: seen nearly face-on, the tilt of a planar target is ambiguous
+  // (the mirrored tilt reprojects almost as well), and the tracker settles on either with a
+  // sigma of ~2 degrees: on scenario C its normal was 8-13 degrees off (median, 1.5-2.5 m)
+  // with the vehicle ~6 degrees off the axis, twice the viewing angle. Steering by it there
+  // pushed the vehicle the wrong way; the axis law brings the view within kAxisViewFullRad
+  // and the target's offset holds it from there.
   double target = 0.0;
   if (h.axis_sigma_rad > 0.0 && v.face_valid) {
-    target = std::clamp(2.0 - 2.0 * v.face_sigma_rad / h.axis_sigma_rad, 0.0, 1.0);
+    target = std::clamp(2.0 - 2.0 * v.face_sigma_rad / h.axis_sigma_rad, 0.0, 1.0) *
+             std::clamp((v.view_angle_rad - kAxisViewOffRad) / (kAxisViewFullRad - kAxisViewOffRad),
+                        0.0, 1.0);
   }
   const double step = kAxisWeightRatePerS * dt_s;
   axis_weight_ = std::clamp(target, axis_weight_ - step, axis_weight_ + step);
@@ -461,17 +475,15 @@ double HomingController::lateralOffset(const TargetView& v, double dt_s) {
   return axis_weight_ * last_axis_lateral_m_ + (1.0 - axis_weight_) * v.lateral_m;
 }
 
-// What DOCKED keeps of the approach: the board's heading, from the steps where the normal
-// weighed fully, and the force along the board that held the vehicle on the axis in the last
-// stretch (the thrust along the board balances the current there: the vehicle slows to the
-// contact speed straight along the normal, so only the current pushes sideways).
-void HomingController::learnBoard(const TargetView& v, double yaw_rad, double surge_n,
-                                  double sway_n, double dt_s) {
+// What DOCKED keeps of the approach: the board's heading, from the last steps where the
+// normal was sure and near enough to be good.
+void HomingController::learnBoard(const TargetView& v, double yaw_rad, double dt_s) {
   const HomeConfig& h = config_.home;
   if (!v.face_valid || h.axis_sigma_rad <= 0.0 || v.face_sigma_rad > 0.5 * h.axis_sigma_rad ||
       !std::isfinite(yaw_rad)) {
     return;
   }
+  if (v.range_m > kBoardLearnRangeM) return;
   const double a = dt_s / (kBoardFilterS + dt_s);
   const double board_yaw = wrapPi(yaw_rad + v.face_bearing_rad);
   if (!board_valid_) {
@@ -479,17 +491,6 @@ void HomingController::learnBoard(const TargetView& v, double yaw_rad, double su
     board_yaw_rad_ = board_yaw;
   } else {
     board_yaw_rad_ = wrapPi(board_yaw_rad_ + a * wrapPi(board_yaw - board_yaw_rad_));
-  }
-  if (v.range_m > h.dock_final_range_m) return;
-  // The demand's component along the board (to the right of a vehicle facing it).
-  const double delta = v.face_bearing_rad;
-  const double along =
-      (axis_integral_n_ + current_sway_n_) * std::cos(delta) + 0.0 * surge_n * sway_n;
-  if (!along_valid_) {
-    along_valid_ = true;
-    along_force_n_ = along;
-  } else {
-    along_force_n_ += a * (along - along_force_n_);
   }
 }
 
@@ -534,7 +535,10 @@ HomingController::StateDemand HomingController::pressSquare(double yaw_rad) {
   // in the body frame; the demand is the press along the one and the learnt force along the
   // other, whatever the heading error of the moment.
   const double delta = std::isfinite(yaw_rad) ? wrapPi(board_yaw_rad_ - yaw_rad) : 0.0;
-  const double along = along_valid_ ? along_force_n_ : current_sway_n_;
+  // The steady force the approach learnt against a current (the axis integral and the line
+  // of sight's drift); not the demand of the last steps, whose transients (the sway still
+  // bringing the vehicle onto the axis) slid the unit plant's nose 0.8 m in still water.
+  const double along = axis_integral_n_ + current_sway_n_;
   d.surge_n = c.press_surge_n * std::cos(delta) - along * std::sin(delta);
   d.sway_n = std::clamp(c.press_surge_n * std::sin(delta) + along * std::cos(delta),
                         config_.sway_pid.output_min, config_.sway_pid.output_max);

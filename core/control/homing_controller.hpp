@@ -150,6 +150,7 @@ class HomingController {
     double axis_lateral_m = 0.0;
     double face_bearing_rad = 0.0;
     double face_sigma_rad = std::numeric_limits<double>::infinity();
+    double view_angle_rad = 0.0;  // between the face normal and the line to the vehicle
   };
   // What a state asks of the thrusters this step, besides the yaw and depth demands.
   struct StateDemand {
@@ -179,11 +180,11 @@ class HomingController {
   // The last stretch's speed governor: the surge force capped to hold the closing speed.
   double governSurge(const TargetView& v, double surge_n, double dt_s);
   // HOME: the lateral offset the sway loop regulates: the axis's (weighted by the normal's
-  // certainty, ramped) or else the target's offset from the x axis. Learns the board's
-  // heading and the along-board force for DOCKED.
+  // certainty and the viewing angle, ramped) or else the target's offset from the x axis.
+  // learnBoard(): the board's heading for DOCKED.
   double lateralOffset(const TargetView& v, double dt_s);
   double dockHoldRange(const TargetView& v, double dt_s);
-  void learnBoard(const TargetView& v, double yaw_rad, double surge_n, double sway_n, double dt_s);
+  void learnBoard(const TargetView& v, double yaw_rad, double dt_s);
   StateDemand runDocked(double time_in_state_s, double yaw_rad);
   // DOCKED (press, square to the board): the press along the board's normal and the learnt
   // along-board force, the heading square to the board.
@@ -259,15 +260,12 @@ class HomingController {
   double axis_integral_n_ = 0.0;
   double last_axis_lateral_m_ = 0.0;
   double axis_wait_s_ = 0.0;
-  double axis_rate_m_s_ = 0.0;  // the axis offset's rate, filtered  // docking: time spent waiting to reach the axis
+  double axis_rate_m_s_ =
+      0.0;  // the axis offset's rate, filtered  // docking: time spent waiting to reach the axis
   // HOME (dock), DOCKED: the board's inward normal as a world heading (rad, IMU yaw frame),
-  // filtered over the steps where the normal weighed fully, and the along-board force (N,
-  // > 0 to the right of a vehicle facing the board) that held the vehicle on the axis in
-  // the last stretch, filtered.
+  // filtered over the last stretch's steps with a sure normal.
   bool board_valid_ = false;
   double board_yaw_rad_ = 0.0;
-  bool along_valid_ = false;
-  double along_force_n_ = 0.0;
 
   // DOCKED (press): the last step with the ADC above the threshold.
   std::int64_t contact_ns_ = 0;

@@ -888,8 +888,9 @@ double viewingAngle(const Sim& sim) {
 }
 
 // The face turned so that the vehicle sees it 40 degrees off its normal: with a normal known
-// to 1 degree, the stand-off moves round onto the axis (the viewing angle goes to ~0) at the
-// 2 m range; with no orientation (sigma infinite) or one too uncertain to use (above the
+// to 1 degree, the stand-off moves round towards the axis at the 2 m range, into the band
+// where the axis law stops (within 10 degrees: seen face-on, the tracker's tilt is
+// ambiguous); with no orientation (sigma infinite) or one too uncertain to use (above the
 // gate) it holds the range where it is, the viewing angle unchanged.
 TEST(HomingClosedLoop, StandoffMovesOntoTheTargetsAxis) {
   for (const double sigma : {1.0 * kDeg, 2.0 * testConfig().home.axis_sigma_rad,
@@ -911,16 +912,16 @@ TEST(HomingClosedLoop, StandoffMovesOntoTheTargetsAxis) {
     EXPECT_NEAR(r.range_m, 2.0, 0.1);
     EXPECT_LT(std::abs(r.bearing_rad), 3 * kDeg);
     if (sigma < testConfig().home.axis_sigma_rad) {
-      EXPECT_LT(std::abs(viewingAngle(sim)), 3 * kDeg);
+      EXPECT_LT(std::abs(viewingAngle(sim)), 10 * kDeg);
     } else {
       EXPECT_GT(std::abs(viewingAngle(sim)), 30 * kDeg);
     }
   }
 }
 
-// A 0.15 m/s current across the axis: on the axis law the integral holds the vehicle on the
-// axis (the viewing angle within a few degrees); without it the sway loop's offset lets the
-// current carry it round the target.
+// A 0.15 m/s current across the axis: on the axis law the integral holds the vehicle at the
+// edge of the band where the law acts (within 10 degrees of the axis); without it the
+// current carries it round the target until it is downstream, 90 degrees off.
 TEST(HomingClosedLoop, StandoffHoldsTheViewingAngleInACrossCurrent) {
   double angle[2] = {0.0, 0.0};
   for (const bool axis : {true, false}) {
@@ -938,8 +939,8 @@ TEST(HomingClosedLoop, StandoffHoldsTheViewingAngleInACrossCurrent) {
       "[homing] cross current 0.15 m/s: viewing angle %.1f deg on the axis law, %.1f "
       "deg without\n",
       angle[0] / kDeg, angle[1] / kDeg);
-  EXPECT_LT(std::abs(angle[0]), 2 * kDeg);
-  EXPECT_GT(std::abs(angle[1]), 4 * kDeg);
+  EXPECT_LT(std::abs(angle[0]), 10 * kDeg);
+  EXPECT_GT(std::abs(angle[1]), 45 * kDeg);
 }
 
 // Docking from 30 degrees off the axis: on the axis law it swings round onto the axis before
