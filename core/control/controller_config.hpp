@@ -119,6 +119,11 @@ struct HomeConfig {
   // (the sway loop alone leaves F / kp, 0.9 m at 0.2 m/s on the Starbug). Bounded by the
   // sway PID's limits; only while the axis weighs fully.
   double axis_ki_n_per_m_s = 2.0;
+  // The axis law while docking too (standoff_m 0). Off by default: on scenario D (0.2 m/s
+  // cross current) it docked seed 3 0.151 m off the centre against 0.079 m on the
+  // line-of-sight law; the unit plant docks from 30 degrees off the axis 9 degrees off
+  // square with it, 30 without.
+  bool axis_in_dock = false;
 };
 
 struct DockedConfig {

@@ -448,7 +448,8 @@ double HomingController::lateralOffset(const TargetView& v, double dt_s) {
   // pushed the vehicle the wrong way; the axis law brings the view within kAxisViewFullRad
   // and the target's offset holds it from there.
   double target = 0.0;
-  if (h.axis_sigma_rad > 0.0 && v.face_valid) {
+  const bool axis_here = h.standoff_m > 0.0 || h.axis_in_dock;
+  if (h.axis_sigma_rad > 0.0 && v.face_valid && axis_here) {
     target = std::clamp(2.0 - 2.0 * v.face_sigma_rad / h.axis_sigma_rad, 0.0, 1.0) *
              std::clamp((v.view_angle_rad - kAxisViewOffRad) / (kAxisViewFullRad - kAxisViewOffRad),
                         0.0, 1.0);

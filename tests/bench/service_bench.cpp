@@ -111,7 +111,8 @@ void runService(benchmark::State& state, const char* world_file, int sim_nice,
     params.can.node.node_id = 1;
     params.controller.home.standoff_m = 2.0;
     params.tracker.num_particles = 1000;
-    // As config/auv-homing-vehicle.yaml (and the default): a new demand goes out at once.
+    // As config/auv-homing-vehicle.yaml: a new demand goes out at once (off in the simulated
+    // runs' defaults, see hal::ThrustersConfig).
     params.can.thrusters.send_on_new_setpoint = true;
     params.vision.helper_threads = helpers;
     ssl::hal::mock::MockGpioInput kill(0, false);

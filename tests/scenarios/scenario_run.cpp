@@ -72,6 +72,9 @@ const std::map<std::string, Setter>& setters() {
       {"loss_timeout", [](P& p, double v) { p.tracker.loss_timeout_s = v; }},
       {"full_every", [](P& p, double v) { p.vision.full_frame_every = static_cast<int>(v); }},
       {"identification", [](P& p, double v) { p.identification.enabled = v != 0.0; }},
+      {"early_send", [](P& p, double v) { p.can.thrusters.send_on_new_setpoint = v != 0.0; }},
+      {"axis_sigma", [](P& p, double v) { p.controller.home.axis_sigma_rad = v; }},
+      {"square_to_board", [](P& p, double v) { p.controller.docked.square_to_board = v != 0.0; }},
   };
   return m;
 }

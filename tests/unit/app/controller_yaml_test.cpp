@@ -55,6 +55,7 @@ TEST(ControllerYaml, ExampleEqualsTheTestedConfiguration) {
   EXPECT_EQ(got.home.dock_current_gain_n_per_m, want.home.dock_current_gain_n_per_m);
   EXPECT_EQ(got.home.axis_sigma_rad, want.home.axis_sigma_rad);
   EXPECT_EQ(got.home.axis_ki_n_per_m_s, want.home.axis_ki_n_per_m_s);
+  EXPECT_EQ(got.home.axis_in_dock, want.home.axis_in_dock);
   EXPECT_EQ(got.docked.press_surge_n, want.docked.press_surge_n);
   EXPECT_EQ(got.docked.square_to_board, want.docked.square_to_board);
   EXPECT_EQ(got.docked.contact_loss_s, want.docked.contact_loss_s);

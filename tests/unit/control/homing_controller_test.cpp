@@ -951,6 +951,7 @@ TEST(HomingClosedLoop, DockArrivesSquareOnTheAxis) {
   for (const bool axis : {true, false}) {
     ControllerConfig c = testConfig();
     c.home.standoff_m = 0.0;
+    c.home.axis_in_dock = true;
     Sim sim(c);
     // The vehicle 5 m from the target, 30 degrees off its axis (the board faces south).
     sim.world.target_m = {5.0 * std::cos(30 * kDeg), -5.0 * std::sin(30 * kDeg), 1.0};

@@ -38,6 +38,7 @@ home:
   dock_current_gain_n_per_m: 8.0  # the cross current's sway force, learnt there (0: off)
   axis_sigma_rad: 0.1             # sway onto the target's axis when its normal is this sure (0: off)
   axis_ki_n_per_m_s: 2.0          # the axis offset's integral: a cross current's steady force
+  axis_in_dock: false             # the axis law docking too (scenario D docked further off)
 docked:
   collision_threshold_adc: 300
   action: press          # press | stop | hold | back_off
