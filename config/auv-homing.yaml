@@ -60,6 +60,7 @@ controller:               # app/config/controller_yaml.hpp; the allocation comes
     # the viewing angle and the dock arrives square; the integral holds it in a cross current.
     axis_sigma_rad: 0.1
     axis_ki_n_per_m_s: 2.0
+    axis_in_dock: false     # docking on it: scenario D seed 3 touched 0.151 m off (0.079 without)
   surge_pid: {output_min: -8.0, output_max: 8.0}   # ~0.47 m/s: faster pitches it nose-up
   yaw_pid: {kp: 20.0, ki: 2.0, kd: 12.0}           # stiff against current and Munk yaw moment
   # Keep the bumper on the board; square_to_board: heading square to the board's normal (from
