@@ -178,7 +178,7 @@ class ScenarioTest : public ::testing::TestWithParam<Case> {
   // in DOCKED with the collision ADC above the threshold, and the nose within kDockOffsetM of
   // the target centre. Asserted: the contact speed (C, D); DOCKED and in contact throughout
   // (C). Reported, not asserted, as known failures: the nose within 0.1 m throughout (C: the
-  // press slides it along the frictionless board; square to the board 0.052-0.115 m over the
+  // press slides it along the frictionless board; square to the board 0.047-0.182 m over the
   // seeds, on the held heading 0.039-0.157 m) and D's hold
   // (the cross current carries the vehicle along the board and off it: the controller's
   // current estimate covers the last stretch only, from the line of sight's turn).
