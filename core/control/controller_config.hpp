@@ -120,6 +120,25 @@ struct HomeConfig {
   // force (controller.current; used only once the current's sigma is small). Off: on
   // scenario D it was no better (docs/measurements.md, The water current).
   bool dock_blind_use_current = false;
+  // On the target's axis (the line through the target centre along its face normal): with
+  // the tracker's face normal known to within this (rad, 1 sigma; 0: off), the sway loop
+  // regulates the vehicle's offset from that axis instead of the target's offset from the
+  // vehicle's x axis (which the yaw already nulls), so the stand-off holds the viewing
+  // angle and the dock arrives square to the board. Full weight at half the sigma, none at
+  // the sigma, ramped in time (no kick when the tracker's orientation firms up); the yaw
+  // keeps the target centred throughout. Without it a cross current carried the vehicle
+  // round the target at constant range until the view was too steep to see the patterns
+  // (scenario-family standoff: 9 of 16 seeds).
+  double axis_sigma_rad = 0.1;
+  // The axis offset's integral gain (N per m s): the steady force a cross current needs
+  // (the sway loop alone leaves F / kp, 0.9 m at 0.2 m/s on the Starbug). Bounded by the
+  // sway PID's limits; only while the axis weighs fully.
+  double axis_ki_n_per_m_s = 2.0;
+  // The axis law while docking too (standoff_m 0). Off by default: on scenario D (0.2 m/s
+  // cross current) it docked seed 3 0.151 m off the centre against 0.079 m on the
+  // line-of-sight law; the unit plant docks from 30 degrees off the axis 9 degrees off
+  // square with it, 30 without.
+  bool axis_in_dock = false;
 };
 
 struct DockedConfig {
@@ -136,6 +155,13 @@ struct DockedConfig {
   // at 1.5 N, 0.04-0.14 m over the three seeds (1 N, no better, leaves little margin over
   // the spring: the unit tests' plant bounced off and lost the contact).
   double press_surge_n = 1.5;
+  // kPress: with the board's normal known from the approach (home.axis_sigma_rad), the
+  // heading is held square to the board and the press pushes along its normal, and the
+  // along-board force that held the vehicle on the axis in the last stretch is kept: with
+  // the heading held as it was at contact the press times the heading error slid the nose
+  // along the frictionless board (scenario C: 0.04-0.16 m in 10 s). False: the heading as
+  // at contact, sway the current's learnt force (the earlier law).
+  bool square_to_board = true;
   // kPress: contact (ADC above the threshold) absent for longer than this (s) ends the dock:
   // the vehicle backs off (backoff_surge_n for backoff_s) in LOST and re-approaches when it
   // sees the target again. Long enough to ride out a bounce off the board.

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "base/result.hpp"
 #include "control/controller_config.hpp"
@@ -33,6 +34,13 @@ struct TargetEstimate {
   Eigen::Vector3d p_vehicle_target_m = Eigen::Vector3d::Zero();
   double confidence = 0.0;  // [0, 1]
   std::int64_t t_ns = 0;    // time the estimate refers to (controller clock)
+  // The target's printed face: its outward normal (unit, vehicle frame), pointing from the
+  // face towards the side it is printed on (a vehicle squarely in front of it reads about
+  // (-1, 0, 0)), and the 1-sigma uncertainty of its direction (rad; infinite: no
+  // orientation, the normal is not to be used). From the tracker's q_vehicle_target and the
+  // tilt block of its rotation covariance (see tracking::TrackEstimate).
+  Eigen::Vector3d n_vehicle_face = Eigen::Vector3d::Zero();
+  double normal_sigma_rad = std::numeric_limits<double>::infinity();
 };
 
 // IMU attitude (ZYX Euler: yaw about down, then pitch, then roll; rad) and body rates (rad/s).
@@ -148,6 +156,16 @@ class HomingController {
     double lateral_m = 0.0;
     double target_depth_m = 0.0;
     std::int64_t t_ns = 0;  // the estimate's time
+    // The target's axis (the line through its centre along the face normal), when the face
+    // is usable (a finite sigma, roughly vertical, its printed side towards the vehicle):
+    // the vehicle's offset from it along the level y (m, > 0: the axis is to the right), the
+    // board's inward normal (the face's reversed) as a bearing in the level frame (rad), and
+    // the normal's sigma (rad, infinite without one).
+    bool face_valid = false;
+    double axis_lateral_m = 0.0;
+    double face_bearing_rad = 0.0;
+    double face_sigma_rad = std::numeric_limits<double>::infinity();
+    double view_angle_rad = 0.0;  // between the face normal and the line to the vehicle
   };
   // What a state asks of the thrusters this step, besides the yaw and depth demands.
   struct StateDemand {
@@ -159,6 +177,8 @@ class HomingController {
   };
 
   [[nodiscard]] TargetView viewOf(const ControllerInputs& in) const;
+  // The target's axis in the view (p_level: the target centre in the level frame).
+  static void axisOf(const ControllerInputs& in, const Eigen::Vector3d& p_level, TargetView& v);
   [[nodiscard]] double clampDepth(double depth_m) const;
 
   // Transitions out of each state (at most one per step).
@@ -174,7 +194,16 @@ class HomingController {
   StateDemand runHome(const TargetView& v, double yaw_rad, double dt_s);
   // The last stretch's speed governor: the surge force capped to hold the closing speed.
   double governSurge(const TargetView& v, double surge_n, double dt_s);
-  StateDemand runDocked(double time_in_state_s);
+  // HOME: the lateral offset the sway loop regulates: the axis's (weighted by the normal's
+  // certainty and the viewing angle, ramped) or else the target's offset from the x axis.
+  // learnBoard(): the board's heading for DOCKED.
+  double lateralOffset(const TargetView& v, double dt_s);
+  double dockHoldRange(const TargetView& v, double dt_s);
+  void learnBoard(const TargetView& v, double yaw_rad, double dt_s);
+  StateDemand runDocked(double time_in_state_s, double yaw_rad);
+  // DOCKED (press, square to the board): the press along the board's normal and the learnt
+  // along-board force, the heading square to the board.
+  StateDemand pressSquare(double yaw_rad);
   StateDemand runLost(std::int64_t now_ns, double yaw_rad);
   // The surge and sway forces (N, within the surge and sway PIDs' limits) that move the
   // vehicle over the ground at v_ground_world (NED, m/s) in the observer's current, at
@@ -253,6 +282,18 @@ class HomingController {
   // HOME (dock), DOCKED: the sway force learnt against the cross current in the last stretch.
   double current_sway_n_ = 0.0;
   double speed_integral_n_ = 0.0;
+
+  // HOME: the axis law's weight in [0, 1] (ramped) and its integral (N).
+  double axis_weight_ = 0.0;
+  double axis_integral_n_ = 0.0;
+  double last_axis_lateral_m_ = 0.0;
+  double axis_wait_s_ = 0.0;
+  double axis_rate_m_s_ =
+      0.0;  // the axis offset's rate, filtered  // docking: time spent waiting to reach the axis
+  // HOME (dock), DOCKED: the board's inward normal as a world heading (rad, IMU yaw frame),
+  // filtered over the last stretch's steps with a sure normal.
+  bool board_valid_ = false;
+  double board_yaw_rad_ = 0.0;
 
   // DOCKED (press): the last step with the ADC above the threshold.
   std::int64_t contact_ns_ = 0;

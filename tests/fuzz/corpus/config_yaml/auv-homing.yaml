@@ -47,8 +47,8 @@ tracker:
 controller:               # app/config/controller_yaml.hpp; the allocation comes from the simulator
   period_s: 0.05          # 20 Hz
   search: {yaw_rate_rad_s: 0.2, depths_m: [1.0]}
-  home: {standoff_m: 2.0}   # the paper's experiment A
-  docked: {collision_threshold_adc: 300}
+  home: {standoff_m: 2.0, axis_sigma_rad: 0.1, axis_ki_n_per_m_s: 2.0}   # the paper's experiment A
+  docked: {collision_threshold_adc: 300, square_to_board: true}
   current: {surge_mass_kg: 28.6, sway_mass_kg: 52.0, surge_linear_damping: 6.0,
             sway_linear_damping: 25.0, surge_quadratic_damping: 22.0, sway_quadratic_damping: 90.0}
 

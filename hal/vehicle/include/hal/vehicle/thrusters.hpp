@@ -22,9 +22,12 @@ struct ThrustersConfig {
   // main loop pushes the outputs; the fixed-rate slots stay as the keep-alive. At most one
   // such early send per half period, so the bus load stays below twice rate_hz. Off by
   // default (a fixed command rate, which every ESC accepts); the vehicle's configuration
-  // turns it on. Why not on for the simulated runs too: the closed-loop scenarios were
-  // measured with the fixed rate, and scenario D (docking in a cross current) moves its
-  // contact point by ~1 cm with it (seed 2: 0.097 -> 0.106 m, over the 0.1 m criterion).
+  // turns it on. Why not on for the simulated runs too: with it, scenario D seed 3 touches
+  // nothing (LOST at 17.5 s): inside the blind range a lone pattern half out of the image put
+  // the estimate 0.19 m off at 0.85 m, and the sway (-12.9 N) and depth (0.17 m shallower)
+  // of that last sighting, held blind, slid the nose past the board's edge. Treating the
+  // whole blind range as blind fixed seed 3 (0.066 m) but moved seed 1 to 0.110 m (see
+  // docs/measurements.md, Closed-loop scenarios: early send).
   bool send_on_new_setpoint = false;
   std::uint8_t priority = 8;  // high: setpoints must not wait behind telemetry
   // A setpoint older than this is replaced by zero: the controller died or stalled.
