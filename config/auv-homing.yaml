@@ -2,8 +2,12 @@
 # and the desktop default. The paper's experiment A in its test tank (sim/config/tank.yaml) with
 # a Starbug-like vehicle (sim/config/starbug.yaml). Loaded by ssl::config::loadServiceConfig
 # (app/config/service_config.hpp); relative paths are relative to this file's folder.
-# With hal: sim, what the simulator defines is taken from it unless given here: the camera
-# model and mount, the target, the thrusters' allocation matrix.
+# With hal: sim the service is configured as on the vehicle: its camera calibration, mount and
+# thruster allocation are the ones below (the Starbug's nominal values, sim/config/starbug.yaml),
+# not read from the simulator, so a world whose vehicle differs (a world file's vehicle_errors,
+# another vehicle file) tests a wrong calibration; auv-homing warns at start-up about every
+# value that differs from the simulated vehicle's. Left out, the camera model and mount and
+# the allocation default to the vehicle file's; the target, when not given, is the world's.
 hal: sim
 
 sim:
@@ -12,6 +16,14 @@ sim:
   seed: 1
   realtime: true          # false: lock-step, deterministic, as fast as the CPU allows
   duration_s: 0           # 0: until SIGINT / SIGTERM
+
+# The Starbug's nominal camera (sim/config/starbug.yaml camera: 500 px focal length, principal
+# point at the centre, no distortion), as a calibration would give it.
+camera:
+  calibration: ../data/cameras/default-640x480.yaml   # ROS camera_info, 640x480 (the simulated size)
+  extrinsics:
+    translation_m: [0.60, 0.0, -0.05]  # optical centre in the vehicle frame (x fwd, y right, z down)
+    mount_rpy_deg: [0.0, 0.0, 0.0]     # relative to looking straight ahead, upright
 
 # target: default         # or a target file; absent with hal: sim: the world's target
 
@@ -28,7 +40,7 @@ vision:
 can:
   node_id: 1              # ours; the simulated nodes are 10 (AHRS), 11 (pressure), 12 (ADC), 20+ (ESCs)
   imu: {node_id: 10}
-  depth: {node_id: 11, water_density_kg_m3: 1000.0}   # the tank is fresh water
+  depth: {node_id: 11, water_density_kg_m3: 1000.0, gravity_m_s2: 9.81}   # the tank: fresh water
   collision: {node_id: 12}
 
 # A desktop: the normal scheduler, no locked memory (an unprivileged user gets neither).
@@ -46,7 +58,7 @@ tracker:
   num_particles: 1000
   seed: 1
 
-controller:               # app/config/controller_yaml.hpp; the allocation comes from the simulator
+controller:               # app/config/controller_yaml.hpp
   period_s: 0.05          # 20 Hz
   search: {yaw_rate_rad_s: 0.2, depths_m: [1.0]}
   home:
@@ -67,6 +79,13 @@ controller:               # app/config/controller_yaml.hpp; the allocation comes
     depth_stuck_min_demand: 0.5
     # Control loop starved: 5 periods in a row without a step -> SAFE (deadline_misses).
     max_missed_deadlines: 5
+  allocation:
+    thrusters:             # the Starbug's nominal thrusters (sim/config/starbug.yaml), in ESC order
+      - {position_m: [-0.45, -0.18, 0.0], direction: [1, 0, 0], max_thrust_n: 20.0}  # surge port
+      - {position_m: [-0.45, 0.18, 0.0], direction: [1, 0, 0], max_thrust_n: 20.0}   # surge stbd
+      - {position_m: [0.0, -0.22, 0.0], direction: [0, 0, 1], max_thrust_n: 20.0}    # heave port
+      - {position_m: [0.0, 0.22, 0.0], direction: [0, 0, 1], max_thrust_n: 20.0}     # heave stbd
+      - {position_m: [0.05, 0.0, 0.0], direction: [0, 1, 0], max_thrust_n: 10.0}     # sway
 
 telemetry:
   path: ../build/auv-homing-telemetry.csv   # plot: scripts/plot-telemetry.py FILE OUTDIR

@@ -12,10 +12,11 @@ add_library(ssl_sim
   src/target_track.cpp
   src/sim_camera.cpp
   src/sim_world.cpp
+  src/vehicle_errors.cpp
 )
 add_library(ssl::sim ALIAS ssl_sim)
 target_include_directories(ssl_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ssl_sim PUBLIC ssl::render ssl::target ssl::base Eigen3::Eigen
+target_link_libraries(ssl_sim PUBLIC ssl::render ssl::target ssl::geometry ssl::base Eigen3::Eigen
   PRIVATE ssl::warnings)
 
 add_subdirectory(hal)

@@ -92,10 +92,18 @@ Result<Startup> loadStartup(const Options& o) {
 
   s.params = auv_homing::serviceParamsOf(cfg);
   if (s.sim) {
-    // The simulated nodes' ids: SimHal's defaults (assembleSimHal builds it with them).
-    if (Status st = auv_homing::applySimVehicle(*cfg.sim.config, sim::SimNodesConfig{}, s.params);
+    // The service runs on its own configuration, as on the vehicle (issue 16): the simulator is
+    // the world it may be wrong about. Only the wiring must agree: the simulated nodes' ids are
+    // SimHal's defaults (assembleSimHal builds it with them).
+    if (!cfg.sim.config) return Error{cfg.path + ": hal: sim without a simulated vehicle"};
+    if (cfg.target_from_sim) s.params.target = cfg.sim.config->world.target;  // the mission's
+    if (Status st = auv_homing::checkSimWiring(s.params, *cfg.sim.config, sim::SimNodesConfig{});
         !st) {
-      return st.error().withContext(o.config);
+      return st.error().withContext(cfg.path);
+    }
+    for (const std::string& d : auv_homing::simDifferences(s.params, *cfg.sim.config)) {
+      std::cerr << "auv-homing: warning: " << cfg.path << ": " << d << " (" << cfg.sim.vehicle_path
+                << ", " << cfg.sim.world_path << ")\n";
     }
   }
   s.lockstep =

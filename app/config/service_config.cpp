@@ -62,6 +62,7 @@ yaml::Fail readDocument(const YAML::Node& node, const std::string& base_dir, Ser
   if (auto f = sections::readController(r, ctx, &c->controller)) return f;
   if (auto f = sections::readCamera(r, ctx, &c->camera)) return f;
   if (auto f = sections::readTarget(r, ctx, &c->target_path, &c->target)) return f;
+  c->target_from_sim = ctx.simHal() && !r.has("target");
   if (r.has("vision")) {
     if (auto f = sections::readVision(r, &c->vision)) return f;
   }

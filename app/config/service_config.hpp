@@ -28,6 +28,9 @@ struct ServiceConfig {
   // with hal: sim and no `target` key, the simulated world's target.
   std::string target_path;
   TargetGeometry target = TargetGeometry::defaultA3();
+  // hal: sim without a `target` key: the target is the simulated world's (the mission's, not
+  // a calibration the service could get wrong), so a run on another world takes that one's.
+  bool target_from_sim = false;
   VisionSection vision;
   CanSection can;
   GpioSection gpio;

@@ -1,6 +1,8 @@
 // YAML loaders of the simulator's vehicle and world files: strict schema, then validation.
 #include "sim_io/sim_yaml.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -53,6 +55,23 @@ Fail vec(const Section& s, const std::string& key, Eigen::Matrix<double, N, 1>* 
   std::vector<double> v;
   if (auto f = s.numbers(key, N, &v, range)) return f;
   if (!v.empty()) *out = Eigen::Map<const Eigen::Matrix<double, N, 1>>(v.data());
+  return std::nullopt;
+}
+
+constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+
+// plumb_bob coefficients: k1, k2, p1, p2, k3 (or 4, k3 = 0).
+Fail distortion(const Section& s, std::array<double, 5>* out) {
+  if (!s.has("distortion")) return std::nullopt;
+  std::vector<double> v;
+  if (auto f = s.numbers("distortion", 0, &v)) return f;
+  if (v.size() != 4 && v.size() != 5) {
+    return s.bad("distortion",
+                 "expected plumb_bob's 5 coefficients [k1, k2, p1, p2, k3] (or 4), got " +
+                     std::to_string(v.size()));
+  }
+  out->fill(0.0);
+  std::copy(v.begin(), v.end(), out->begin());
   return std::nullopt;
 }
 
@@ -120,7 +139,7 @@ Fail readImu(const Section& top, ImuParams* p) {
           top.open("imu",
                    {"rate_hz", "attitude_noise_deg", "heading_noise_deg", "heading_bias_sigma_deg",
                     "gyro_noise_deg_s", "gyro_bias_sigma_deg_s", "gyro_bias_walk_deg_s_sqrt_s",
-                    "accel_noise_m_s2", "accel_bias_sigma_m_s2"},
+                    "gyro_bias_deg_s", "accel_noise_m_s2", "accel_bias_sigma_m_s2"},
                    &s)) {
     return f;
   }
@@ -138,6 +157,8 @@ Fail readImu(const Section& top, ImuParams* p) {
           s.degrees("gyro_bias_walk_deg_s_sqrt_s", &p->gyro_bias_walk_rad_s_sqrt_s, kNonNegative)) {
     return f;
   }
+  if (auto f = vec(s, "gyro_bias_deg_s", &p->gyro_bias_rad_s)) return f;
+  p->gyro_bias_rad_s *= kRadPerDeg;
   if (auto f = s.real("accel_noise_m_s2", &p->accel_noise_m_s2, kNonNegative)) return f;
   return s.real("accel_bias_sigma_m_s2", &p->accel_bias_sigma_m_s2, kNonNegative);
 }
@@ -183,7 +204,7 @@ Fail readCamera(const Section& top, CameraParams* p) {
   if (auto f = top.open("camera",
                         {"intrinsics", "position_m", "heading_deg", "pitch_deg", "roll_deg", "fps",
                          "supersample", "paper_dn", "ink_dn", "background_dn", "spot_falloff",
-                         "blur_sigma_px", "noise_sigma_dn"},
+                         "blur_sigma_px", "noise_sigma_dn", "distortion"},
                         &s)) {
     return f;
   }
@@ -210,6 +231,7 @@ Fail readCamera(const Section& top, CameraParams* p) {
   if (auto f = s.real("background_dn", &p->background_dn)) return f;
   if (auto f = s.real("spot_falloff", &p->spot_falloff)) return f;
   if (auto f = s.real("blur_sigma_px", &p->blur_sigma_px, kNonNegative)) return f;
+  if (auto f = distortion(s, &p->distortion)) return f;
   return s.real("noise_sigma_dn", &p->noise_sigma_dn, kNonNegative);
 }
 
@@ -386,13 +408,39 @@ Fail readDistractors(const Section& top, std::vector<Distractor>* out) {
   return std::nullopt;
 }
 
+// vehicle_errors: {focal_scale, principal_point_px, distortion, mount_deg, thrust_gain,
+// gyro_bias_deg_s}. The thrusters' count is checked against the vehicle by validateSimConfig.
+Fail readVehicleErrors(const Section& top, sim::VehicleErrors* e) {
+  if (!top.has("vehicle_errors")) return std::nullopt;
+  Section s;
+  if (auto f = top.open("vehicle_errors",
+                        {"focal_scale", "principal_point_px", "distortion", "mount_deg",
+                         "thrust_gain", "gyro_bias_deg_s"},
+                        &s)) {
+    return f;
+  }
+  if (auto f = s.real("focal_scale", &e->focal_scale, Range::within(0.5, 2.0))) return f;
+  if (auto f = vec(s, "principal_point_px", &e->principal_point_px)) return f;
+  if (s.has("distortion")) {
+    std::array<double, 5> k{};
+    if (auto f = distortion(s, &k)) return f;
+    e->distortion = k;
+  }
+  if (auto f = vec(s, "mount_deg", &e->mount_rad)) return f;
+  e->mount_rad *= kRadPerDeg;
+  if (auto f = s.numbers("thrust_gain", 0, &e->thrust_gain, Range::within(0.01, 2.0))) return f;
+  if (auto f = vec(s, "gyro_bias_deg_s", &e->gyro_bias_rad_s)) return f;
+  e->gyro_bias_rad_s *= kRadPerDeg;
+  return std::nullopt;
+}
+
 Fail readWorld(const YAML::Node& root, const std::string& base_dir, WorldConfig* w) {
   if (root.IsNull() || !root.IsDefined()) return Failure{1, "empty document"};
   Section::Lines lines;
   Section top;
   if (auto f = Section::open(root, "", 1,
                              {"step_ms", "environment", "optics", "current", "start", "target",
-                              "schedule", "distractors", "background_image"},
+                              "schedule", "distractors", "background_image", "vehicle_errors"},
                              &top, kStyle, &lines)) {
     return f;
   }
@@ -457,6 +505,8 @@ Fail readWorld(const YAML::Node& root, const std::string& base_dir, WorldConfig*
     if (!img) return top.bad("background_image", img.error().message);
     w->background_image = std::move(img).value();
   }
+
+  if (auto f = readVehicleErrors(top, &w->vehicle_errors)) return f;
 
   if (auto f = check(lines, "environment.", validateEnvironment(w->environment))) return f;
   if (auto f = check(lines, "optics.", validateOptics(w->optics))) return f;

@@ -42,6 +42,7 @@ Eigen::Vector3d gaussian3(Rng& rng, double sigma) {
 
 std::optional<std::string> validateImu(const ImuParams& p) {
   if (auto e = rate(p.rate_hz)) return e;
+  if (!p.gyro_bias_rad_s.allFinite()) return "gyro_bias_rad_s: must be finite";
   return nonNegative({{"attitude_noise_rad", p.attitude_noise_rad},
                       {"heading_noise_rad", p.heading_noise_rad},
                       {"heading_bias_sigma_rad", p.heading_bias_sigma_rad},
@@ -78,7 +79,7 @@ std::optional<std::string> validateCollision(const CollisionParams& p) {
 // --- IMU ---
 
 ImuSensor::ImuSensor(const ImuParams& params, std::uint64_t seed) : params_(params), rng_(seed) {
-  gyro_bias_rad_s_ = gaussian3(rng_, params.gyro_bias_sigma_rad_s);
+  gyro_bias_rad_s_ = params.gyro_bias_rad_s + gaussian3(rng_, params.gyro_bias_sigma_rad_s);
   accel_bias_m_s2_ = gaussian3(rng_, params.accel_bias_sigma_m_s2);
   heading_bias_rad_ = params.heading_bias_sigma_rad * rng_.gaussian();
 }

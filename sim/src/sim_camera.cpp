@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
+#include "geometry/camera_model.hpp"
 #include "sim/random.hpp"
 
 namespace ssl::sim {
@@ -19,6 +21,16 @@ Eigen::Matrix3d forwardAxes() {
   R.col(1) = Eigen::Vector3d::UnitZ();
   R.col(2) = Eigen::Vector3d::UnitX();
   return R;
+}
+
+bool hasDistortion(const CameraParams& p) {
+  return std::any_of(p.distortion.begin(), p.distortion.end(), [](double k) { return k != 0.0; });
+}
+
+Result<geometry::CameraModel> lensOf(const CameraParams& p) {
+  const render::PinholeIntrinsics& k = p.intrinsics;
+  return geometry::CameraModel::create({k.width, k.height, k.fx, k.fy, k.cx, k.cy},
+                                       geometry::DistortionModel::kPlumbBob, p.distortion);
 }
 
 std::optional<std::string> nonNegative(const char* name, double v) {
@@ -56,6 +68,10 @@ std::optional<std::string> validateCamera(const CameraParams& p) {
   if (!(p.spot_falloff >= 0.0 && p.spot_falloff <= 1.0)) return "spot_falloff: must be in [0, 1]";
   if (auto e = nonNegative("blur_sigma_px", p.blur_sigma_px)) return e;
   if (auto e = nonNegative("noise_sigma_dn", p.noise_sigma_dn)) return e;
+  if (hasDistortion(p)) {
+    Result<geometry::CameraModel> lens = lensOf(p);
+    if (!lens) return "distortion: " + lens.error().message;
+  }
   return std::nullopt;
 }
 
@@ -68,6 +84,41 @@ SimCamera::SimCamera(const CameraParams& params, const WaterOptics& optics, Targ
                              .toRotationMatrix() *
                          forwardAxes();
   T_body_cam_.translation() = params.position_m;
+  if (!hasDistortion(params)) return;
+  Result<geometry::CameraModel> lens = lensOf(params);
+  if (!lens) return;  // validateCamera refuses it; render() then draws the ideal camera
+  // Each image pixel's ideal (undistorted) pixel, then the canvas that holds them all.
+  const render::PinholeIntrinsics& k = params.intrinsics;
+  remap_.assign(2 * static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height),
+                std::numeric_limits<float>::quiet_NaN());
+  double x0 = 0.0, y0 = 0.0, x1 = k.width - 1.0, y1 = k.height - 1.0;
+  // The canvas is at most 3 image widths and heights: a stronger lens folds back there anyway.
+  const double lo_x = -k.width, hi_x = 2.0 * k.width, lo_y = -k.height, hi_y = 2.0 * k.height;
+  for (int y = 0; y < k.height; ++y) {
+    for (int x = 0; x < k.width; ++x) {
+      const std::optional<Eigen::Vector2d> u = lens->undistortPoint(Eigen::Vector2d(x, y));
+      if (!u || !(u->x() > lo_x && u->x() < hi_x && u->y() > lo_y && u->y() < hi_y)) continue;
+      const std::size_t i = 2 * (static_cast<std::size_t>(y) * k.width + x);
+      remap_[i] = static_cast<float>(u->x());
+      remap_[i + 1] = static_cast<float>(u->y());
+      x0 = std::min(x0, u->x());
+      x1 = std::max(x1, u->x());
+      y0 = std::min(y0, u->y());
+      y1 = std::max(y1, u->y());
+    }
+  }
+  const int left = static_cast<int>(std::ceil(-x0)) + 2;
+  const int top = static_cast<int>(std::ceil(-y0)) + 2;
+  canvas_ = k;
+  canvas_.cx = k.cx + left;
+  canvas_.cy = k.cy + top;
+  canvas_.width = left + static_cast<int>(std::ceil(x1)) + 3;
+  canvas_.height = top + static_cast<int>(std::ceil(y1)) + 3;
+  for (std::size_t i = 0; i < remap_.size(); i += 2) {
+    remap_[i] += static_cast<float>(left);
+    remap_[i + 1] += static_cast<float>(top);
+  }
+  distorted_ = true;
 }
 
 std::int64_t SimCamera::periodNs() const { return std::llround(1e9 / params_.fps); }
@@ -138,7 +189,45 @@ Image<std::uint8_t> SimCamera::render(const FrameEvent& frame) const {
                                         frame.T_world_cam.inverse() * d.T_world_sheet});
   }
   o.other_sheets = others;
-  Image<std::uint8_t> img = render::renderTarget(target_, params_.intrinsics, T, o);
+  Image<std::uint8_t> img;
+  if (!distorted_) {
+    img = render::renderTarget(target_, params_.intrinsics, T, o);
+  } else {
+    // The ideal view on the canvas, without the lights' falloff (applied below at the image's
+    // own pixels, so it is the same with and without a lens), resampled through the lens.
+    o.spot_falloff = 0.0F;
+    const Image<std::uint8_t> ideal = render::renderTarget(target_, canvas_, T, o);
+    const int w = params_.intrinsics.width;
+    const int h = params_.intrinsics.height;
+    const double r_max_px = 0.5 * std::hypot(w, h);
+    img = Image<std::uint8_t>(w, h);
+    for (int y = 0; y < h; ++y) {
+      std::uint8_t* row = img.view().row(y);
+      for (int x = 0; x < w; ++x) {
+        const std::size_t i = 2 * (static_cast<std::size_t>(y) * w + x);
+        const float u = remap_[i];
+        const float v = remap_[i + 1];
+        double dn = params_.background_dn;
+        if (!std::isnan(u)) {
+          const int ux = std::clamp(static_cast<int>(u), 0, canvas_.width - 2);
+          const int vy = std::clamp(static_cast<int>(v), 0, canvas_.height - 2);
+          const double fx = std::clamp(u - static_cast<float>(ux), 0.0F, 1.0F);
+          const double fy = std::clamp(v - static_cast<float>(vy), 0.0F, 1.0F);
+          const auto at = [&ideal](int cx, int cy) {
+            return static_cast<double>(ideal.view().row(cy)[cx]);
+          };
+          dn = (at(ux, vy) * (1.0 - fx) + at(ux + 1, vy) * fx) * (1.0 - fy) +
+               (at(ux, vy + 1) * (1.0 - fx) + at(ux + 1, vy + 1) * fx) * fy;
+        }
+        if (params_.spot_falloff != 0.0) {
+          const double r =
+              std::hypot(x - params_.intrinsics.cx, y - params_.intrinsics.cy) / r_max_px;
+          dn *= 1.0 - params_.spot_falloff * r * r;
+        }
+        row[x] = static_cast<std::uint8_t>(std::lround(std::clamp(dn, 0.0, 255.0)));
+      }
+    }
+  }
 
   if (params_.noise_sigma_dn > 0.0) {
     Rng rng(deriveSeed(seed_, frame.sequence));

@@ -78,6 +78,10 @@ std::optional<std::string> validateSimConfig(const SimConfig& c) {
   if (auto e = prefixed("world.current.", validateCurrent(w.current))) return e;
   if (auto e = prefixed("world.target.", validateTarget(w.target))) return e;
   if (auto e = prefixed("world.placement.", validatePlacement(w.placement))) return e;
+  if (auto e = prefixed("world.vehicle_errors.",
+                        validateVehicleErrors(w.vehicle_errors, v.vehicle.thrusters.size()))) {
+    return e;
+  }
   if (!w.start.position_world_m.allFinite() || !std::isfinite(w.start.heading_rad)) {
     return "world.start: must be finite";
   }
@@ -98,8 +102,21 @@ std::optional<std::string> validateSimConfig(const SimConfig& c) {
   return std::nullopt;
 }
 
-Result<SimWorld> SimWorld::create(const SimConfig& config, std::uint64_t seed) {
-  if (auto e = validateSimConfig(config)) return Error{*e};
+SimConfig asRun(const SimConfig& given) {
+  SimConfig c = given;
+  c.vehicle = withVehicleErrors(given.vehicle, given.world.vehicle_errors);
+  c.world.vehicle_errors = VehicleErrors{};
+  return c;
+}
+
+Result<SimWorld> SimWorld::create(const SimConfig& given, std::uint64_t seed) {
+  if (auto e = validateSimConfig(given)) return Error{*e};
+  const SimConfig config = asRun(given);
+  // The errors can make a valid camera invalid (a lens that folds back inside the image).
+  if (auto e = prefixed("vehicle.camera (with world.vehicle_errors): ",
+                        validateCamera(config.vehicle.camera))) {
+    return Error{*e};
+  }
   Result<VehicleModel> model =
       VehicleModel::create(config.vehicle.vehicle, config.world.environment);
   if (!model) return model.error().withContext("vehicle");

@@ -8,6 +8,7 @@ target_include_directories(ssl_scenario_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(ssl_scenario_runner
   PUBLIC ssl::homing_service ssl::base
   PRIVATE ssl::telemetry ssl::hal_mock ssl::sim_io ssl::config ssl::yaml ssl::warnings)
+target_compile_definitions(ssl_scenario_runner PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # scenario-run NAME [SEED]: one scenario's timeline, for looking into it (not a test).
 add_executable(scenario-run scenario_run.cpp)

@@ -16,6 +16,7 @@
 
 #include "auv_homing/telemetry.hpp"
 #include "base/vehicle_limits.hpp"
+#include "config/service_config.hpp"
 #include "hal/mock/mock_gpio.hpp"
 #include "service_runner.hpp"
 #include "sim/hal/sim_hal.hpp"
@@ -159,6 +160,28 @@ void applyStarbugTuning(auv_homing::ServiceParams& params) {
   // 0.083 m off against 0.056 m with the defaults.
 }
 
+std::string defaultServiceConfig() {
+  return std::string(SSL_SOURCE_DIR) + "/config/auv-homing.yaml";
+}
+
+Result<auv_homing::ServiceParams> scenarioParams(const ScenarioSpec& spec,
+                                                 const sim::SimConfig& sim, std::uint64_t seed) {
+  const std::string path = spec.config_path.empty() ? defaultServiceConfig() : spec.config_path;
+  Result<config::ServiceConfig> cfg = config::loadServiceConfig(path);
+  if (!cfg) return cfg.error();
+  auv_homing::ServiceParams params = auv_homing::serviceParamsOf(*cfg);
+  // The target as auv-homing takes it: the configuration's key, else the run's world's.
+  if (cfg->target_from_sim) params.target = sim.world.target;
+  if (Status s = auv_homing::checkSimWiring(params, sim, sim::SimNodesConfig{}); !s) {
+    return s.error().withContext(path);
+  }
+  params.controller.home.standoff_m = spec.standoff_m;
+  params.controller.search.pattern = spec.search;
+  // The tracker's own random stream follows the scenario's seed, so seeds differ there too.
+  params.tracker.seed = seed;
+  return params;
+}
+
 Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, const RunOutput& output,
                               const ParamsHook& hook) {
   Result<sim::SimConfig> cfg = sim_io::loadSimConfig(spec.vehicle_path, spec.world_path);
@@ -173,14 +196,9 @@ Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed, cons
   hal::mock::MockGpioInput kill(0, false);
   hal::mock::MockGpioInput leak(0, false);
 
-  auv_homing::ServiceParams params;
-  if (Status s = auv_homing::applySimVehicle(sim_config, nodes, params); !s) return s.error();
-  params.can.node.node_id = 1;
-  applyStarbugTuning(params);
-  params.controller.home.standoff_m = spec.standoff_m;
-  params.controller.search.pattern = spec.search;
-  // The tracker's own random stream follows the scenario's seed, so seeds differ there too.
-  params.tracker.seed = seed;
+  Result<auv_homing::ServiceParams> made = scenarioParams(spec, sim_config, seed);
+  if (!made) return made.error().withContext(spec.name);
+  auv_homing::ServiceParams params = std::move(made).value();
   if (hook) hook(params);
   const auv_homing::ServiceIo io{&hal.camera(), &hal.canBus(), &kill, &leak, nullptr};
   Result<std::unique_ptr<auv_homing::HomingService>> created =

@@ -12,6 +12,7 @@
 #include "base/result.hpp"
 #include "control/homing_controller.hpp"
 #include "homing_service.hpp"
+#include "sim/sim_world.hpp"
 #include "tracking/track_estimate.hpp"
 
 namespace ssl::scenarios {
@@ -25,6 +26,12 @@ struct ScenarioSpec {
   double standoff_m = 2.0;   // controller.home.standoff_m (0: dock)
   control::SearchPattern search = control::SearchPattern::kSpin;  // controller.search.pattern
   double duration_s = 120.0;
+  // The service's configuration (config/auv-homing.yaml's format): the service runs with its
+  // parameters, as auv-homing would, whatever the simulated vehicle really is (the world's
+  // vehicle_errors; issue 16). Empty: config/auv-homing.yaml, the Starbug's nominal values.
+  // Its hal and sim sections are ignored (the scenario's world and vehicle are run); with no
+  // `target` key, the scenario world's target is the mission's.
+  std::string config_path;
 };
 
 // Reads the scenario list: a map `scenarios:` of name -> {world, vehicle?, standoff_m,
@@ -116,8 +123,16 @@ using ParamsHook = std::function<void(auv_homing::ServiceParams&)>;
 //     degrees instead of 2.1).
 void applyStarbugTuning(auv_homing::ServiceParams& params);
 
-// Builds the simulated world (seed), the SimHal and the service (the simulated vehicle's
-// parameters, node id 1, applyStarbugTuning, the scenario's stand-off, then `hook`),
+// The configuration a scenario runs the service with when its spec names none.
+std::string defaultServiceConfig();
+
+// The service's parameters for a scenario: the configuration's (spec.config_path), the
+// scenario's stand-off and search pattern, the tracker seeded with `seed`; checked against the
+// simulated bus's wiring (checkSimWiring). `sim` is the scenario's vehicle and world.
+Result<auv_homing::ServiceParams> scenarioParams(const ScenarioSpec& spec,
+                                                 const sim::SimConfig& sim, std::uint64_t seed);
+
+// Builds the simulated world (seed), the SimHal and the service (scenarioParams, then `hook`),
 // and runs them lock-step for duration_s (control at 20 Hz, 2 ms ticks), recording every
 // controller step with the truth, and the telemetry CSV "<dir>/<name>-seed<seed>.csv".
 Result<RunResult> runScenario(const ScenarioSpec& spec, std::uint64_t seed,

@@ -25,6 +25,10 @@ struct ImuParams {
   double gyro_noise_rad_s = 0.003;
   double gyro_bias_sigma_rad_s = 0.002;
   double gyro_bias_walk_rad_s_sqrt_s = 1e-4;
+  // A known, fixed gyro bias (rad/s, body axes) added to the drawn one: a model-mismatch test's
+  // uncalibrated gyro. The attitude solution does not integrate it (the AHRS's own filter is
+  // taken as correcting its attitude; what sees it is whatever reads the rates).
+  Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();
   // Accelerometer: white noise per sample (m/s^2) and turn-on bias (sigma, m/s^2).
   double accel_noise_m_s2 = 0.02;
   double accel_bias_sigma_m_s2 = 0.03;

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -30,6 +31,11 @@ struct WaterOptics {
 // y (right) and image y along body z (down); the mounting angles turn it from there.
 struct CameraParams {
   render::PinholeIntrinsics intrinsics;
+  // The lens's plumb_bob distortion (k1, k2, p1, p2, k3; geometry::CameraModel's math), all
+  // zero for an ideal pinhole. A lens the service's calibration may not know of (model
+  // mismatch): the frame is rendered ideal on a canvas wide enough for the distorted view,
+  // then resampled through the distortion (bilinear), so it costs one remap per frame.
+  std::array<double, 5> distortion{};
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // optical centre, body frame
   // Mounting angles about the body axes: heading about z (positive: looks to the right),
   // pitch about y (positive: looks up, as a vehicle's nose-up pitch), roll about x.
@@ -113,6 +119,12 @@ class SimCamera {
     Eigen::Isometry3d T_world_sheet = Eigen::Isometry3d::Identity();
   };
   std::vector<PlacedDistractor> distractors_;
+  // With a distorted lens: the ideal camera rendered (the image's intrinsics moved onto a
+  // larger canvas), and for each image pixel the canvas point it sees (x, y pairs; NaN where
+  // the distortion cannot be inverted: background).
+  bool distorted_ = false;
+  render::PinholeIntrinsics canvas_;
+  std::vector<float> remap_;
 };
 
 }  // namespace ssl::sim

@@ -17,6 +17,7 @@
 #include "sim/sensor_samples.hpp"
 #include "sim/sim_camera.hpp"
 #include "sim/target_track.hpp"
+#include "sim/vehicle_errors.hpp"
 #include "sim/vehicle_model.hpp"
 #include "sim/vehicle_params.hpp"
 #include "sim/water_current.hpp"
@@ -57,12 +58,19 @@ struct WorldConfig {
   // The files the world file named and read (target.geometry_file, background_image), as
   // resolved: what a start-up check of the files' permissions must look at besides it.
   std::vector<std::string> files;
+  // How this world's vehicle differs from its vehicle file (model mismatch): SimWorld runs
+  // withVehicleErrors(vehicle, vehicle_errors).
+  VehicleErrors vehicle_errors;
 };
 
 struct SimConfig {
   VehicleConfig vehicle;
   WorldConfig world;
 };
+
+// The configuration as SimWorld runs it: the vehicle with the world's vehicle_errors applied
+// (withVehicleErrors), which are then cleared.
+SimConfig asRun(const SimConfig& given);
 
 // Checks the whole configuration; the message names the field ("vehicle.imu.rate_hz: ...",
 // "world.placement.schedule[2].t_s: ...").
@@ -130,6 +138,7 @@ class SimWorld {
     return camera_.render(frame);
   }
 
+  // The configuration as run (asRun(): the world's vehicle errors applied to the vehicle).
   [[nodiscard]] const SimConfig& config() const { return config_; }
   [[nodiscard]] const VehicleModel& model() const { return model_; }
   [[nodiscard]] const SimCamera& camera() const { return camera_; }
