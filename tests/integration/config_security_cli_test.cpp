@@ -51,6 +51,7 @@ class ConfigSecurityCli : public ::testing::Test {
     std::string sim = readText(kSource + "/config/auv-homing.yaml");
     sim = replaceAll(sim, "../sim/config/tank.yaml", world_.string());
     sim = replaceAll(sim, "../sim/config/", kSource + "/sim/config/");
+    sim = replaceAll(sim, "../data/", kSource + "/data/");  // camera.calibration
     write(sim_, sim);
     write(vehicle_, replaceAll(readText(kSource + "/config/auv-homing-vehicle.yaml"), "../data/",
                                kSource + "/data/"));

@@ -4,10 +4,19 @@
 // Starbug and its tuning), and judges it with the scenarios' criteria; the causes of the
 // failures are classified. A tool for the figures of docs/measurements.md, not a test.
 //
-// usage: scenario-family FAMILY [--seeds N] [--first S] [--dir DIR]
+// usage: scenario-family FAMILY [--seeds N] [--first S] [--dir DIR] [--mismatch[=KIND]]
+//                        [--config FILE]
 //   FAMILY: standoff (2 m, current 0-0.35 m/s), dock (current 0-0.2 m/s), dock_current
 //   (0.2-0.35 m/s). Prints one line per seed and a summary; writes the drawn worlds to DIR
 //   (default: the build's scenarios/family/).
+//   --mismatch: each seed also draws how the simulated vehicle differs from the service's
+//   configuration (the world file's vehicle_errors, issue 16): focal length +-3%, principal
+//   point +-5 px, a lens distortion the configuration lacks, the camera mounted 2 deg off,
+//   thruster gains +-20% with one thruster at 50%, a gyro bias. --mismatch=KIND draws one
+//   of them only (focal, principal, distortion, mount, thrust, gyro). The mismatch is drawn
+//   from its own stream: a seed's world (start, current, water) is the same with and without.
+//   --config: the service's configuration (default config/auv-homing.yaml, the Starbug's
+//   nominal values; e.g. config/auv-homing-vehicle.yaml, the vehicle's).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -68,13 +77,136 @@ Draw draw(const Family& f, std::uint64_t seed) {
   return d;
 }
 
+// The model mismatch of a seed (sim::VehicleErrors as the world file writes it).
+struct Mismatch {
+  bool focal = false, principal = false, distortion = false, mount = false, thrust = false,
+       gyro = false;
+  double focal_scale = 1.0;
+  double cx_px = 0.0, cy_px = 0.0;
+  double k1 = 0.0;
+  double mount_deg[3] = {0.0, 0.0, 0.0};  // heading, pitch, roll
+  double gain[5] = {1.0, 1.0, 1.0, 1.0, 1.0};
+  int weak = -1;  // the thruster at 50%
+  double gyro_deg_s[3] = {0.0, 0.0, 0.0};
+  [[nodiscard]] bool any() const {
+    return focal || principal || distortion || mount || thrust || gyro;
+  }
+};
+
+const char* const kMismatchKinds[] = {"focal", "principal", "distortion",
+                                      "mount", "thrust",    "gyro"};
+
+// Draws the kinds `kinds` names ("all" or one of kMismatchKinds), from a stream of its own.
+Mismatch drawMismatch(const std::string& kinds, std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ULL + 91);
+  const auto u = [&rng](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  // A unit vector, uniform on the sphere.
+  const auto direction = [&](double out[3], double length) {
+    const double z = u(-1.0, 1.0), a = u(-std::numbers::pi, std::numbers::pi);
+    const double r = std::sqrt(1.0 - z * z);
+    out[0] = length * r * std::cos(a);
+    out[1] = length * r * std::sin(a);
+    out[2] = length * z;
+  };
+  Mismatch m;
+  const auto on = [&kinds](const char* k) { return kinds == "all" || kinds == k; };
+  // Every value is drawn whether or not it is used, so a kind's value is the same alone and
+  // with the others.
+  m.focal_scale = u(0.97, 1.03);
+  m.cx_px = u(-5.0, 5.0);
+  m.cy_px = u(-5.0, 5.0);
+  // Barrel or pincushion (a flat port's refraction gives the latter), 5-15% at r = 1: the
+  // image corners (r = 0.8) move 8-25 px.
+  m.k1 = (u(0.0, 1.0) < 0.5 ? -1.0 : 1.0) * u(0.05, 0.15);
+  direction(m.mount_deg, 2.0);
+  for (double& g : m.gain) g = u(0.8, 1.2);
+  const int weak = std::min(4, static_cast<int>(u(0.0, 5.0)));
+  double gyro[3];
+  direction(gyro, 0.5);
+  m.focal = on("focal");
+  m.principal = on("principal");
+  m.distortion = on("distortion");
+  m.mount = on("mount");
+  m.thrust = on("thrust");
+  m.gyro = on("gyro");
+  if (!m.focal) m.focal_scale = 1.0;
+  if (!m.principal) m.cx_px = m.cy_px = 0.0;
+  if (!m.distortion) m.k1 = 0.0;
+  if (!m.mount) m.mount_deg[0] = m.mount_deg[1] = m.mount_deg[2] = 0.0;
+  if (m.thrust) {
+    m.weak = weak;
+    m.gain[weak] = 0.5;
+  } else {
+    for (double& g : m.gain) g = 1.0;
+  }
+  for (int i = 0; i < 3; ++i) m.gyro_deg_s[i] = m.gyro ? gyro[i] : 0.0;
+  return m;
+}
+
+std::string mismatchYaml(const Mismatch& m) {
+  if (!m.any()) return "";
+  char buf[1024];
+  std::snprintf(
+      buf, sizeof buf,
+      "vehicle_errors:   # the simulated Starbug against its file (scenario-family --mismatch)\n"
+      "  focal_scale: %.4f\n"
+      "  principal_point_px: [%.2f, %.2f]\n"
+      "  distortion: [%.4f, 0.0, 0.0, 0.0, 0.0]\n"
+      "  mount_deg: [%.3f, %.3f, %.3f]\n"
+      "  thrust_gain: [%.3f, %.3f, %.3f, %.3f, %.3f]\n"
+      "  gyro_bias_deg_s: [%.3f, %.3f, %.3f]\n",
+      m.focal_scale, m.cx_px, m.cy_px, m.k1, m.mount_deg[0], m.mount_deg[1], m.mount_deg[2],
+      m.gain[0], m.gain[1], m.gain[2], m.gain[3], m.gain[4], m.gyro_deg_s[0], m.gyro_deg_s[1],
+      m.gyro_deg_s[2]);
+  return buf;
+}
+
+// What the seed's line says of it.
+std::string describe(const Mismatch& m) {
+  std::string out;
+  char buf[160];
+  const auto add = [&out](const char* text) {
+    out += (out.empty() ? "" : ", ") + std::string(text);
+  };
+  if (m.focal) {
+    std::snprintf(buf, sizeof buf, "focal x%.3f", m.focal_scale);
+    add(buf);
+  }
+  if (m.principal) {
+    std::snprintf(buf, sizeof buf, "pp %+.1f,%+.1f px", m.cx_px, m.cy_px);
+    add(buf);
+  }
+  if (m.distortion) {
+    std::snprintf(buf, sizeof buf, "k1 %+.3f", m.k1);
+    add(buf);
+  }
+  if (m.mount) {
+    std::snprintf(buf, sizeof buf, "mount %+.1f,%+.1f,%+.1f deg", m.mount_deg[0], m.mount_deg[1],
+                  m.mount_deg[2]);
+    add(buf);
+  }
+  if (m.thrust) {
+    std::snprintf(buf, sizeof buf, "thrust %.2f %.2f %.2f %.2f %.2f", m.gain[0], m.gain[1],
+                  m.gain[2], m.gain[3], m.gain[4]);
+    add(buf);
+  }
+  if (m.gyro) {
+    std::snprintf(buf, sizeof buf, "gyro %+.2f,%+.2f,%+.2f deg/s", m.gyro_deg_s[0], m.gyro_deg_s[1],
+                  m.gyro_deg_s[2]);
+    add(buf);
+  }
+  return out;
+}
+
 // The target's depth, which is also the search's (the mission gives the depth band: a
 // search at another depth is a test of the camera's vertical field of view, not of homing).
 constexpr double kTargetDepthM = 2.0;
 
 // The world file (app/sim_io's format): the target at (20, 0), kTargetDepthM deep, its face
 // looking south (heading 0); the vehicle in front of it.
-std::string worldYaml(const Draw& d) {
+std::string worldYaml(const Draw& d, const Mismatch& m) {
   const double tx = 20.0, ty = 0.0, tz = kTargetDepthM;
   const double b = d.bearing_deg * kDeg;
   const double vx = tx - d.range_m * std::cos(b);
@@ -100,7 +232,7 @@ std::string worldYaml(const Draw& d) {
                 d.attenuation_per_m, 60.0 + 60.0 * d.attenuation_per_m / 0.5,
                 d.current_m_s * std::cos(c), d.current_m_s * std::sin(c), 0.2 * d.current_m_s, vx,
                 vy, vz, to_target_deg + d.heading_off_deg, tx, ty, tz);
-  return buf;
+  return buf + mismatchYaml(m);
 }
 
 std::optional<double> firstIn(const RunResult& run, HomingState s) {
@@ -165,7 +297,8 @@ int main(int argc, char** argv) {
   if (argc < 2 || families().count(argv[1]) == 0) {
     std::fprintf(stderr,
                  "usage: scenario-family standoff|dock|dock_current [--seeds N] [--first S] "
-                 "[--dir DIR]\n");
+                 "[--dir DIR] [--mismatch[=focal|principal|distortion|mount|thrust|gyro]] "
+                 "[--config FILE]\n");
     return 2;
   }
   const std::string name = argv[1];
@@ -173,6 +306,8 @@ int main(int argc, char** argv) {
   int seeds = 32;
   std::uint64_t first = 1;
   std::string dir = std::string(SSL_BINARY_DIR) + "/scenarios/family";
+  std::string mismatch;  // empty: none; "all" or one kind
+  std::string config;    // empty: the runner's default (config/auv-homing.yaml)
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seeds" && i + 1 < argc) {
@@ -181,25 +316,38 @@ int main(int argc, char** argv) {
       first = std::strtoull(argv[++i], nullptr, 10);
     } else if (a == "--dir" && i + 1 < argc) {
       dir = argv[++i];
+    } else if (a == "--mismatch") {
+      mismatch = "all";
+    } else if (a.rfind("--mismatch=", 0) == 0 &&
+               std::count(std::begin(kMismatchKinds), std::end(kMismatchKinds), a.substr(11)) ==
+                   1) {
+      mismatch = a.substr(11);
+    } else if (a == "--config" && i + 1 < argc) {
+      config = std::filesystem::absolute(argv[++i]).string();
     } else {
       std::fprintf(stderr, "scenario-family: unknown argument '%s'\n", a.c_str());
       return 2;
     }
   }
   std::filesystem::create_directories(dir);
+  std::printf("%s: service configuration %s; model mismatch: %s\n", name.c_str(),
+              (config.empty() ? ssl::scenarios::defaultServiceConfig() : config).c_str(),
+              mismatch.empty() ? "none" : mismatch.c_str());
   int passed = 0;
   int contact_held = 0;
   std::map<std::string, int> causes;
   for (int k = 0; k < seeds; ++k) {
     const std::uint64_t seed = first + static_cast<std::uint64_t>(k);
     const Draw d = draw(family, seed);
+    const Mismatch m = mismatch.empty() ? Mismatch{} : drawMismatch(mismatch, seed);
     ssl::scenarios::ScenarioSpec spec;
     spec.name = name + "-" + std::to_string(seed);
     spec.world_path = dir + "/" + spec.name + ".yaml";
     spec.vehicle_path = std::string(SSL_SOURCE_DIR) + "/sim/config/starbug.yaml";
     spec.standoff_m = family.standoff_m;
     spec.duration_s = family.duration_s;
-    std::ofstream(spec.world_path) << worldYaml(d);
+    spec.config_path = config;
+    std::ofstream(spec.world_path) << worldYaml(d, m);
     const ssl::Result<RunResult> run = ssl::scenarios::runScenario(
         spec, seed, {},
         [](ssl::auv_homing::ServiceParams& p) { p.controller.search.depths_m = {kTargetDepthM}; });
@@ -216,10 +364,10 @@ int main(int argc, char** argv) {
     contact_held += v.held ? 1 : 0;
     std::printf(
         "%s seed %llu: %s | range %.1f m, bearing %+.0f deg, heading %+.0f deg, depth %+.1f m, "
-        "current %.2f m/s from %+.0f deg, attenuation %.2f /m | %s\n",
+        "current %.2f m/s from %+.0f deg, attenuation %.2f /m%s%s | %s\n",
         name.c_str(), static_cast<unsigned long long>(seed), v.pass ? "pass" : "FAIL", d.range_m,
         d.bearing_deg, d.heading_off_deg, d.depth_off_m, d.current_m_s, d.current_dir_deg,
-        d.attenuation_per_m, v.what.c_str());
+        d.attenuation_per_m, m.any() ? " | mismatch: " : "", describe(m).c_str(), v.what.c_str());
     std::fflush(stdout);
   }
   std::printf("summary: %s: %d/%d pass", name.c_str(), passed, seeds);

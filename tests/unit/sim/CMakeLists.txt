@@ -40,3 +40,9 @@ ssl_add_test(ssl_sim_alloc_test
   SOURCES sim_alloc_test.cpp
   LIBS ssl::sim_hal
   LABELS unit)
+
+# A world's vehicle errors (model mismatch): the perturbed vehicle, camera, thrust and gyro.
+ssl_add_test(ssl_sim_vehicle_errors_test
+  SOURCES vehicle_errors_test.cpp
+  LIBS ssl::sim
+  LABELS unit)

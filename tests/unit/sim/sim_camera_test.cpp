@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "detect/detector.hpp"
+#include "geometry/camera_model.hpp"
 #include "sim/sim_world.hpp"
 #include "test_vehicles.hpp"
 
@@ -83,6 +84,80 @@ TEST(SimCamera, SeesTheTargetAheadWhereTheDetectorFindsIt) {
       best = std::min(best, std::hypot(double{l.x} - uv.x(), double{l.y} - uv.y()));
     EXPECT_LT(best, 1.5) << "pattern at " << uv.transpose();
   }
+}
+
+// A lens with distortion (issue 16's model mismatch): the patterns are detected where the
+// distorted camera model projects them, not where the ideal pinhole does (12-15 px away
+// here: the target towards the image corner, 15% barrel distortion).
+TEST(SimCamera, ADistortedLensMovesThePatternsWhereTheModelSays) {
+  CameraParams p;
+  p.supersample = 2;
+  p.distortion = {-0.15, 0.0, 0.0, 0.0, 0.0};
+  const TargetGeometry target = TargetGeometry::defaultA3();
+  const SimCamera cam(p, WaterOptics{}, target, 1);
+  FrameEvent f;
+  f.target_present = true;
+  f.T_cam_target = render::poseFacingCamera(2.0, 0.0, 0.0, 0.9, 0.6);
+  const Image<std::uint8_t> img = cam.render(f);
+  ASSERT_EQ(img.width(), 640);
+  ASSERT_EQ(img.height(), 480);
+  Result<detect::Detector> det =
+      detect::Detector::create(detect::DetectorConfig{}, target, 640, 480);
+  ASSERT_TRUE(det.ok());
+  LandmarkList found;
+  ASSERT_TRUE(det->detect(img.view(), {}, found).ok());
+  ASSERT_EQ(found.count, 3);
+  const render::PinholeIntrinsics& k = p.intrinsics;
+  Result<geometry::CameraModel> lens =
+      geometry::CameraModel::create({k.width, k.height, k.fx, k.fy, k.cx, k.cy},
+                                    geometry::DistortionModel::kPlumbBob, p.distortion);
+  ASSERT_TRUE(lens.ok());
+  for (const Pattern& pat : target.patterns) {
+    const Eigen::Vector3d p_cam =
+        f.T_cam_target * Eigen::Vector3d(pat.centre_m.x(), pat.centre_m.y(), 0.0);
+    const std::optional<Eigen::Vector2d> distorted = lens->project(p_cam);
+    ASSERT_TRUE(distorted.has_value());
+    const Eigen::Vector2d ideal = project(k, p_cam);
+    ASSERT_GT((*distorted - ideal).norm(), 8.0);  // the test means something
+    double best = 1e9;
+    for (const Landmark& l : found) {
+      best = std::min(best, std::hypot(double{l.x} - distorted->x(), double{l.y} - distorted->y()));
+    }
+    EXPECT_LT(best, 1.5) << "pattern at " << distorted->transpose() << ", ideal "
+                         << ideal.transpose();
+  }
+}
+
+// Without distortion the camera renders as before: the lens path is not taken.
+TEST(SimCamera, NoDistortionRendersTheIdealPinhole) {
+  CameraParams p;
+  p.supersample = 1;
+  const TargetGeometry target = TargetGeometry::defaultA3();
+  FrameEvent f;
+  f.target_present = true;
+  f.T_cam_target = render::poseFacingCamera(2.0, 0.0, 0.0, 0.3, 0.1);
+  const Image<std::uint8_t> a = SimCamera(p, WaterOptics{}, target, 1).render(f);
+  render::RenderOptions o;
+  o.supersample = 1;
+  o.background_dn = static_cast<float>(p.background_dn);
+  o.spot_x = static_cast<float>(p.intrinsics.cx);
+  o.spot_y = static_cast<float>(p.intrinsics.cy);
+  const Image<std::uint8_t> b = render::renderTarget(target, p.intrinsics, f.T_cam_target, o);
+  ASSERT_EQ(a.width(), b.width());
+  int differ = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) differ += a.at(x, y) != b.at(x, y) ? 1 : 0;
+  }
+  EXPECT_EQ(differ, 0);
+}
+
+// A lens coefficient that is not a number is refused, by name.
+TEST(SimCamera, ABrokenLensIsRefusedByName) {
+  CameraParams p;
+  p.distortion = {std::nan(""), 0.0, 0.0, 0.0, 0.0};
+  const std::optional<std::string> e = validateCamera(p);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_NE(e->find("distortion"), std::string::npos) << *e;
 }
 
 TEST(SimCamera, TargetAsideAppearsOffCentre) {
