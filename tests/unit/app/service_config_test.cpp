@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "drivers/pixel_format.hpp"
+#include "yaml/read_file.hpp"
 
 namespace ssl::config {
 namespace {
@@ -82,15 +84,26 @@ TEST(ServiceConfig, TheSimulatorFileLoads) {
   EXPECT_EQ(c.sim.vehicle_path,
             fs::path(SSL_SOURCE_DIR "/sim/config/starbug.yaml").lexically_normal());
   EXPECT_EQ(c.sim.config->vehicle.vehicle.thrusters.size(), 5U);
-  // What the simulator defines: the allocation (one column per simulated thruster), the
-  // camera model and mount, the target.
+  // The service's own calibration, mount and allocation (issue 16), the Starbug's nominal
+  // values: the same as the simulated vehicle's file. The target is the world's.
   EXPECT_EQ(c.controller.allocation.thruster_count, 5);
   EXPECT_EQ(c.can.thrusters.count, 5U);
   ASSERT_TRUE(c.camera.model.has_value());
   EXPECT_EQ(c.camera.device.width, c.sim.config->vehicle.camera.intrinsics.width);
-  EXPECT_TRUE(c.camera.calibration_path.empty());
+  EXPECT_EQ(c.camera.calibration_path, kDataDir + "/cameras/default-640x480.yaml");
+  EXPECT_DOUBLE_EQ(c.camera.model->intrinsics().fx, c.sim.config->vehicle.camera.intrinsics.fx);
+  EXPECT_DOUBLE_EQ(c.camera.model->intrinsics().cx, c.sim.config->vehicle.camera.intrinsics.cx);
   EXPECT_LT((c.camera.T_vehicle_cam.translation() - c.sim.config->vehicle.camera.position_m).norm(),
             1e-12);
+  for (int i = 0; i < 5; ++i) {
+    const sim::ThrusterParams& t =
+        c.sim.config->vehicle.vehicle.thrusters[static_cast<std::size_t>(i)];
+    EXPECT_LT(
+        (c.controller.allocation.matrix.col(i).head<3>() - t.max_forward_n * t.direction).norm(),
+        1e-9)
+        << "thruster " << i;
+  }
+  EXPECT_TRUE(c.target_from_sim);
   EXPECT_EQ(c.target.patterns.size(), c.sim.config->world.target.patterns.size());
   EXPECT_EQ(c.can.node.node_id, 1);
   EXPECT_EQ(c.can.imu.node_id, 10);
@@ -545,6 +558,45 @@ TEST(ServiceConfig, RefusalsNameTheFileTheLineAndTheField) {
     ++checked;
   }
   EXPECT_GE(checked, 60);
+}
+
+// With hal: sim too, the calibration is the configuration's file: a missing one, or one with a
+// broken field, refuses the configuration naming our line and then the file's own.
+TEST(ServiceConfig, WithTheSimulatorABadCalibrationIsRefusedByFileAndLine) {
+  TempDir dir("sim-calibration");
+  const Result<std::string> text = yaml::readFile(kDataDir + "/cameras/default-640x480.yaml");
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  const std::string& good = *text;
+  const std::size_t key = good.find("camera_matrix:");
+  ASSERT_NE(key, std::string::npos);
+  const int key_line = 1 + static_cast<int>(std::count(good.begin(), good.begin() + key, '\n'));
+  const auto edited = [&good](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const std::size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) t.replace(at, from.size(), to);
+    return t;
+  };
+  dir.write("bad-cal.yaml", edited("data: [500.0, 0.0, 319.5", "data: [0.0, 0.0, 319.5"));
+  dir.write("small.yaml", edited("image_width: 640", "image_width: 320"));
+
+  const auto missing = parse(simDoc("camera:\n  calibration: nope.yaml\n"));
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().message,
+            "svc.yaml:6: camera.calibration: " + kConfigDir + "/nope.yaml: cannot open");
+  const std::string bad = (dir.path() / "bad-cal.yaml").string();
+  const auto broken = parse(simDoc("camera:\n  calibration: " + bad + "\n"));
+  ASSERT_FALSE(broken.ok());
+  const std::string want = "svc.yaml:6: camera.calibration: " + bad + ":" +
+                           std::to_string(key_line) + ": camera_matrix: fx and fy must be > 0";
+  EXPECT_EQ(broken.error().message.substr(0, want.size()), want) << broken.error().message;
+  // And one calibrated at another size than the simulated camera's.
+  const auto small =
+      parse(simDoc("camera:\n  calibration: " + (dir.path() / "small.yaml").string() + "\n"));
+  ASSERT_FALSE(small.ok());
+  EXPECT_NE(small.error().message.find("was calibrated at 320x480, the camera runs at 640x480"),
+            std::string::npos)
+      << small.error().message;
 }
 
 TEST(ServiceConfig, AMissingFileIsNamed) {

@@ -111,10 +111,11 @@ TEST(SimYaml, VehicleErrorsNameFileLineAndField) {
             "v.yaml:3: body.hull_height_m: missing required field");
   EXPECT_EQ(vehicleError(replaced(kVehicle, "[5, 20, 20, 0.5, 3, 2]", "[5, 20, 20]")),
             "v.yaml:6: body.linear_damping: expected a list of 6 numbers, got 3 elements");
-  EXPECT_EQ(vehicleError(replaced(kVehicle, "  rate_hz: 100\n", "  rate_hz: 100\n  rate: 5\n")),
-            "v.yaml:20: imu.rate: unknown key (expected one of: rate_hz, attitude_noise_deg, "
-            "heading_noise_deg, heading_bias_sigma_deg, gyro_noise_deg_s, gyro_bias_sigma_deg_s, "
-            "gyro_bias_walk_deg_s_sqrt_s, accel_noise_m_s2, accel_bias_sigma_m_s2)");
+  EXPECT_EQ(
+      vehicleError(replaced(kVehicle, "  rate_hz: 100\n", "  rate_hz: 100\n  rate: 5\n")),
+      "v.yaml:20: imu.rate: unknown key (expected one of: rate_hz, attitude_noise_deg, "
+      "heading_noise_deg, heading_bias_sigma_deg, gyro_noise_deg_s, gyro_bias_sigma_deg_s, "
+      "gyro_bias_walk_deg_s_sqrt_s, gyro_bias_deg_s, accel_noise_m_s2, accel_bias_sigma_m_s2)");
   // Found by the validator after parsing, reported at the field's line.
   EXPECT_EQ(vehicleError(replaced(kVehicle, "direction: [1, 0, 0]", "direction: [0, 0, 0]")),
             "v.yaml:14: thrusters[0].direction: must be a finite, non-zero vector");
@@ -199,6 +200,69 @@ TEST(SimYaml, TargetFileAndBackgroundAreResolvedAgainstTheWorldFile) {
       << missing;
   const std::string no_image = worldError(kWorld + "background_image: nope.png\n", kConfigDir);
   EXPECT_EQ(no_image.rfind("w.yaml:14: background_image: ", 0), 0U) << no_image;
+}
+
+// The vehicle's own lens and gyro bias (sim/config/starbug.yaml has neither).
+TEST(SimYaml, TheVehiclesLensAndGyroBiasLoad) {
+  const Result<VehicleConfig> v = parseVehicleYaml(
+      replaced(kVehicle, "  rate_hz: 100\n", "  rate_hz: 100\n  gyro_bias_deg_s: [0, 0, 0.5]\n") +
+          "  distortion: [-0.1, 0.02, 0.001, 0, 0]\n",
+      "v.yaml");
+  ASSERT_TRUE(v.ok()) << v.error().message;
+  EXPECT_NEAR(v->imu.gyro_bias_rad_s.z(), 0.5 * kDeg, 1e-15);
+  EXPECT_DOUBLE_EQ(v->camera.distortion[0], -0.1);
+  EXPECT_DOUBLE_EQ(v->camera.distortion[2], 0.001);
+  EXPECT_EQ(vehicleError(kVehicle + "  distortion: [0.1, 0.2]\n"),
+            "v.yaml:22: camera.distortion: expected plumb_bob's 5 coefficients [k1, k2, p1, p2, "
+            "k3] (or 4), got 2");
+}
+
+// A world's vehicle_errors (issue 16's model mismatch), in the file's units.
+TEST(SimYaml, WorldVehicleErrorsLoadInTheFilesUnits) {
+  const Result<WorldConfig> w = parseWorldYaml(kWorld +
+                                                   "vehicle_errors:\n"                   // 14
+                                                   "  focal_scale: 1.03\n"               // 15
+                                                   "  principal_point_px: [5, -4]\n"     // 16
+                                                   "  distortion: [-0.1, 0, 0, 0, 0]\n"  // 17
+                                                   "  mount_deg: [2, 0, -1]\n"           // 18
+                                                   "  thrust_gain: [1.2, 0.5]\n"         // 19
+                                                   "  gyro_bias_deg_s: [0, 0, 0.5]\n",   // 20
+                                               "w.yaml", "");
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  const sim::VehicleErrors& e = w->vehicle_errors;
+  EXPECT_DOUBLE_EQ(e.focal_scale, 1.03);
+  EXPECT_TRUE(e.principal_point_px.isApprox(Eigen::Vector2d(5, -4)));
+  ASSERT_TRUE(e.distortion.has_value());
+  EXPECT_DOUBLE_EQ((*e.distortion)[0], -0.1);
+  EXPECT_NEAR(e.mount_rad.x(), 2.0 * kDeg, 1e-15);
+  EXPECT_NEAR(e.mount_rad.z(), -1.0 * kDeg, 1e-15);
+  ASSERT_EQ(e.thrust_gain.size(), 2U);
+  EXPECT_DOUBLE_EQ(e.thrust_gain[1], 0.5);
+  EXPECT_NEAR(e.gyro_bias_rad_s.z(), 0.5 * kDeg, 1e-15);
+  EXPECT_EQ(worldError(kWorld + "vehicle_errors:\n  focal_scale: 3\n"),
+            "w.yaml:15: vehicle_errors.focal_scale: must be in [0.5, 2], got 3");
+  EXPECT_EQ(worldError(kWorld + "vehicle_errors:\n  thrust_gain: [1, 0]\n"),
+            "w.yaml:15: vehicle_errors.thrust_gain[1]: must be in [0.01, 2], got 0");
+  EXPECT_EQ(worldError(kWorld + "vehicle_errors:\n  focal: 1\n")
+                .rfind("w.yaml:15: vehicle_errors.focal: unknown key", 0),
+            0U);
+}
+
+// The thrust gains are checked against the vehicle's thrusters, naming the world file.
+TEST(SimYaml, WorldVehicleErrorsAreCheckedAgainstTheVehicle) {
+  const std::string world = SSL_BINARY_DIR "/sim_yaml_test_errors_world.yaml";
+  {
+    FILE* f = std::fopen(world.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    const std::string text = kWorld + "vehicle_errors: {thrust_gain: [1.0, 0.5]}\n";
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+  }
+  const Result<SimConfig> c = loadSimConfig(kConfigDir + "/starbug.yaml", world);
+  ASSERT_FALSE(c.ok());
+  EXPECT_EQ(c.error().message, world +
+                                   ": world.vehicle_errors.thrust_gain: 2 entries, the "
+                                   "vehicle has 5 thrusters");
 }
 
 TEST(SimYaml, CrossFileChecksNameTheWorldFile) {
