@@ -18,6 +18,7 @@
 
 #include "scenario_runner.hpp"
 #include "sim_io/sim_yaml.hpp"
+#include "sim_params.hpp"
 
 namespace ssl::scenarios {
 namespace {
@@ -335,6 +336,55 @@ TEST_P(ScenarioF, TheSearchCoversGroundAndFindsAFarTarget) {
   const std::optional<double> home = firstTimeIn(run_, HomingState::kHome, *align);
   ASSERT_TRUE(home) << "never reached HOME";
   expectHeld(*home, endS(), 10.0, "on the target");
+}
+
+// ---- The service's parameters: its configuration's, not the simulator's (issue 16) ---------
+
+// A world whose camera and thrusters differ from the vehicle file: the service still gets the
+// configuration's nominal calibration and allocation; the vehicle's configuration gives its own
+// (sea water); a configuration wired to another node is refused, naming the file.
+TEST(ScenarioParams, TheServiceRunsOnItsOwnConfiguration) {
+  const Result<ScenarioSpec> spec = loadScenario(kList, "c_dock");
+  ASSERT_TRUE(spec.ok()) << spec.error().message;
+  Result<sim::SimConfig> sim = sim_io::loadSimConfig(spec->vehicle_path, spec->world_path);
+  ASSERT_TRUE(sim.ok()) << sim.error().message;
+  sim->world.vehicle_errors.focal_scale = 1.03;
+  sim->world.vehicle_errors.thrust_gain = {1.0, 1.0, 1.0, 1.0, 0.5};
+  const Result<auv_homing::ServiceParams> p = scenarioParams(*spec, *sim, 7);
+  ASSERT_TRUE(p.ok()) << p.error().message;
+  ASSERT_TRUE(p->camera.model.has_value());
+  EXPECT_DOUBLE_EQ(p->camera.model->intrinsics().fx, 500.0);      // config/auv-homing.yaml's
+  EXPECT_DOUBLE_EQ(p->controller.allocation.matrix(1, 4), 10.0);  // the nominal sway thruster
+  EXPECT_DOUBLE_EQ(p->controller.home.standoff_m, spec->standoff_m);
+  EXPECT_EQ(p->tracker.seed, 7U);
+  EXPECT_FALSE(auv_homing::simDifferences(*p, *sim).empty());
+
+  ScenarioSpec vehicle = *spec;
+  vehicle.config_path = SSL_SOURCE_DIR "/config/auv-homing-vehicle.yaml";
+  const Result<auv_homing::ServiceParams> v = scenarioParams(vehicle, *sim, 7);
+  ASSERT_TRUE(v.ok()) << v.error().message;
+  EXPECT_DOUBLE_EQ(v->can.depth.water_density_kg_m3, 1025.0);
+  EXPECT_TRUE(v->can.thrusters.send_on_new_setpoint);
+
+  std::ifstream in(SSL_SOURCE_DIR "/config/auv-homing.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string wrong = text.str();
+  const std::size_t at = wrong.find("imu: {node_id: 10}");
+  ASSERT_NE(at, std::string::npos);
+  wrong.replace(at, 18, "imu: {node_id: 15}");
+  for (std::size_t i = wrong.find("../"); i != std::string::npos; i = wrong.find("../", i)) {
+    wrong.replace(i, 3, SSL_SOURCE_DIR "/");
+  }
+  ScenarioSpec wired = *spec;
+  wired.config_path = ::testing::TempDir() + "/scenario-params-wrong-node.yaml";
+  std::ofstream(wired.config_path) << wrong;
+  const Result<auv_homing::ServiceParams> w = scenarioParams(wired, *sim, 7);
+  ASSERT_FALSE(w.ok());
+  EXPECT_NE(w.error().message.find(wired.config_path), std::string::npos) << w.error().message;
+  EXPECT_NE(w.error().message.find("can.imu.node_id: 15, but the simulated node is 10"),
+            std::string::npos)
+      << w.error().message;
 }
 
 #ifdef SSL_SCENARIO_LONG
