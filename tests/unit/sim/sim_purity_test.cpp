@@ -44,7 +44,8 @@ int scan(const Rule& rule) {
 }
 
 TEST(SimPurity, TheWorldHasNoClockThreadsOrIo) {
-  const std::vector<std::string> core{"sim/", "base/", "render/", "target/"};
+  // geometry/: the camera model, for the simulated lens's distortion (pure core, like render).
+  const std::vector<std::string> core{"sim/", "base/", "render/", "target/", "geometry/"};
   const int files = scan({"include", {}, core}) + scan({"src", {}, core});
   EXPECT_GT(files, 15);  // the scan found the sources
 }
