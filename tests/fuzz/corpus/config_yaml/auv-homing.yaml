@@ -13,6 +13,12 @@ sim:
   realtime: true          # false: lock-step, deterministic, as fast as the CPU allows
   duration_s: 0           # 0: until SIGINT / SIGTERM
 
+camera:
+  calibration: ../data/cameras/default-640x480.yaml   # ROS camera_info, 640x480 (the simulated size)
+  extrinsics:
+    translation_m: [0.60, 0.0, -0.05]  # optical centre in the vehicle frame (x fwd, y right, z down)
+    mount_rpy_deg: [0.0, 0.0, 0.0]     # relative to looking straight ahead, upright
+
 # target: default         # or a target file; absent with hal: sim: the world's target
 
 vision:
@@ -44,11 +50,18 @@ tracker:
   num_particles: 1000
   seed: 1
 
-controller:               # app/config/controller_yaml.hpp; the allocation comes from the simulator
+controller:               # app/config/controller_yaml.hpp
   period_s: 0.05          # 20 Hz
   search: {yaw_rate_rad_s: 0.2, depths_m: [1.0]}
   home: {standoff_m: 2.0}   # the paper's experiment A
   docked: {collision_threshold_adc: 300}
+  allocation:
+    thrusters:             # the Starbug's nominal thrusters (sim/config/starbug.yaml), in ESC order
+      - {position_m: [-0.45, -0.18, 0.0], direction: [1, 0, 0], max_thrust_n: 20.0}  # surge port
+      - {position_m: [-0.45, 0.18, 0.0], direction: [1, 0, 0], max_thrust_n: 20.0}   # surge stbd
+      - {position_m: [0.0, -0.22, 0.0], direction: [0, 0, 1], max_thrust_n: 20.0}    # heave port
+      - {position_m: [0.0, 0.22, 0.0], direction: [0, 0, 1], max_thrust_n: 20.0}     # heave stbd
+      - {position_m: [0.05, 0.0, 0.0], direction: [0, 1, 0], max_thrust_n: 10.0}     # sway
 
 telemetry:
   path: ../build/auv-homing-telemetry.csv   # plot: scripts/plot-telemetry.py FILE OUTDIR

@@ -42,6 +42,7 @@ imu:                                         # an AHRS at the CG
   gyro_noise_deg_s: 0.17
   gyro_bias_sigma_deg_s: 0.11
   gyro_bias_walk_deg_s_sqrt_s: 0.0057
+  gyro_bias_deg_s: [0.0, 0.0, 0.1]
   accel_noise_m_s2: 0.02
   accel_bias_sigma_m_s2: 0.03
 
@@ -76,3 +77,4 @@ camera:                                      # forward camera; OpenCV frame (x r
   spot_falloff: 0.5                          # the vehicle's lights: corners at half
   blur_sigma_px: 0.7
   noise_sigma_dn: 2.0
+  distortion: [-0.05, 0.0, 0.0, 0.0, 0.0]
