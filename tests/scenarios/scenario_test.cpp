@@ -339,6 +339,8 @@ TEST_P(ScenarioF, TheSearchCoversGroundAndFindsAFarTarget) {
 }
 
 // ---- The service's parameters: its configuration's, not the simulator's (issue 16) ---------
+// In the scenario label only (the long build of this file would register the same test name).
+#ifndef SSL_SCENARIO_LONG
 
 // A world whose camera and thrusters differ from the vehicle file: the service still gets the
 // configuration's nominal calibration and allocation; the vehicle's configuration gives its own
@@ -386,6 +388,7 @@ TEST(ScenarioParams, TheServiceRunsOnItsOwnConfiguration) {
             std::string::npos)
       << w.error().message;
 }
+#endif
 
 #ifdef SSL_SCENARIO_LONG
 // Label scenario_long: scenario A at the paper's timings (300 s each, ~2.5 min of CPU).
