@@ -925,45 +925,6 @@ TEST(HomingClosedLoop, LostHoldsAgainstTheCurrentInsteadOfDrifting) {
       EXPECT_LT(worst, 0.5);
     } else {
       EXPECT_GT(worst, 1.5);
-// ---- On the target's axis (home.axis_sigma_rad) ----------------------------------------------
-
-// The angle between the face's normal and the line from the target to the vehicle (> 0: the
-// vehicle to the normal's right, seen from above).
-double viewingAngle(const Sim& sim) {
-  const Eigen::Vector2d to_vehicle(sim.plant.north_m - sim.world.target_m.x(),
-                                   sim.plant.east_m - sim.world.target_m.y());
-  const Eigen::Vector2d& n = sim.world.face_normal_world;
-  return std::atan2(n.x() * to_vehicle.y() - n.y() * to_vehicle.x(), n.dot(to_vehicle));
-}
-
-// The face turned so that the vehicle sees it 40 degrees off its normal: with a normal known
-// to 1 degree, the stand-off moves round towards the axis at the 2 m range, into the band
-// where the axis law stops (within 10 degrees: seen face-on, the tracker's tilt is
-// ambiguous); with no orientation (sigma infinite) or one too uncertain to use (above the
-// gate) it holds the range where it is, the viewing angle unchanged.
-TEST(HomingClosedLoop, StandoffMovesOntoTheTargetsAxis) {
-  for (const double sigma : {1.0 * kDeg, 2.0 * testConfig().home.axis_sigma_rad,
-                             std::numeric_limits<double>::infinity()}) {
-    Sim sim(testConfig());
-    placeTarget(sim, 0.0, 4.0);
-    const double a = 40 * kDeg;  // the normal from south towards east: the vehicle is 40 deg off
-    sim.world.face_normal_world = {-std::cos(a), std::sin(a)};
-    sim.world.face_sigma_rad = sigma;
-    const double start = viewingAngle(sim);
-    ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
-    sim.run(60.0);
-    const auto& r = sim.history.back();
-    std::printf(
-        "[homing] axis, normal sigma %.1f deg: viewing angle %.1f -> %.1f deg, range "
-        "%.2f m, bearing %.2f deg\n",
-        sigma / kDeg, start / kDeg, viewingAngle(sim) / kDeg, r.range_m, r.bearing_rad / kDeg);
-    EXPECT_EQ(r.state, HomingState::kHome);
-    EXPECT_NEAR(r.range_m, 2.0, 0.1);
-    EXPECT_LT(std::abs(r.bearing_rad), 3 * kDeg);
-    if (sigma < testConfig().home.axis_sigma_rad) {
-      EXPECT_LT(std::abs(viewingAngle(sim)), 10 * kDeg);
-    } else {
-      EXPECT_GT(std::abs(viewingAngle(sim)), 30 * kDeg);
     }
   }
 }
@@ -1045,6 +1006,52 @@ TEST(HomingClosedLoop, SearchHoldsItsPositionInACurrent) {
     } else {
       EXPECT_GT(worst, 5.0);
     }
+  }
+}
+
+// ---- On the target's axis (home.axis_sigma_rad) ----------------------------------------------
+
+// The angle between the face's normal and the line from the target to the vehicle (> 0: the
+// vehicle to the normal's right, seen from above).
+double viewingAngle(const Sim& sim) {
+  const Eigen::Vector2d to_vehicle(sim.plant.north_m - sim.world.target_m.x(),
+                                   sim.plant.east_m - sim.world.target_m.y());
+  const Eigen::Vector2d& n = sim.world.face_normal_world;
+  return std::atan2(n.x() * to_vehicle.y() - n.y() * to_vehicle.x(), n.dot(to_vehicle));
+}
+
+// The face turned so that the vehicle sees it 40 degrees off its normal: with a normal known
+// to 1 degree, the stand-off moves round towards the axis at the 2 m range, into the band
+// where the axis law stops (within 10 degrees: seen face-on, the tracker's tilt is
+// ambiguous); with no orientation (sigma infinite) or one too uncertain to use (above the
+// gate) it holds the range where it is, the viewing angle unchanged.
+TEST(HomingClosedLoop, StandoffMovesOntoTheTargetsAxis) {
+  for (const double sigma : {1.0 * kDeg, 2.0 * testConfig().home.axis_sigma_rad,
+                             std::numeric_limits<double>::infinity()}) {
+    Sim sim(testConfig());
+    placeTarget(sim, 0.0, 4.0);
+    const double a = 40 * kDeg;  // the normal from south towards east: the vehicle is 40 deg off
+    sim.world.face_normal_world = {-std::cos(a), std::sin(a)};
+    sim.world.face_sigma_rad = sigma;
+    const double start = viewingAngle(sim);
+    ASSERT_TRUE(sim.runUntil(HomingState::kHome, 10.0));
+    sim.run(60.0);
+    const auto& r = sim.history.back();
+    std::printf(
+        "[homing] axis, normal sigma %.1f deg: viewing angle %.1f -> %.1f deg, range "
+        "%.2f m, bearing %.2f deg\n",
+        sigma / kDeg, start / kDeg, viewingAngle(sim) / kDeg, r.range_m, r.bearing_rad / kDeg);
+    EXPECT_EQ(r.state, HomingState::kHome);
+    EXPECT_NEAR(r.range_m, 2.0, 0.1);
+    EXPECT_LT(std::abs(r.bearing_rad), 3 * kDeg);
+    if (sigma < testConfig().home.axis_sigma_rad) {
+      EXPECT_LT(std::abs(viewingAngle(sim)), 10 * kDeg);
+    } else {
+      EXPECT_GT(std::abs(viewingAngle(sim)), 30 * kDeg);
+    }
+  }
+}
+
 // A 0.15 m/s current across the axis: on the axis law the integral holds the vehicle at the
 // edge of the band where the law acts (within 10 degrees of the axis); without it the
 // current carries it round the target until it is downstream, 90 degrees off.
