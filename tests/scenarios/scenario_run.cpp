@@ -142,6 +142,9 @@ void printCurrentReport(const ssl::scenarios::RunResult& run) {
         ssl::control::stateName(st), v[begin].t_s, e.t_s, worst, to_target.norm(),
         e.est_target_valid ? (e.est_target_from_vehicle_m - to_target).norm() : -1.0,
         i < v.size() ? (std::string(" -> ") + ssl::control::stateName(v[i].state)).c_str() : "");
+  }
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return std::nan("");
   const auto k = static_cast<std::size_t>(std::lround(p * static_cast<double>(v.size() - 1)));
