@@ -60,7 +60,17 @@ void ParticleFilter::prepareObservations(const LandmarkList& landmarks) {
     o.has_radius = std::isfinite(l.radius_px) && l.radius_px > 0.0F;
     o.log_radius = o.has_radius ? std::log(double{l.radius_px}) : 0.0;
     o.role = l.role;
-    o.has_shape = o.has_radius && std::isfinite(l.minor_px) && l.minor_px > 0.0F &&
+    // An outline that reaches the frame's edge was fitted partly to rays that left the image
+    // (a pattern cut by the edge, as in the last metre): its shape is not the pattern's
+    // (measured: one such outline at 0.85 m sent scenario D seed 3's dock 0.15 m off).
+    const double w = projector_.camera().intrinsics().width;
+    const double h = projector_.camera().intrinsics().height;
+    const double reach = l.radius_px;
+    const double lx = l.x;
+    const double ly = l.y;
+    const bool inside =
+        lx - reach >= 0.0 && lx + reach <= w - 1.0 && ly - reach >= 0.0 && ly + reach <= h - 1.0;
+    o.has_shape = o.has_radius && inside && std::isfinite(l.minor_px) && l.minor_px > 0.0F &&
                   l.minor_px <= l.radius_px && std::isfinite(l.axis_angle_rad);
     if (o.has_shape) {
       const double c = std::cos(double{l.axis_angle_rad});

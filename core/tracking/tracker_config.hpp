@@ -37,8 +37,12 @@ struct TrackerConfig {
   // times the detector's RMS shape error on rendered 1-4 m, 0-60 degree targets (0.020 clean,
   // 0.015 blurred 1.5 px, 0.028 murky, worst single outline 0.10: circle_pose_quality_test's
   // DetectorOutlineShapeError), so a blurred or turbid outline is down-weighted, not vetoed.
-  // 0 turns the term off (landmarks without a measured minor axis never use it).
-  double outline_sigma = 0.08;
+  // 0 turns the term off (landmarks without a measured minor axis never use it), and 0 is
+  // the default: on in the closed loop (0.08), scenario E (false targets) failed seeds 1 and 3
+  // (14-16 s in ALIGN on a distractor, the real target never reached; off: HOME on it at 40 s),
+  // a cause not found yet, so the term ships off and measured (docs/measurements.md, One and
+  // two patterns). Outlines that reach the frame's edge are never used (a cut pattern's).
+  double outline_sigma = 0.0;
   // Probability that a pattern predicted detectable is detected (the rest are misses).
   double detection_probability = 0.8;
   // Expected number of false landmarks per frame, spread uniformly over the image.

@@ -225,9 +225,9 @@ TEST(ServiceConfig, EveryTrackerFieldIsRead) {
                                 "  loss_timeout_s: 4.0\n"
                                 "  init_tilt_sigma_rad: 0.2\n"
                                 "  confidence_relative_sigma: 0.1\n"
-                                "  outline_sigma: 0.0\n"));
+                                "  outline_sigma: 0.05\n"));
   ASSERT_TRUE(r.ok()) << r.error().message;
-  EXPECT_DOUBLE_EQ(r->tracker.outline_sigma, 0.0);  // off: the default is not 0
+  EXPECT_DOUBLE_EQ(r->tracker.outline_sigma, 0.05);  // the default is 0 (off)
   EXPECT_EQ(r->tracker.num_particles, 500);
   EXPECT_EQ(r->tracker.seed, 42U);
   EXPECT_DOUBLE_EQ(r->tracker.pixel_sigma_px, 2.5);

@@ -64,8 +64,9 @@ TEST(TargetProjector, OutlineShapeIsThePredictedOutlines) {
   };
   for (const bool with_distortion : {false, true}) {
     const geometry::CameraModel camera = with_distortion ? distorted() : testCamera();
-    const TargetProjector p =
-        TargetProjector::create(camera, target, forwardCamera(), TrackerConfig{}).value();
+    TrackerConfig on;
+    on.outline_sigma = 0.08;
+    const TargetProjector p = TargetProjector::create(camera, target, forwardCamera(), on).value();
     for (const double yaw_deg : {0.0, 30.0, 60.0}) {
       const Eigen::Quaterniond q =
           Eigen::Quaterniond(Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ())) *

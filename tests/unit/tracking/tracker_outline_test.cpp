@@ -20,6 +20,8 @@ using testing::Scene;
 
 constexpr double kRateHz = 10.0;
 constexpr int kSeeds = 6;
+// The outline term as measured (TrackerConfig::outline_sigma's default is 0, off).
+constexpr double kOutlineSigma = 0.08;
 
 // The target's normal (its +z) error of the estimate, from the target-frame rotation error:
 // the angle between R z and R_true z, whatever the roll about z.
@@ -87,7 +89,7 @@ Comparison compare(const char* what, double start_m, double end_m) {
   Comparison c;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const auto s = static_cast<std::uint64_t>(seed);
-    const Figures with = lastMetre(TrackerConfig{}.outline_sigma, s, start_m, end_m);
+    const Figures with = lastMetre(kOutlineSigma, s, start_m, end_m);
     const Figures without = lastMetre(0.0, s, start_m, end_m);
     EXPECT_GE(with.frames, 10) << what << " seed " << seed << ": frames with one or two patterns";
     std::printf(
