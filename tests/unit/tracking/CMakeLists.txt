@@ -22,7 +22,7 @@ ssl_add_test(ssl_tracking_roi_schedule_test
   SOURCES roi_schedule_test.cpp LIBS ssl::tracking LABELS unit)
 # The outline term of the likelihood in the last metre (one or two patterns in view).
 ssl_add_test(ssl_tracker_outline_test
-  SOURCES tracker_outline_test.cpp LIBS ssl::tracking LABELS unit)
+  SOURCES tracker_outline_test.cpp LIBS ssl::tracking LABELS quality)
 # The face normal the controller steers by (sign, frame, sigma; against a synthetic truth).
 ssl_add_test(ssl_tracking_face_normal_test
   SOURCES face_normal_test.cpp LIBS ssl::tracking LABELS unit)

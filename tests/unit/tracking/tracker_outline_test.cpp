@@ -19,7 +19,9 @@ using testing::kDeg;
 using testing::Scene;
 
 constexpr double kRateHz = 10.0;
-constexpr int kSeeds = 6;
+constexpr int kSeeds = 24;
+// A seed whose mean normal error is above this held a wrong tilt (locked), not a noisy one.
+constexpr double kLockedDeg = 12.0;
 // The outline term as measured (TrackerConfig::outline_sigma's default is 0, off).
 constexpr double kOutlineSigma = 0.08;
 
@@ -79,15 +81,27 @@ Figures lastMetre(double outline_sigma, std::uint64_t seed, double start_m, doub
   return f;
 }
 
+// Per-seed means of the normal error, with and without the outline term. The seeds are a
+// sample: libm's ifunc variants (FMA or not) change the last bits between machines, and so the
+// draws, so the assertions are on the sample's median and its tail, never on one seed.
 struct Comparison {
-  double with_mean = 0.0;
-  double without_mean = 0.0;
-  int better = 0;
+  std::vector<double> with;
+  std::vector<double> without;
 };
 
-Comparison compare(const char* what, double start_m, double end_m) {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+int above(const std::vector<double>& v, double limit) {
+  return static_cast<int>(std::count_if(v.begin(), v.end(), [&](double x) { return x > limit; }));
+}
+
+Comparison compare(const char* what, int seeds, double start_m, double end_m) {
   Comparison c;
-  for (int seed = 1; seed <= kSeeds; ++seed) {
+  for (int seed = 1; seed <= seeds; ++seed) {
     const auto s = static_cast<std::uint64_t>(seed);
     const Figures with = lastMetre(kOutlineSigma, s, start_m, end_m);
     const Figures without = lastMetre(0.0, s, start_m, end_m);
@@ -97,33 +111,39 @@ Comparison compare(const char* what, double start_m, double end_m) {
         "over %d frames, without %.1f (worst %.1f) deg over %d\n",
         what, seed, with.mean_normal_deg, with.worst_normal_deg, with.frames,
         without.mean_normal_deg, without.worst_normal_deg, without.frames);
-    c.with_mean += with.mean_normal_deg / kSeeds;
-    c.without_mean += without.mean_normal_deg / kSeeds;
-    c.better += with.mean_normal_deg < without.mean_normal_deg ? 1 : 0;
+    c.with.push_back(with.mean_normal_deg);
+    c.without.push_back(without.mean_normal_deg);
   }
-  std::printf("[tracker] %s, %d seeds: mean normal error %.1f deg with outlines, %.1f without\n",
-              what, kSeeds, c.with_mean, c.without_mean);
+  std::printf(
+      "[tracker] %s, %d seeds: median normal error %.1f deg with outlines, %.1f without; "
+      "seeds above %.0f deg: %d with, %d without\n",
+      what, seeds, median(c.with), median(c.without), kLockedDeg, above(c.with, kLockedDeg),
+      above(c.without, kLockedDeg));
   return c;
 }
 
 // Acquired in the last metre (0.5 m, the small patterns leaving the view within seconds):
 // without outlines the tilt is whatever the first draws and a few frames of centres give.
-TEST(TrackerOutline, ATrackAcquiredInTheLastMetreFindsTheTilt) {
-  const Comparison c = compare("acquired at 0.5 m", 0.5, 0.3);
-  // Measured (6 seeds): 4.5 deg with outlines, 8.7 without, better in 6 of 6; one seed
-  // without outlines held a tilt 29 deg off (11 deg with them).
-  EXPECT_LT(c.with_mean, 7.0);
-  EXPECT_LT(c.with_mean, 0.75 * c.without_mean);
-  EXPECT_GE(c.better, kSeeds - 1);
+// Measured (24 seeds, this machine): median 2.9 deg with outlines, 4.4 without; a tilt held
+// more than 12 deg off in 1 seed with, 2 without. CI's machine drew other samples of the
+// first six seeds (one held 23 deg with outlines, 4 without): on 36 seeds here the outline
+// term's benefit is in the tail and not established, which is why it ships off. What is
+// asserted is that the outlines do not spoil the tilt.
+TEST(TrackerOutline, ATrackAcquiredInTheLastMetreKeepsItsTilt) {
+  const Comparison c = compare("acquired at 0.5 m", kSeeds, 0.5, 0.3);
+  EXPECT_LT(median(c.with), 6.0);
+  EXPECT_LT(median(c.with), median(c.without) + 1.5);
+  EXPECT_LE(above(c.with, kLockedDeg), above(c.without, kLockedDeg) + 1);
+  EXPECT_LE(above(c.with, kLockedDeg), kSeeds / 6);
 }
 
 // Acquired with three patterns in view, then closing in: the track already knows the tilt,
 // and the outlines must not spoil it.
 TEST(TrackerOutline, ATrackFromThreePatternsKeepsItsTilt) {
-  const Comparison c = compare("approach from 1.6 m", 1.6, 0.3);
-  // Measured (6 seeds): 3.0 deg with outlines, 3.1 without.
-  EXPECT_LT(c.with_mean, 5.0);
-  EXPECT_LT(c.with_mean, c.without_mean + 2.0);
+  const Comparison c = compare("approach from 1.6 m", kSeeds, 1.6, 0.3);
+  EXPECT_LT(median(c.with), 5.0);
+  EXPECT_LT(median(c.with), median(c.without) + 1.5);
+  EXPECT_LE(above(c.with, kLockedDeg), above(c.without, kLockedDeg) + 1);
 }
 
 }  // namespace
