@@ -17,4 +17,14 @@ struct DataType {
   const char* name = "";              // full DSDL name, for logs and reports
 };
 
+// A service type: one signature for the pair, a request and a response of their own lengths.
+// Service type ids are 0..255 (spec 4.1), carried in 8 bits of the CAN id.
+struct ServiceType {
+  std::uint8_t id = 0;
+  std::uint64_t signature = 0;
+  std::size_t max_request_bytes = 0;   // longest serialized request (tail array full)
+  std::size_t max_response_bytes = 0;  // longest serialized response
+  const char* name = "";
+};
+
 }  // namespace ssl::hal::dronecan
