@@ -23,6 +23,55 @@ const DataType* TransferReceiver::findType(std::uint16_t data_type_id) const {
   return nullptr;
 }
 
+bool TransferReceiver::acceptRequests(const ServiceType& type) { return acceptService(type, true); }
+
+bool TransferReceiver::acceptResponses(const ServiceType& type) {
+  return acceptService(type, false);
+}
+
+bool TransferReceiver::acceptService(const ServiceType& type, bool requests) {
+  const std::size_t bytes = requests ? type.max_request_bytes : type.max_response_bytes;
+  if (bytes > kMaxPayloadBytes) return false;
+  for (std::size_t i = 0; i < n_services_; ++i) {
+    if (services_[i].type.id == type.id) {
+      (requests ? services_[i].requests : services_[i].responses) = true;
+      return true;
+    }
+  }
+  if (n_services_ == kMaxServices) return false;
+  services_[n_services_] = AcceptedService{type, requests, !requests};
+  ++n_services_;
+  return true;
+}
+
+bool TransferReceiver::lookUp(const CanIdFields& id, DataType& type) {
+  if (id.kind == TransferKind::kMessage || id.kind == TransferKind::kAnonymous) {
+    const DataType* t = findType(id.data_type_id);
+    // Anonymous frames carry only the two low bits of the type id: accept them only for
+    // types whose id fits (the specification allows anonymous transfers of ids 0..3).
+    if (t == nullptr || (id.kind == TransferKind::kAnonymous && t->id > 3)) {
+      ++counters_.ignored_type;
+      return false;
+    }
+    type = *t;
+    return true;
+  }
+  const bool request = id.kind == TransferKind::kRequest;
+  if (local_node_id_ == 0 || id.destination_node_id != local_node_id_) {
+    ++counters_.ignored_service;
+    return false;
+  }
+  for (std::size_t i = 0; i < n_services_; ++i) {
+    const AcceptedService& s = services_[i];
+    if (s.type.id != id.data_type_id || !(request ? s.requests : s.responses)) continue;
+    type = DataType{s.type.id, s.type.signature,
+                    request ? s.type.max_request_bytes : s.type.max_response_bytes, s.type.name};
+    return true;
+  }
+  ++counters_.ignored_service;
+  return false;
+}
+
 TransferReceiver::Session* TransferReceiver::findSession(const CanIdFields& id, std::int64_t t_ns) {
   Session* free_slot = nullptr;
   Session* oldest_stale = nullptr;
@@ -71,17 +120,9 @@ bool TransferReceiver::push(const CanFrame& frame, RxTransfer& out) {
     return false;
   }
   const CanIdFields id = parseCanId(frame.id);
-  if (id.kind == TransferKind::kRequest || id.kind == TransferKind::kResponse) {
-    ++counters_.ignored_service;
-    return false;
-  }
-  const DataType* type = findType(id.data_type_id);
-  // Anonymous frames carry only the two low bits of the type id: accept them only for
-  // types whose id fits (the specification allows anonymous transfers of ids 0..3).
-  if (type == nullptr || (id.kind == TransferKind::kAnonymous && type->id > 3)) {
-    ++counters_.ignored_type;
-    return false;
-  }
+  DataType type_found;
+  if (!lookUp(id, type_found)) return false;
+  const DataType* type = &type_found;
   const TailByte tail = TailByte::parse(frame.data[frame.dlc - 1]);
   const std::size_t n = frame.dlc - 1u;  // payload bytes in this frame
   const std::int64_t t_ns = frame.timestamp_ns;
@@ -95,7 +136,8 @@ bool TransferReceiver::push(const CanFrame& frame, RxTransfer& out) {
                      id.priority,
                      tid,
                      t_ns,
-                     std::span<const std::uint8_t>(single_.data(), n)};
+                     std::span<const std::uint8_t>(single_.data(), n),
+                     id.destination_node_id};
     ++counters_.transfers;
     return true;
   };
@@ -216,8 +258,8 @@ bool TransferReceiver::push(const CanFrame& frame, RxTransfer& out) {
   s->in_progress = false;
   s->toggle = false;
   s->transfer_id = static_cast<std::uint8_t>((tid + 1) % kTransferIdModulo);
-  out = RxTransfer{id.kind,       id.data_type_id, id.source_node_id, s->priority, tid,
-                   s->t_first_ns, payload};
+  out = RxTransfer{id.kind, id.data_type_id, id.source_node_id, s->priority,
+                   tid,     s->t_first_ns,   payload,           id.destination_node_id};
   ++counters_.transfers;
   return true;
 }

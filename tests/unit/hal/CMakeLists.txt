@@ -3,6 +3,8 @@ ssl_add_test(ssl_frame_pool_test SOURCES frame_pool_test.cpp LIBS ssl::hal LABEL
 ssl_add_test(ssl_dronecan_codec_test SOURCES dronecan_codec_test.cpp LIBS ssl::dronecan LABELS unit)
 ssl_add_test(ssl_transfer_receiver_test SOURCES transfer_receiver_test.cpp LIBS ssl::dronecan LABELS unit)
 ssl_add_test(ssl_dronecan_node_test SOURCES node_test.cpp LIBS ssl::dronecan ssl::hal_mock LABELS unit)
+ssl_add_test(ssl_dronecan_node_services_test SOURCES node_services_test.cpp
+  LIBS ssl::dronecan ssl::hal_mock LABELS unit)
 ssl_add_test(ssl_rx_check_test SOURCES rx_check_test.cpp LIBS ssl::hal LABELS unit)
 ssl_add_test(ssl_hal_mocks_test SOURCES mocks_test.cpp LIBS ssl::hal_mock LABELS unit)
 ssl_add_test(ssl_hal_vehicle_test SOURCES vehicle_test.cpp LIBS ssl::vehicle ssl::hal_mock LABELS unit)

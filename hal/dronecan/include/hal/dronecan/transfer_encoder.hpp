@@ -1,4 +1,5 @@
-// encodeTransfer: splits one message transfer into CAN frames (single- or multi-frame).
+// encodeTransfer / encodeServiceTransfer: split one transfer into CAN frames (single- or
+// multi-frame).
 #pragma once
 
 #include <cstddef>
@@ -17,6 +18,18 @@ struct MessageHeader {
   std::uint8_t transfer_id = 0;     // 0..31
 };
 
+// A service request or response. A response goes back to the requester with the request's
+// transfer id and priority (spec 4.1: that is how the client matches it).
+struct ServiceHeader {
+  std::uint8_t priority = 16;
+  std::uint8_t service_type_id = 0;
+  std::uint64_t data_type_signature = 0;
+  std::uint8_t source_node_id = 0;       // 1..127
+  std::uint8_t destination_node_id = 0;  // 1..127
+  bool request = false;
+  std::uint8_t transfer_id = 0;  // 0..31
+};
+
 // Payload bytes per frame: 8 data bytes minus the tail byte.
 inline constexpr std::size_t kBytesPerFrame = 7;
 
@@ -33,5 +46,9 @@ constexpr std::size_t framesForPayload(std::size_t payload_bytes) {
 // seeded with the signature; every frame but the last carries 7 payload bytes.
 std::size_t encodeTransfer(const MessageHeader& header, std::span<const std::uint8_t> payload,
                            std::span<CanFrame> out, std::int64_t t_ns = 0);
+// The same for a service transfer; 0 also when the destination is 0 or > 127.
+std::size_t encodeServiceTransfer(const ServiceHeader& header,
+                                  std::span<const std::uint8_t> payload, std::span<CanFrame> out,
+                                  std::int64_t t_ns = 0);
 
 }  // namespace ssl::hal::dronecan

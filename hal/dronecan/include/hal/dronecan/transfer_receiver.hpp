@@ -22,6 +22,7 @@ struct RxTransfer {
   std::uint8_t transfer_id = 0;
   std::int64_t t_ns = 0;  // timestamp of the transfer's first frame (CLOCK_MONOTONIC)
   std::span<const std::uint8_t> payload;
+  std::uint8_t destination_node_id = 0;  // services only: our node id (last: brace inits)
 };
 
 // Every frame pushed ends up in exactly one counter: a frame that completes a transfer is
@@ -34,7 +35,8 @@ struct RxCounters {
   // Not for us (not errors):
   std::uint64_t ignored_foreign = 0;  // 11-bit, RTR or error frames: other protocols
   std::uint64_t ignored_type = 0;     // data types nobody accepted
-  std::uint64_t ignored_service = 0;  // service transfers (this node serves none)
+  // Service transfers for another node, or of a service (and direction) nobody accepted.
+  std::uint64_t ignored_service = 0;
   // Rejected (errors of the sender or the bus):
   std::uint64_t stale = 0;  // frame of a transfer already delivered or abandoned (duplicates)
   std::uint64_t bad_transfer_id = 0;       // unexpected transfer id within a session
@@ -58,8 +60,11 @@ struct RxCounters {
 class TransferReceiver {
  public:
   static constexpr std::size_t kMaxTypes = 24;
-  static constexpr std::size_t kMaxSessions = 32;       // (kind, type, source node) triples
-  static constexpr std::size_t kMaxPayloadBytes = 128;  // largest type we accept (RawIMU: 120)
+  static constexpr std::size_t kMaxServices = 8;
+  static constexpr std::size_t kMaxSessions = 32;  // (kind, type, source node) triples
+  // The largest transfer we accept: a param.GetSet request (224 bytes with a full string
+  // value and name); the largest message, RawIMU, is 120.
+  static constexpr std::size_t kMaxPayloadBytes = 256;
   // Spec 4.1 "Transfer ID timeout": a session silent this long restarts on any transfer id.
   static constexpr std::int64_t kDefaultTransferIdTimeoutNs = 2'000'000'000;
 
@@ -70,6 +75,14 @@ class TransferReceiver {
   // exceeds kMaxPayloadBytes. Call at start-up.
   bool accept(const DataType& type);
   [[nodiscard]] const DataType* findType(std::uint16_t data_type_id) const;
+
+  // Service transfers are accepted only when addressed to this node id (1..127; 0, the
+  // default, accepts none): a request for another node is not ours to answer.
+  void setLocalNodeId(std::uint8_t node_id) { local_node_id_ = node_id; }
+  // Accepts the requests (server side) or the responses (client side) of `type`, addressed
+  // to the local node. False if the table is full or the payload exceeds kMaxPayloadBytes.
+  bool acceptRequests(const ServiceType& type);
+  bool acceptResponses(const ServiceType& type);
 
   // Feeds one frame (in arrival order, timestamp_ns set). Returns true when the frame
   // completes a valid transfer, described in `out`.
@@ -94,12 +107,23 @@ class TransferReceiver {
     std::array<std::uint8_t, kMaxPayloadBytes + 2> buffer{};
   };
 
+  struct AcceptedService {
+    ServiceType type;
+    bool requests = false;
+    bool responses = false;
+  };
+  bool acceptService(const ServiceType& type, bool requests);
+  // The message type, or the service type in the frame's direction seen as one, or false.
+  bool lookUp(const CanIdFields& id, DataType& type);
   Session* findSession(const CanIdFields& id, std::int64_t t_ns);
   void abandon(Session& s);
 
   std::int64_t tid_timeout_ns_;
   std::array<DataType, kMaxTypes> types_{};
   std::size_t n_types_ = 0;
+  std::array<AcceptedService, kMaxServices> services_{};
+  std::size_t n_services_ = 0;
+  std::uint8_t local_node_id_ = 0;
   std::array<Session, kMaxSessions> sessions_{};
   std::array<std::uint8_t, 8> single_{};  // payload of the last single-frame transfer
   RxCounters counters_;
