@@ -11,6 +11,7 @@ add_library(ssl_control
   homing_controller.cpp
   target_identification.cpp
   euler_attitude.cpp
+  tunable_param.cpp
 )
 add_library(ssl::control ALIAS ssl_control)
 target_include_directories(ssl_control PUBLIC ${PROJECT_SOURCE_DIR}/core)

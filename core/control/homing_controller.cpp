@@ -69,6 +69,14 @@ const char* stateName(HomingState state) {
   return "?";
 }
 
+void HomingController::setTunable(TunableParam p, double value) {
+  control::setTunable(config_, p, value);
+  yaw_pid_.retune(config_.yaw_pid);
+  depth_pid_.retune(config_.depth_pid);
+  surge_pid_.retune(config_.surge_pid);
+  sway_pid_.retune(config_.sway_pid);
+}
+
 Result<HomingController> HomingController::create(const ControllerConfig& config) {
   if (Status s = config.validate(); !s) return s.error();
   Result<ThrusterAllocator> alloc = ThrusterAllocator::create(config.allocation);

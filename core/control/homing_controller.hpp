@@ -13,6 +13,7 @@
 #include "control/failsafe.hpp"
 #include "control/pid.hpp"
 #include "control/thruster_allocator.hpp"
+#include "control/tunable_param.hpp"
 #include "control/wrench.hpp"
 
 namespace ssl::control {
@@ -139,6 +140,10 @@ class HomingController {
   void clearFailsafeLatches() { failsafe_.clearLatched(); }
   // Back to the initial state (SEARCH from the first depth; failsafe latches kept).
   void reset();
+  // A live tuning (DroneCAN param.GetSet): the parameter takes `value` from the next step,
+  // the PIDs keep their state. The caller checks the value against tunableRange() and
+  // tunableSpec().safe_live; nothing is allocated.
+  void setTunable(TunableParam p, double value);
 
   [[nodiscard]] HomingState state() const { return state_; }
   [[nodiscard]] const ControllerConfig& config() const { return config_; }

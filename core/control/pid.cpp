@@ -46,6 +46,15 @@ double Pid::updateWithRate(double setpoint, double measurement, double measureme
   return step(setpoint, measurement, measurement_rate, true, dt_s, feedforward);
 }
 
+void Pid::retune(const PidConfig& config) {
+  config_ = config;
+  integral_ =
+      config_.ki > 0.0 ? std::clamp(integral_, config_.output_min, config_.output_max) : 0.0;
+  if (config_.integral_limit > 0.0) {
+    integral_ = std::clamp(integral_, -config_.integral_limit, config_.integral_limit);
+  }
+}
+
 void Pid::reset(double output) {
   integral_ = config_.ki > 0.0 ? std::clamp(output, config_.output_min, config_.output_max) : 0.0;
   has_previous_ = false;

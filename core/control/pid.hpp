@@ -79,6 +79,10 @@ class Pid {
   // 0), so the next output starts near it (bumpless transfer), and the rate limit starts
   // from it; the derivative state is cleared.
   void reset(double output = 0.0);
+  // New gains and limits while running (a live tuning): the state is kept, so the output
+  // does not jump (the integral is held in output units); it is clamped to the new limits,
+  // and dropped when ki becomes 0.
+  void retune(const PidConfig& config);
 
   [[nodiscard]] double output() const { return terms_.output; }
   [[nodiscard]] double integral() const { return integral_; }

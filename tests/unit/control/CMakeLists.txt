@@ -4,7 +4,7 @@
 ssl_add_test(ssl_control_test
   SOURCES pid_test.cpp thruster_allocator_test.cpp failsafe_test.cpp homing_controller_test.cpp
           depth_stuck_monitor_test.cpp deadline_misses_test.cpp target_identification_test.cpp
-          euler_attitude_test.cpp current_observer_test.cpp
+          euler_attitude_test.cpp current_observer_test.cpp tunable_param_test.cpp
   LIBS ssl::control
   LABELS unit)
 # Replaces operator new and wraps malloc to count allocations: its own executable.
