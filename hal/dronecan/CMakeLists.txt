@@ -9,7 +9,12 @@ add_library(ssl_dronecan
   src/msg/ahrs.cpp
   src/msg/air_data.cpp
   src/msg/esc.cpp
+  src/msg/debug_log.cpp
+  src/msg/dynamic_node_id.cpp
+  src/msg/node_info.cpp
+  src/msg/param.cpp
   src/msg/protocol.cpp
+  src/msg/restart_node.cpp
   src/node.cpp
   src/node_monitor.cpp
 )
