@@ -10,3 +10,10 @@ ssl_add_test(ssl_candump_log_test SOURCES candump_log_test.cpp LIBS ssl::hal LAB
 # Replaces the global operator new to count allocations: must be its own executable.
 ssl_add_test(ssl_hal_alloc_test SOURCES hal_alloc_test.cpp LIBS ssl::vehicle ssl::hal_mock LABELS unit)
 ssl_add_test(ssl_hal_purity_test SOURCES hal_purity_test.cpp LABELS unit)
+# The node-service and protocol messages, each checked against pydronecan's bytes.
+ssl_add_test(ssl_dronecan_node_info_msg_test SOURCES dronecan_node_info_msg_test.cpp
+  LIBS ssl::dronecan LABELS unit)
+ssl_add_test(ssl_dronecan_param_msg_test SOURCES dronecan_param_msg_test.cpp
+  LIBS ssl::dronecan LABELS unit)
+ssl_add_test(ssl_dronecan_log_allocation_msg_test SOURCES dronecan_log_allocation_msg_test.cpp
+  LIBS ssl::dronecan LABELS unit)

@@ -1,8 +1,8 @@
 // Serialization of uavcan.protocol.debug.LogMessage.
 #include <algorithm>
 
-#include "byte_array.hpp"
 #include "hal/dronecan/bit_stream.hpp"
+#include "hal/dronecan/msg/byte_array.hpp"
 #include "hal/dronecan/msg/log_message.hpp"
 
 namespace ssl::hal::dronecan::msg {

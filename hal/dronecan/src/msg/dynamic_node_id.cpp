@@ -1,6 +1,6 @@
 // Serialization of uavcan.protocol.dynamic_node_id.Allocation.
-#include "byte_array.hpp"
 #include "hal/dronecan/bit_stream.hpp"
+#include "hal/dronecan/msg/byte_array.hpp"
 #include "hal/dronecan/msg/node_id_allocation.hpp"
 
 namespace ssl::hal::dronecan::msg {

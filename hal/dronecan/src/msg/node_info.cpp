@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <array>
 
-#include "byte_array.hpp"
 #include "hal/dronecan/bit_stream.hpp"
+#include "hal/dronecan/msg/byte_array.hpp"
 #include "hal/dronecan/msg/get_node_info.hpp"
 #include "hal/dronecan/msg/hardware_version.hpp"
 #include "hal/dronecan/msg/software_version.hpp"

@@ -1,8 +1,8 @@
 // Serialization of uavcan.protocol.param: Value, NumericValue, GetSet and ExecuteOpcode.
 #include <algorithm>
 
-#include "byte_array.hpp"
 #include "hal/dronecan/bit_stream.hpp"
+#include "hal/dronecan/msg/byte_array.hpp"
 #include "hal/dronecan/msg/param_execute_opcode.hpp"
 #include "hal/dronecan/msg/param_get_set.hpp"
 #include "hal/dronecan/msg/param_value.hpp"

@@ -1,5 +1,5 @@
 // DSDL uint8 arrays (strings, ids): length-prefixed when nested, tail-array optimised when the
-// last field of the top-level type. Private to the message sources.
+// last field of the top-level type. The message codecs' shared helpers (namespace detail).
 #pragma once
 
 #include <array>
