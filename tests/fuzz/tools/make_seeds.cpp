@@ -14,10 +14,16 @@
 #include "hal/can_frame.hpp"
 #include "hal/dronecan/msg/ahrs_solution.hpp"
 #include "hal/dronecan/msg/esc_status.hpp"
+#include "hal/dronecan/msg/get_node_info.hpp"
 #include "hal/dronecan/msg/key_value.hpp"
+#include "hal/dronecan/msg/log_message.hpp"
+#include "hal/dronecan/msg/node_id_allocation.hpp"
 #include "hal/dronecan/msg/node_status.hpp"
+#include "hal/dronecan/msg/param_execute_opcode.hpp"
+#include "hal/dronecan/msg/param_get_set.hpp"
 #include "hal/dronecan/msg/raw_command.hpp"
 #include "hal/dronecan/msg/raw_imu.hpp"
+#include "hal/dronecan/msg/restart_node.hpp"
 #include "hal/dronecan/msg/static_pressure.hpp"
 #include "hal/dronecan/msg/static_temperature.hpp"
 #include "hal/dronecan/transfer_encoder.hpp"
@@ -61,6 +67,93 @@ void seeds(const std::string& dir, const std::string& name, const Msg& m, std::u
     for (std::size_t i = 0; i < count; ++i) appendRecord(trace, frames[i], i == 0 ? 1 : 0);
   }
   writeFile(dir + "/dronecan_transfer/" + name, trace);
+}
+
+// A service request or response: the decode corpus only (the transfer fuzzer takes messages).
+template <typename Body>
+void decodeSeed(const std::string& dir, const std::string& name, const Body& b) {
+  std::array<std::uint8_t, 512> buf{};
+  const std::size_t n = b.encode(buf);
+  if (n == dc::kEncodeError) {
+    std::fprintf(stderr, "%s: encode failed\n", name.c_str());
+    return;
+  }
+  writeFile(dir + "/dronecan_decode/" + name,
+            std::vector<std::uint8_t>(buf.begin(), buf.begin() + static_cast<long>(n)));
+}
+
+// The node-service and protocol types, with the field values of the pydronecan vectors of
+// tests/unit/hal/dronecan_*_msg_test.cpp (so these seeds are those bytes).
+void protocolSeeds(const std::string& dir) {
+  namespace msg = dc::msg;
+  msg::GetNodeInfoResponse info;
+  info.status.uptime_sec = 0x12345678;
+  info.status.health = msg::NodeHealth::kError;
+  info.status.mode = msg::NodeMode::kInitialization;
+  info.status.sub_mode = 5;
+  info.status.vendor_specific_status_code = 0xBEEF;
+  info.software_version = {1, 2, 3, 0xDEADBEEF, 0x0123456789ABCDEFull};
+  info.hardware_version.major = 3;
+  info.hardware_version.minor = 4;
+  for (std::size_t i = 0; i < 16; ++i) {
+    info.hardware_version.unique_id[i] = static_cast<std::uint8_t>(0x10 + i);
+  }
+  info.hardware_version.certificate_of_authenticity[0] = 0xC0;
+  info.hardware_version.certificate_of_authenticity[1] = 0xFF;
+  info.hardware_version.certificate_of_authenticity[2] = 0xEE;
+  info.hardware_version.certificate_length = 3;
+  (void)info.setName("org.ssl.auv");
+  decodeSeed(dir, "get_node_info_response", info);
+
+  decodeSeed(dir, "restart_node_request", msg::RestartNodeRequest{msg::RestartNode::kMagicNumber});
+  decodeSeed(dir, "restart_node_response", msg::RestartNodeResponse{true});
+
+  msg::ParamGetSetRequest get_string;
+  get_string.index = 0x1ABC;
+  (void)get_string.value.setString("on");
+  (void)get_string.setName("LED_MODE");
+  decodeSeed(dir, "param_get_set_request_string", get_string);
+  msg::ParamGetSetRequest get_integer;
+  get_integer.index = 7;
+  get_integer.value = msg::ParamValue::ofInteger(-2);
+  (void)get_integer.setName("N");
+  decodeSeed(dir, "param_get_set_request_integer", get_integer);
+  msg::ParamGetSetRequest get_empty;
+  (void)get_empty.setName("EMPTY");
+  decodeSeed(dir, "param_get_set_request_empty", get_empty);
+  msg::ParamGetSetResponse set_real;
+  set_real.value = msg::ParamValue::ofReal(1.5f);
+  set_real.default_value = msg::ParamValue::ofReal(-0.25f);
+  set_real.max_value = msg::ParamNumericValue::ofReal(100.0f);
+  set_real.min_value = msg::ParamNumericValue::ofInteger(-5);
+  (void)set_real.setName("GAIN");
+  decodeSeed(dir, "param_get_set_response_real", set_real);
+  msg::ParamGetSetResponse set_bool;
+  set_bool.value = msg::ParamValue::ofBoolean(true);
+  (void)set_bool.setName("ARM");
+  decodeSeed(dir, "param_get_set_response_bool", set_bool);
+
+  decodeSeed(dir, "param_execute_opcode_request",
+             msg::ParamExecuteOpcodeRequest{msg::ParamExecuteOpcode::kOpcodeErase, -123456789012});
+  decodeSeed(dir, "param_execute_opcode_response",
+             msg::ParamExecuteOpcodeResponse{0x7FFFFFFFFFFF, true});
+
+  msg::LogMessage log;
+  log.level = msg::LogMessage::Level::kWarning;
+  (void)log.setSource("homing");
+  (void)log.setText("depth lost");
+  seeds(dir, "log_message", log, 10);
+
+  msg::NodeIdAllocation alloc;
+  alloc.node_id = 125;
+  alloc.first_part_of_unique_id = true;
+  for (std::size_t i = 0; i < 6; ++i) alloc.unique_id[i] = static_cast<std::uint8_t>(0xA0 + i);
+  alloc.unique_id_length = 6;
+  seeds(dir, "node_id_allocation", alloc, 10);
+  msg::NodeIdAllocation alloc_full;
+  for (std::size_t i = 0; i < 16; ++i) alloc_full.unique_id[i] = static_cast<std::uint8_t>(i + 1);
+  alloc_full.unique_id_length = 16;
+  seeds(dir, "node_id_allocation_full", alloc_full, 10);
 }
 
 // One input of v4l2_frame_fuzzer (see that file for the header): format index, size, the
@@ -188,6 +281,7 @@ int main(int argc, char** argv) {
   temperature.static_temperature_variance_k2 = 0.25f;
   seeds(dir, "static_temperature", temperature, 11);
 
+  protocolSeeds(dir);
   v4l2Seeds(dir);
   return 0;
 }
