@@ -75,15 +75,15 @@ GetNodeInfoResponse referenceResponse() {
 
 // pydronecan: the response above (status, versions, unique_id 0x10..0x1F, certificate
 // C0 FF EE, name "org.ssl.auv").
-const Bytes kReferenceResponse = fromHex(
+const Bytes reference_response = fromHex(
     "785634128DEFBE010203EFBEADDEEFCDAB896745230103041011121314151617"
     "18191A1B1C1D1E1F03C0FFEE6F72672E73736C2E617576");
 
 TEST(GetNodeInfoMsg, ResponseMatchesPydronecan) {
-  EXPECT_EQ(encoded(referenceResponse()), kReferenceResponse);
+  EXPECT_EQ(encoded(referenceResponse()), reference_response);
 
   GetNodeInfoResponse d;
-  ASSERT_TRUE(GetNodeInfoResponse::decode(kReferenceResponse, d));
+  ASSERT_TRUE(GetNodeInfoResponse::decode(reference_response, d));
   EXPECT_EQ(d.status.uptime_sec, 0x12345678u);
   EXPECT_EQ(d.status.health, msg::NodeHealth::kError);
   EXPECT_EQ(d.status.mode, msg::NodeMode::kInitialization);
@@ -107,7 +107,7 @@ TEST(GetNodeInfoMsg, ResponseMatchesPydronecan) {
 // vendor code 0xFFFF; software 255.254 flags 3, vcs 0xFFFFFFFF, crc all ones; hardware 255.0,
 // unique_id all 0xFF, a 255-byte certificate (byte i = 3i mod 256); an 80-character name
 // ("abc...z" repeated). 376 bytes: the longest response.
-const Bytes kFullResponse = fromHex(
+const Bytes full_response_bytes = fromHex(
     "FFFFFFFFFFFFFFFFFE03FFFFFFFFFFFFFFFFFFFFFFFFFF00FFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFF000306"
     "090C0F1215181B1E2124272A2D303336393C3F4245484B4E5154575A5D606366696C6F7275787B7E8184878A"
     "8D909396999C9FA2A5A8ABAEB1B4B7BABDC0C3C6C9CCCFD2D5D8DBDEE1E4E7EAEDF0F3F6F9FCFF0205080B0E"
@@ -139,18 +139,18 @@ GetNodeInfoResponse fullResponse() {
 }
 
 TEST(GetNodeInfoMsg, LongestResponseMatchesPydronecan) {
-  ASSERT_EQ(kFullResponse.size(), GetNodeInfo::kType.max_response_bytes);
-  EXPECT_EQ(encoded(fullResponse()), kFullResponse);
+  ASSERT_EQ(full_response_bytes.size(), GetNodeInfo::kType.max_response_bytes);
+  EXPECT_EQ(encoded(fullResponse()), full_response_bytes);
   GetNodeInfoResponse d;
-  ASSERT_TRUE(GetNodeInfoResponse::decode(kFullResponse, d));
+  ASSERT_TRUE(GetNodeInfoResponse::decode(full_response_bytes, d));
   EXPECT_EQ(d.hardware_version.certificate_length, 255u);
   EXPECT_EQ(d.hardware_version.certificate_of_authenticity[254],
             static_cast<std::uint8_t>(254 * 3));
   EXPECT_EQ(d.name_length, 80u);
   EXPECT_EQ(d.status.mode, msg::NodeMode::kOffline);
-  EXPECT_EQ(encoded(d), kFullResponse);
+  EXPECT_EQ(encoded(d), full_response_bytes);
   // One buffer byte short: refused, not cut.
-  EXPECT_EQ(test::encodeInto(d, kFullResponse.size() - 1), kEncodeError);
+  EXPECT_EQ(test::encodeInto(d, full_response_bytes.size() - 1), kEncodeError);
 }
 
 TEST(GetNodeInfoMsg, ShortestResponseRoundTrips) {
@@ -169,14 +169,14 @@ TEST(GetNodeInfoMsg, ShortestResponseRoundTrips) {
 TEST(GetNodeInfoMsg, ResponseRejectsMalformedPayloads) {
   GetNodeInfoResponse d;
   // Cut anywhere before the name: too short (the certificate says 3 bytes, then the name).
-  for (std::size_t n = 0; n < kReferenceResponse.size() - 11; ++n) {
-    EXPECT_FALSE(GetNodeInfoResponse::decode(prefix(kReferenceResponse, n), d)) << n;
+  for (std::size_t n = 0; n < reference_response.size() - 11; ++n) {
+    EXPECT_FALSE(GetNodeInfoResponse::decode(prefix(reference_response, n), d)) << n;
   }
   // Cut inside the name: a shorter name, still valid (the tail array is the rest).
-  ASSERT_TRUE(GetNodeInfoResponse::decode(prefix(kReferenceResponse, 50), d));
+  ASSERT_TRUE(GetNodeInfoResponse::decode(prefix(reference_response, 50), d));
   EXPECT_EQ(d.nameView(), "org.ss");
   // One byte more than the longest: an 81-character name.
-  Bytes longer = kFullResponse;
+  Bytes longer = full_response_bytes;
   longer.push_back('x');
   EXPECT_FALSE(GetNodeInfoResponse::decode(longer, d));
   EXPECT_LE(d.name_length, GetNodeInfoResponse::kMaxName);  // never out of range

@@ -105,7 +105,7 @@ TEST(ParamGetSetMsg, RequestsMatchPydronecan) {
 
 // pydronecan: index 8191, a 128-character string value (chr(0x20 + i % 95)), a 92-character
 // name ("ABC...Z" repeated): 223 bytes, the longest request.
-const Bytes kFullRequest = fromHex(
+const Bytes full_request_bytes = fromHex(
     "FFFC80202122232425262728292A2B2C2D2E2F303132333435363738393A3B3C3D3E3F404142434445464748"
     "494A4B4C4D4E4F505152535455565758595A5B5C5D5E5F606162636465666768696A6B6C6D6E6F7071727374"
     "75767778797A7B7C7D7E202122232425262728292A2B2C2D2E2F303132333435363738393A3B3C3D3E3F4041"
@@ -114,7 +114,7 @@ const Bytes kFullRequest = fromHex(
     "4C4D4E");
 
 TEST(ParamGetSetMsg, LongestRequestMatchesPydronecan) {
-  ASSERT_EQ(kFullRequest.size(), ParamGetSet::kType.max_request_bytes);
+  ASSERT_EQ(full_request_bytes.size(), ParamGetSet::kType.max_request_bytes);
   ParamGetSetRequest r;
   r.index = 8191;
   std::string value;
@@ -123,13 +123,13 @@ TEST(ParamGetSetMsg, LongestRequestMatchesPydronecan) {
   std::string name;
   for (int i = 0; i < 92; ++i) name.push_back(static_cast<char>('A' + i % 26));
   ASSERT_TRUE(r.setName(name));
-  EXPECT_EQ(encoded(r), kFullRequest);
+  EXPECT_EQ(encoded(r), full_request_bytes);
 
   ParamGetSetRequest d;
-  ASSERT_TRUE(ParamGetSetRequest::decode(kFullRequest, d));
+  ASSERT_TRUE(ParamGetSetRequest::decode(full_request_bytes, d));
   EXPECT_EQ(d.value.stringView(), value);
   EXPECT_EQ(d.nameView(), name);
-  EXPECT_EQ(test::encodeInto(d, kFullRequest.size() - 1), kEncodeError);
+  EXPECT_EQ(test::encodeInto(d, full_request_bytes.size() - 1), kEncodeError);
 }
 
 TEST(ParamGetSetMsg, RequestRejectsMalformedPayloads) {
@@ -143,7 +143,7 @@ TEST(ParamGetSetMsg, RequestRejectsMalformedPayloads) {
   // A string cut short of its length prefix (says 2, carries 1).
   EXPECT_FALSE(ParamGetSetRequest::decode(Bytes{0xBC, 0xD4, 0x02, 0x6F}, d));
   // Too long: a 93-character name.
-  Bytes longer = kFullRequest;
+  Bytes longer = full_request_bytes;
   longer.push_back('Z');
   EXPECT_FALSE(ParamGetSetRequest::decode(longer, d));
   EXPECT_LE(d.name_length, ParamGetSetRequest::kMaxName);
@@ -217,7 +217,7 @@ TEST(ParamGetSetMsg, ResponsesMatchPydronecan) {
 // pydronecan: value.string_value "v" * 128, default_value.string_value "d" * 128,
 // max_value.integer_value 2^63-1, min_value.integer_value -2^63, name "n" * 92: 370 bytes,
 // the longest response.
-const Bytes kFullResponse = fromHex(
+const Bytes full_response_bytes = fromHex(
     "0480767676767676767676767676767676767676767676767676767676767676767676767676767676767676"
     "7676767676767676767676767676767676767676767676767676767676767676767676767676767676767676"
     "7676767676767676767676767676767676767676767676767676767676767676767676767676767676760480"
@@ -229,23 +229,23 @@ const Bytes kFullResponse = fromHex(
     "6E6E6E6E6E6E6E6E6E6E6E6E6E6E6E6E6E6E");
 
 TEST(ParamGetSetMsg, LongestResponseMatchesPydronecan) {
-  ASSERT_EQ(kFullResponse.size(), ParamGetSet::kType.max_response_bytes);
+  ASSERT_EQ(full_response_bytes.size(), ParamGetSet::kType.max_response_bytes);
   ParamGetSetResponse r;
   ASSERT_TRUE(r.value.setString(std::string(128, 'v')));
   ASSERT_TRUE(r.default_value.setString(std::string(128, 'd')));
   r.max_value = ParamNumericValue::ofInteger(std::numeric_limits<std::int64_t>::max());
   r.min_value = ParamNumericValue::ofInteger(std::numeric_limits<std::int64_t>::min());
   ASSERT_TRUE(r.setName(std::string(92, 'n')));
-  EXPECT_EQ(encoded(r), kFullResponse);
+  EXPECT_EQ(encoded(r), full_response_bytes);
 
   ParamGetSetResponse d;
-  ASSERT_TRUE(ParamGetSetResponse::decode(kFullResponse, d));
+  ASSERT_TRUE(ParamGetSetResponse::decode(full_response_bytes, d));
   EXPECT_EQ(d.value.stringView(), std::string(128, 'v'));
   EXPECT_EQ(d.default_value.stringView(), std::string(128, 'd'));
   EXPECT_EQ(d.max_value.integer_value, std::numeric_limits<std::int64_t>::max());
   EXPECT_EQ(d.min_value.integer_value, std::numeric_limits<std::int64_t>::min());
   EXPECT_EQ(d.name_length, 92u);
-  Bytes longer = kFullResponse;
+  Bytes longer = full_response_bytes;
   longer.push_back('n');
   EXPECT_FALSE(ParamGetSetResponse::decode(longer, d));
 }
@@ -309,9 +309,9 @@ TEST(ParamExecuteOpcodeMsg, MatchesPydronecan) {
             request_vector);
   const Bytes response_vector{0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0x7F, 0x80};
   EXPECT_EQ(encoded(ParamExecuteOpcodeResponse{0x7FFFFFFFFFFF, true}), response_vector);
-  EXPECT_EQ(encoded(ParamExecuteOpcodeRequest{ParamExecuteOpcode::kOpcodeSave, -(1ll << 62)}),
+  EXPECT_EQ(encoded(ParamExecuteOpcodeRequest{ParamExecuteOpcode::kOpcodeSave, -(1LL << 62)}),
             (Bytes{0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x80}));
-  EXPECT_EQ(encoded(ParamExecuteOpcodeResponse{1ll << 62, false}),
+  EXPECT_EQ(encoded(ParamExecuteOpcodeResponse{1LL << 62, false}),
             (Bytes{0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0x7F, 0x00}));
 
   ParamExecuteOpcodeRequest req;
@@ -325,7 +325,7 @@ TEST(ParamExecuteOpcodeMsg, MatchesPydronecan) {
 }
 
 TEST(ParamExecuteOpcodeMsg, Int48LimitsRoundTripAndOtherLengthsAreRefused) {
-  for (const std::int64_t a : {-(1ll << 47), -1ll, 0ll, (1ll << 47) - 1}) {
+  for (const std::int64_t a : {-(1LL << 47), -1LL, 0LL, (1LL << 47) - 1}) {
     ParamExecuteOpcodeRequest req;
     ASSERT_TRUE(ParamExecuteOpcodeRequest::decode(encoded(ParamExecuteOpcodeRequest{255, a}), req));
     EXPECT_EQ(req.argument, a);

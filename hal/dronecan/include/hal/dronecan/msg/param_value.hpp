@@ -33,9 +33,10 @@ struct ParamValue {
   static_assert(extendSignature(dsdlSignature(kNormalizedDefinition), ParamEmpty::kSignature) ==
                 kSignature);
 
-  Tag tag = Tag::kEmpty;  // which field below is the value
+  // `tag` says which field is the value (declared after the wide fields: no padding).
   std::int64_t integer_value = 0;
   float real_value = 0.0f;
+  Tag tag = Tag::kEmpty;
   std::uint8_t boolean_value = 0;  // 0 false, else true
   std::array<char, kMaxString> string_value{};
   std::size_t string_length = 0;
@@ -63,9 +64,9 @@ struct ParamNumericValue {
   static_assert(extendSignature(dsdlSignature(kNormalizedDefinition), ParamEmpty::kSignature) ==
                 kSignature);
 
-  Tag tag = Tag::kEmpty;
   std::int64_t integer_value = 0;
   float real_value = 0.0f;
+  Tag tag = Tag::kEmpty;
 
   static ParamNumericValue ofInteger(std::int64_t v);
   static ParamNumericValue ofReal(float v);
