@@ -41,6 +41,10 @@ can:
   heartbeat_ms: 500
   receive_buffer_bytes: 0  # 0: the kernel's default (~1000 frames)
   bus_off_restart_ms: 200
+  # DroneCAN param.ExecuteOpcode SAVE writes the live-tuned parameters (param.GetSet) here;
+  # start-up reads them back over the controller section below, within the ranges it allows
+  # (core/control/tunable_param.hpp). The unit's StateDirectory; "" or absent: SAVE refused.
+  params_file: /var/lib/auv-homing/params.yaml
   thrusters:
     count: 5               # = controller.allocation (ESC indices 0..4)
     rate_hz: 100

@@ -3,6 +3,8 @@
 find_package(Threads REQUIRED)
 add_library(ssl_homing_service
   homing_service.cpp
+  node_services.cpp
+  node_identity.cpp
   liveness_monitor.cpp
   service_params.cpp
   service_runner.cpp
@@ -35,7 +37,16 @@ target_link_libraries(auv-homing PRIVATE ssl::homing_service ssl::service_config
   ssl::warnings)
 # The default configuration: the simulator's, in the source tree (the installed unit passes
 # --config /etc/auv-homing/auv-homing.yaml).
+# The commit the build was configured from, for DroneCAN GetNodeInfo (empty outside a git
+# checkout, e.g. a source package).
+find_package(Git QUIET)
+set(SSL_VCS_COMMIT "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    OUTPUT_VARIABLE SSL_VCS_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
 target_compile_definitions(auv-homing PRIVATE SSL_VERSION="${PROJECT_VERSION}"
+  SSL_VCS_COMMIT="${SSL_VCS_COMMIT}"
   SSL_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/auv-homing.yaml")
 # /usr/bin/auv-homing in the .deb (the unit's ExecStart); component runtime (packaging/).
 install(TARGETS auv-homing RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

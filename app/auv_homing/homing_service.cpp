@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <limits>
 #include <span>
 
@@ -79,7 +81,11 @@ Result<std::unique_ptr<HomingService>> HomingService::create(const ServiceParams
       params.tracker, *params.camera.model, params.target, params.camera.T_vehicle_cam);
   if (!pf) return pf.error().withContext("tracker");
   s->filter_.emplace(std::move(pf).value());
-  Result<control::HomingController> ctl = control::HomingController::create(params.controller);
+  // The saved live tuning over the configuration's values (both checked: the tuning against
+  // the ranges the configuration allows, when it was read).
+  control::ControllerConfig tuned = params.controller;
+  config::applyTuning(params.tuning, tuned);
+  Result<control::HomingController> ctl = control::HomingController::create(tuned);
   if (!ctl) return ctl.error().withContext("controller");
   s->controller_.emplace(std::move(ctl).value());
   s->node_ = std::make_unique<hal::dronecan::DroneCanNode>(*io.can, params.can.node);
@@ -98,6 +104,10 @@ Result<std::unique_ptr<HomingService>> HomingService::create(const ServiceParams
   if (io.status_led != nullptr) {
     s->status_led_ = std::make_unique<hal::Lights>(*io.status_led, params.status_led);
   }
+  s->services_ = std::make_unique<NodeServices>(*s->node_, params.controller, params.tuning,
+                                                params.identity, !params.can.params_file.empty(),
+                                                s->tuning_changes_, s->param_save_);
+  if (!s->services_->serveAll()) return Error{"can: the DroneCAN node refused a service"};
   s->node_->setMode(hal::dronecan::msg::NodeMode::kOperational);
   return s;
 }
@@ -271,11 +281,15 @@ void HomingService::controlStep(std::int64_t now_ns, std::uint64_t deadline_miss
   in.leak_t_ns = s.leak_t_ns;
   in.can_bus_off = s.can_bus_off;
   in.esc_t_ns = s.esc_t_ns;
+  // Live tuning accepted on the CAN thread (param.GetSet), from this step on.
+  TuningChange change;
+  while (tuning_changes_.tryPop(&change)) controller_->setTunable(change.param, change.value);
   const control::ControllerOutput out = controller_->step(in);
   ++stats_.control_steps;
   if (out.state != state_.load(std::memory_order_relaxed)) {
     ++stats_.state_changes;
-    state_.store(out.state, std::memory_order_relaxed);
+    failsafe_cause_.store(out.failsafe.cause, std::memory_order_relaxed);
+    state_.store(out.state, std::memory_order_release);
   }
   ThrusterDemand& d = demand_.writeBuffer();
   d.count = out.thruster_count;
@@ -308,7 +322,10 @@ void HomingService::controlStep(std::int64_t now_ns, std::uint64_t deadline_miss
 
 void HomingService::canStep(std::int64_t now_ns) {
   heartbeats_.beat(ServiceThread::kCan);
+  services_->setArmed(thrusters_->armed());
   (void)node_->poll(now_ns);
+  services_->step(now_ns);
+  logStateChange(now_ns);
   hal::ImuSample is;
   while (imu_->pop(is)) {
     if (!is.has_attitude) continue;
@@ -393,5 +410,38 @@ void HomingService::stopThrusters(std::int64_t now_ns) {
 }
 
 bool HomingService::popRecord(ControlRecord& out) { return records_.tryPop(&out); }
+
+void HomingService::slowStep() {
+  if (!param_save_.pending()) return;
+  const std::string& path = params_.can.params_file;
+  bool ok = false;
+  if (param_save_.op() == ParamSaveChannel::Op::kSave) {
+    ok = static_cast<bool>(
+        config::writeFileAtomically(path, config::formatTuningFile(param_save_.values())));
+  } else {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);  // absent already is erased
+    ok = !ec;
+  }
+  param_save_.complete(ok);
+}
+
+void HomingService::logStateChange(std::int64_t now_ns) {
+  const control::HomingState state = state_.load(std::memory_order_acquire);
+  if (state == logged_state_) return;
+  char text[hal::dronecan::msg::LogMessage::kMaxText + 1];
+  const bool safe = state == control::HomingState::kSafe;
+  if (safe) {
+    std::snprintf(text, sizeof text, "state %s -> SAFE (%s)", control::stateName(logged_state_),
+                  control::reasonName(failsafe_cause_.load(std::memory_order_relaxed)));
+  } else {
+    std::snprintf(text, sizeof text, "state %s -> %s", control::stateName(logged_state_),
+                  control::stateName(state));
+  }
+  services_->log(safe ? hal::dronecan::msg::LogMessage::Level::kError
+                      : hal::dronecan::msg::LogMessage::Level::kInfo,
+                 text, now_ns);
+  logged_state_ = state;
+}
 
 }  // namespace ssl::auv_homing

@@ -26,6 +26,8 @@
 #include "hal/vehicle/thrusters.hpp"
 #include "heartbeats.hpp"
 #include "helper_pool.hpp"
+#include "node_services.hpp"
+#include "param_save_channel.hpp"
 #include "rt/latency_histogram.hpp"
 #include "rt/loop_timer.hpp"
 #include "rt/spsc_ring.hpp"
@@ -132,6 +134,12 @@ class HomingService {
   void stopThrusters(std::int64_t now_ns);
   // Telemetry thread: the next controller record, if any.
   bool popRecord(ControlRecord& out);
+  // Telemetry thread (or lock-step, once per tick): work the CAN thread handed over because
+  // it may block, today the tuning file's save or erase (param.ExecuteOpcode).
+  void slowStep();
+  // A DroneCAN RestartNode was accepted (disarmed): the runner ends the run, main exits
+  // for systemd to restart the program. Any thread.
+  [[nodiscard]] bool restartRequested() const { return services_->restartRequested(); }
 
   // What each thread may sleep on between steps (real-time runner): a new observation for
   // the tracker, a new estimate for the controller, a new thruster demand for the CAN thread.
@@ -159,9 +167,12 @@ class HomingService {
   [[nodiscard]] const hal::Thrusters& thrusters() const { return *thrusters_; }
   [[nodiscard]] const tracking::ParticleFilter& tracker() const { return *filter_; }
   [[nodiscard]] const hal::dronecan::DroneCanNode& node() const { return *node_; }
+  [[nodiscard]] const NodeServices& nodeServices() const { return *services_; }
 
  private:
   HomingService(const ServiceParams& params, const ServiceIo& io);
+  // CAN thread: a LogMessage for each state change the controller made (SAFE with its cause).
+  void logStateChange(std::int64_t now_ns);
 
   ServiceParams params_;
   ServiceIo io_;
@@ -199,6 +210,8 @@ class HomingService {
   std::unique_ptr<hal::KillSwitch> kill_;
   std::unique_ptr<hal::LeakSensor> leak_;
   std::unique_ptr<hal::Lights> status_led_;
+  std::unique_ptr<NodeServices> services_;  // GetNodeInfo, RestartNode, param.*, LogMessage
+  control::HomingState logged_state_ = control::HomingState::kSearch;
   SensorSnapshot sensors_;
   std::uint64_t last_demand_generation_ = 0;
   std::uint64_t last_commands_sent_ = 0;
@@ -214,6 +227,9 @@ class HomingService {
   rt::TripleBuffer<SensorSnapshot> sensors_for_control_;
   rt::TripleBuffer<ThrusterDemand> demand_;
   rt::SpscRing<ControlRecord, 256> records_;
+  TuningRing tuning_changes_;    // CAN (param.GetSet) -> controller
+  ParamSaveChannel param_save_;  // CAN (param.ExecuteOpcode) <-> telemetry (the file)
+  std::atomic<std::uint32_t> failsafe_cause_{0};  // controller -> CAN (the state's log line)
   std::atomic<control::HomingState> state_{control::HomingState::kSearch};
   std::atomic<std::uint64_t> estimate_seq_{0};  // tracker: estimates published
   Wakeup tracker_wake_;                         // vision -> tracker: an observation was pushed

@@ -27,6 +27,7 @@
 #include "hal/clock.hpp"
 #include "hal_bundle.hpp"
 #include "homing_service.hpp"
+#include "node_identity.hpp"
 #include "rt_setup.hpp"
 #include "run_mode.hpp"
 #include "service_runner.hpp"
@@ -106,6 +107,9 @@ void configureWatchdog(RunOptions& ro, const HalBundle& bundle) {
                          static_cast<std::int64_t>(1e9 / ro.control_rate_hz), ro.can_period_ns);
 }
 
+// The exit status after an accepted RestartNode (sysexits' EX_TEMPFAIL).
+constexpr int kExitRestart = 75;
+
 int run(const Options& o) {
   // The configuration.
   Result<Startup> loaded = loadStartup(o);
@@ -134,6 +138,7 @@ int run(const Options& o) {
     taps = std::move(t).value();
   }
   recording::Recorder* recorder = taps ? taps->recorder.get() : nullptr;
+  startup.params.identity = auv_homing::nodeIdentity(SSL_VERSION, SSL_VCS_COMMIT);
   Result<std::unique_ptr<auv_homing::HomingService>> created =
       auv_homing::HomingService::create(startup.params, bundle.io, clock.nowNs());
   if (!created) return fail(created.error());
@@ -204,6 +209,13 @@ int run(const Options& o) {
   printSummary(homing, summary);
   if (recorder != nullptr) printRecorderSummary(*recorder);
   if (bundle.replay != nullptr) printReplaySummary(*bundle.replay, startup.lockstep);
+  if (homing.restartRequested()) {
+    // Not 0: systemd's Restart=on-failure starts the program again (the unit also lists it
+    // in RestartForceExitStatus, so it restarts whatever Restart= a site sets).
+    std::cerr << "auv-homing: DroneCAN RestartNode: exiting with " << kExitRestart
+              << " to be restarted\n";
+    return kExitRestart;
+  }
   return rt_failed.load() ? 1 : 0;
 }
 

@@ -12,6 +12,7 @@ ServiceParams serviceParamsOf(const config::ServiceConfig& config) {
   p.detector.paper.arithmetic = config.vision.arithmetic;
   p.tracker = config.tracker;
   p.controller = config.controller;
+  p.tuning = config.tuning;
   p.can = config.can;
   if (config.gpio.kill_switch) p.kill_switch = config.gpio.kill_switch->behaviour;
   if (config.gpio.status_led) p.status_led = config.gpio.status_led->pattern;

@@ -7,6 +7,7 @@
 #include "detect/detector.hpp"
 #include "hal/vehicle/kill_switch.hpp"
 #include "hal/vehicle/lights.hpp"
+#include "node_services.hpp"
 #include "target/target.hpp"
 #include "tracking/tracker_config.hpp"
 
@@ -41,6 +42,9 @@ struct ServiceParams {
   IdentificationConfig identification;
   tracking::TrackerConfig tracker;
   control::ControllerConfig controller;
+  // Saved live tuning (can.params_file) to apply over `controller`, which stays the
+  // configuration's: the tunables' ranges and defaults (node_services.hpp) come from it.
+  config::TuningValues tuning;
   // The DroneCAN node and the devices on the bus (can.node, can.thrusters, can.imu, can.depth,
   // can.collision) and can.collision_counts_per_volt: the collision node reports volts
   // (hal/vehicle/collision_sensor.hpp), the controller's threshold is in ADC counts (counts =
@@ -48,6 +52,8 @@ struct ServiceParams {
   config::CanSection can;
   hal::KillSwitchConfig kill_switch;  // the configuration's gpio.kill_switch.behaviour
   hal::LightsConfig status_led;       // gpio.status_led's blink pattern
+  // What GetNodeInfo reports (the build's version, the machine's id): main fills it in.
+  NodeIdentity identity;
   // Horizontal motion the tracker assumes between frames when it has no velocity estimate:
   // zero, with this 1-sigma speed (m/s) on each horizontal axis.
   double motion_speed_sigma_m_s = 0.3;

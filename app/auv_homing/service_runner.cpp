@@ -212,11 +212,12 @@ RunSummary runThreads(HomingService& service, const hal::Clock& clock, const Run
     started("telemetry");
     while (!stop_telemetry.load(std::memory_order_relaxed)) {
       drainRecords(service, options);
+      service.slowStep();
       sleepNs(20'000'000);
     }
   });
   KeepAlive keepalive(options);
-  while (!stop.load(std::memory_order_relaxed) &&
+  while (!stop.load(std::memory_order_relaxed) && !service.restartRequested() &&
          (options.duration_ns <= 0 || clock.nowNs() - t0 < options.duration_ns)) {
     keepalive.check(service.heartbeats().sample(), clock.nowNs(), summary);
     sleepNs(kMonitorPeriodNs);
@@ -255,7 +256,7 @@ RunSummary runLockstep(HomingService& service, const hal::Clock& clock,
   const hal::SteadyClock wall;
   std::int64_t next_keepalive_ns = 0;
   bool ready = false;
-  while (!stop.load(std::memory_order_relaxed) &&
+  while (!stop.load(std::memory_order_relaxed) && !service.restartRequested() &&
          (options.duration_ns <= 0 || clock.nowNs() - t0 < options.duration_ns)) {
     advance(tick_ns);
     const std::int64_t now = clock.nowNs();
@@ -273,6 +274,7 @@ RunSummary runLockstep(HomingService& service, const hal::Clock& clock,
     }
     if (can) service.canStep(now);
     drainRecords(service, options);
+    service.slowStep();
     // One thread: each tick is every step having run (or been starved on purpose).
     if (!ready) {
       ready = true;

@@ -20,7 +20,9 @@ inline constexpr std::int64_t kVisionAcquireTimeoutNs = 100'000'000;
 
 struct RunOptions {
   double control_rate_hz = 20.0;
-  std::int64_t duration_ns = 0;  // 0: until stop is set
+  // 0: until stop is set. Either way the run also ends when the service accepts a DroneCAN
+  // RestartNode (HomingService::restartRequested).
+  std::int64_t duration_ns = 0;
   // Called with each controller record: in the telemetry thread (runThreads), in the caller's
   // (runLockstep), and in the caller's for the last records after the threads have stopped.
   std::function<void(const ControlRecord&)> on_record;

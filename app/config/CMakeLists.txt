@@ -8,6 +8,7 @@ add_library(ssl_config
   extrinsics_yaml.cpp
   controller_yaml.cpp
   file_security.cpp
+  tuning_file.cpp
 )
 add_library(ssl::config ALIAS ssl_config)
 target_include_directories(ssl_config PUBLIC ${PROJECT_SOURCE_DIR}/app)

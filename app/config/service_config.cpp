@@ -100,7 +100,13 @@ Result<ServiceConfig> loadServiceConfig(const std::string& path) {
   // Absolute, so every path in the result is (the service may chdir; logs must say where).
   std::error_code ec;
   const std::filesystem::path dir = std::filesystem::absolute(std::filesystem::path(path), ec);
-  return parseServiceConfig(*text, path, ec ? std::string() : dir.parent_path().string());
+  Result<ServiceConfig> c =
+      parseServiceConfig(*text, path, ec ? std::string() : dir.parent_path().string());
+  if (!c || c->can.params_file.empty()) return c;
+  Result<TuningValues> tuning = readTuningFile(c->can.params_file, c->controller);
+  if (!tuning) return tuning.error().withContext(path + ": can.params_file");
+  c->tuning = *tuning;
+  return c;
 }
 
 }  // namespace ssl::config

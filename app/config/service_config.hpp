@@ -14,6 +14,7 @@
 #include "config/service/telemetry_section.hpp"
 #include "config/service/threads_section.hpp"
 #include "config/service/vision_section.hpp"
+#include "config/tuning_file.hpp"
 #include "control/controller_config.hpp"
 #include "target/target.hpp"
 #include "tracking/tracker_config.hpp"
@@ -37,6 +38,9 @@ struct ServiceConfig {
   ThreadsSection threads;
   tracking::TrackerConfig tracker;
   control::ControllerConfig controller;
+  // can.params_file's saved tuning (loadServiceConfig reads it; parseServiceConfig does not):
+  // applied over `controller` by the service, which keeps `controller` for the ranges.
+  TuningValues tuning;
   TelemetrySection telemetry;
   SimSection sim;
 };
@@ -65,6 +69,9 @@ struct ServiceConfig {
 //   controller: {config/controller_yaml.hpp's format}
 //   telemetry: {path, rate_hz}
 //   sim: {vehicle, world, seed, realtime, duration_s}
+//
+// With can.params_file set, loadServiceConfig also reads that file's saved tuning
+// (config/tuning_file.hpp): an error there is "path: can.params_file: params.yaml:3: ...".
 //
 // Cross-checks: the calibration's image size equals camera width x height (a calibration is
 // never rescaled); can.thrusters.count equals the allocation's thruster count; with hal: sim,

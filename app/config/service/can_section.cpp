@@ -163,10 +163,11 @@ Fail collision(const Section& s, CanSection* can) {
 Fail readCan(const Section& root, const Context& ctx, int allocated, CanSection* out) {
   Section s = Section::absent("can", 1, kStyle);
   if (root.has("can")) {
-    if (auto f = root.open("can",
-                           {"interface", "node_id", "heartbeat_ms", "receive_buffer_bytes",
-                            "bus_off_restart_ms", "thrusters", "imu", "depth", "collision"},
-                           &s)) {
+    if (auto f = root.open(
+            "can",
+            {"interface", "node_id", "heartbeat_ms", "receive_buffer_bytes", "bus_off_restart_ms",
+             "thrusters", "imu", "depth", "collision", "params_file"},
+            &s)) {
       return f;
     }
   }
@@ -189,6 +190,7 @@ Fail readCan(const Section& root, const Context& ctx, int allocated, CanSection*
   if (auto f = s.millis("bus_off_restart_ms", &out->bus.bus_off_restart_ns, Range::nonNegative())) {
     return f;
   }
+  if (auto f = readPath(s, "params_file", ctx.base_dir, &out->params_file, true)) return f;
   // Thrusters: one RawCommand entry per allocation column unless told otherwise, and then it
   // must agree.
   out->thrusters.count = static_cast<std::size_t>(allocated);

@@ -1,6 +1,8 @@
 // CanSection: auv-homing.yaml's `can:` (the bus, our node, the DroneCAN devices).
 #pragma once
 
+#include <string>
+
 #include "drivers/socketcan_bus.hpp"
 #include "hal/dronecan/node.hpp"
 #include "hal/vehicle/collision_sensor.hpp"
@@ -20,6 +22,11 @@ struct CanSection {
   hal::CollisionConfig collision;
   // The collision node reports volts; the controller's threshold is in ADC counts.
   double collision_counts_per_volt = 1023.0 / 3.3;  // a 10-bit ADC on 3.3 V
+  // Where param.ExecuteOpcode SAVE writes the live-tuned parameters and where start-up reads
+  // them back (config/tuning_file.hpp); "" (the default): SAVE answers not ok. A file the
+  // service writes, so not next to the configuration under systemd (ProtectSystem=strict, and
+  // the configuration must not be writable by the service): /var/lib/auv-homing/.
+  std::string params_file;
 };
 
 }  // namespace ssl::config

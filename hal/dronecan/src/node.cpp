@@ -1,6 +1,8 @@
 // DroneCanNode: transfer-id map, frame pump, dispatch table, NodeStatus heartbeat.
 #include "hal/dronecan/node.hpp"
 
+#include <algorithm>
+
 #include "hal/dronecan/tail_byte.hpp"
 #include "hal/dronecan/transfer_encoder.hpp"
 
@@ -98,13 +100,18 @@ IoResult DroneCanNode::publishPayload(const DataType& type, std::uint8_t priorit
   return IoResult::kOk;
 }
 
-void DroneCanNode::sendHeartbeat(std::int64_t now_ns) {
+msg::NodeStatus DroneCanNode::status(std::int64_t now_ns) const {
   msg::NodeStatus status;
-  status.uptime_sec = static_cast<std::uint32_t>((now_ns - start_ns_) / 1'000'000'000);
+  const std::int64_t up_ns = started_ ? now_ns - start_ns_ : 0;
+  status.uptime_sec = static_cast<std::uint32_t>(std::max<std::int64_t>(up_ns, 0) / 1'000'000'000);
   status.health = health_;
   status.mode = mode_;
   status.vendor_specific_status_code = vendor_status_;
-  (void)publish(status, config_.heartbeat_priority, now_ns);  // failures are counted
+  return status;
+}
+
+void DroneCanNode::sendHeartbeat(std::int64_t now_ns) {
+  (void)publish(status(now_ns), config_.heartbeat_priority, now_ns);  // failures are counted
 }
 
 void DroneCanNode::dispatch(const RxTransfer& transfer, std::size_t& requests_this_poll,

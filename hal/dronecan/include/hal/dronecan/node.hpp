@@ -121,6 +121,8 @@ class DroneCanNode {
   void setHealth(msg::NodeHealth health) { health_ = health; }
   void setMode(msg::NodeMode mode) { mode_ = mode; }
   void setVendorStatus(std::uint16_t code) { vendor_status_ = code; }
+  // What our NodeStatus says at now_ns (GetNodeInfo's status field).
+  [[nodiscard]] msg::NodeStatus status(std::int64_t now_ns) const;
 
   [[nodiscard]] const NodeCounters& counters() const { return counters_; }
   [[nodiscard]] const RxCounters& rxCounters() const { return receiver_.counters(); }
