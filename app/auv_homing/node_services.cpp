@@ -82,19 +82,19 @@ std::size_t NodeServices::onRequest(const hal::dronecan::RxTransfer& request,
                                     std::span<std::uint8_t> response) {
   switch (request.data_type_id) {
     case msg::GetNodeInfo::kType.id:
-      return nodeInfo(response, call.t_ns);
+      return nodeInfo(response, call.now_ns);
     case msg::RestartNode::kType.id: {
       const std::size_t n = restart(request, response);
       if (restart_.load(std::memory_order_relaxed)) {
-        log(Level::kWarning, "RestartNode: restarting", call.t_ns);
+        log(Level::kWarning, "RestartNode: restarting", call.now_ns);
       } else if (n != hal::dronecan::kNoResponse) {
         log(Level::kWarning, armed_ ? "RestartNode refused: armed" : "RestartNode refused",
-            call.t_ns);
+            call.now_ns);
       }
       return n;
     }
     case msg::ParamGetSet::kType.id:
-      return getSet(request, response);
+      return getSet(request, call.now_ns, response);
     case msg::ParamExecuteOpcode::kType.id:
       return executeOpcode(request, call, response);
     default:
@@ -157,7 +157,7 @@ const char* NodeServices::write(TunableParam p, double x) {
   return nullptr;
 }
 
-std::size_t NodeServices::getSet(const hal::dronecan::RxTransfer& request,
+std::size_t NodeServices::getSet(const hal::dronecan::RxTransfer& request, std::int64_t now_ns,
                                  std::span<std::uint8_t> response) {
   msg::ParamGetSetRequest q;
   if (!msg::ParamGetSetRequest::decode(request.payload, q)) return hal::dronecan::kNoResponse;
@@ -202,11 +202,11 @@ std::size_t NodeServices::getSet(const hal::dronecan::RxTransfer& request,
     if (refused != nullptr) {
       std::snprintf(text, sizeof text, "param %.*s refused: %s", static_cast<int>(name.size()),
                     name.data(), refused);
-      log(Level::kWarning, text, request.t_ns);
+      log(Level::kWarning, text, now_ns);
     } else {
       std::snprintf(text, sizeof text, "param %.*s = %.6g", static_cast<int>(name.size()),
                     name.data(), x);
-      log(Level::kInfo, text, request.t_ns);
+      log(Level::kInfo, text, now_ns);
     }
   }
   r.value = valueOf(p, values_.value[i]);
@@ -241,7 +241,7 @@ std::size_t NodeServices::executeOpcode(const hal::dronecan::RxTransfer& request
       !known       ? "ExecuteOpcode: unknown opcode"
       : !can_save_ ? "ExecuteOpcode refused: no can.params_file"
                    : "ExecuteOpcode refused: a save in progress",
-      call.t_ns);
+      call.now_ns);
   return r.encode(response);
 }
 

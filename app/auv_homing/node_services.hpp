@@ -87,7 +87,8 @@ class NodeServices final : public hal::dronecan::ServiceHandler {
  private:
   std::size_t nodeInfo(std::span<std::uint8_t> response, std::int64_t now_ns);
   std::size_t restart(const hal::dronecan::RxTransfer& request, std::span<std::uint8_t> response);
-  std::size_t getSet(const hal::dronecan::RxTransfer& request, std::span<std::uint8_t> response);
+  std::size_t getSet(const hal::dronecan::RxTransfer& request, std::int64_t now_ns,
+                     std::span<std::uint8_t> response);
   std::size_t executeOpcode(const hal::dronecan::RxTransfer& request,
                             const hal::dronecan::ServiceCall& call,
                             std::span<std::uint8_t> response);

@@ -126,7 +126,7 @@ void DroneCanNode::dispatch(const RxTransfer& transfer, std::size_t& requests_th
       ++requests_this_poll;
       ++counters_.requests_served;
       const ServiceCall call{transfer.source_node_id, transfer.transfer_id, transfer.priority,
-                             transfer.t_ns};
+                             transfer.t_ns, now_ns};
       std::array<std::uint8_t, kMaxResponseBytes> response{};
       const std::size_t n = services_[i].handler->onRequest(transfer, call, response);
       if (n == kNoResponse) {

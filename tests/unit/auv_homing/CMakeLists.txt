@@ -58,3 +58,9 @@ ssl_add_test(ssl_service_params_test
   SOURCES service_params_test.cpp
   LIBS ssl::homing_service ssl::service_config
   LABELS unit)
+# The DroneCAN node services (GetNodeInfo, RestartNode, param.GetSet/ExecuteOpcode) from a
+# client's side, and the tuning file they save.
+ssl_add_test(ssl_node_services_test
+  SOURCES node_services_test.cpp tuning_file_test.cpp
+  LIBS ssl::homing_service ssl::config ssl::hal_mock
+  LABELS unit)

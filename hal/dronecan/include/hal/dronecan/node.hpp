@@ -28,7 +28,8 @@ struct ServiceCall {
   std::uint8_t client_node_id = 0;
   std::uint8_t transfer_id = 0;
   std::uint8_t priority = 0;
-  std::int64_t t_ns = 0;  // the request's first frame
+  std::int64_t t_ns = 0;    // the request's first frame (its receive timestamp)
+  std::int64_t now_ns = 0;  // the poll serving it
 };
 
 // What a ServiceHandler returns instead of a response length.

@@ -62,9 +62,10 @@ class TransferReceiver {
   static constexpr std::size_t kMaxTypes = 24;
   static constexpr std::size_t kMaxServices = 8;
   static constexpr std::size_t kMaxSessions = 32;  // (kind, type, source node) triples
-  // The largest transfer we accept: a param.GetSet request (224 bytes with a full string
-  // value and name); the largest message, RawIMU, is 120.
-  static constexpr std::size_t kMaxPayloadBytes = 256;
+  // The largest transfer accepted: a GetNodeInfo response (376 bytes with a full certificate
+  // and name; a client's side: the tests, a bridge). As a server the largest is a
+  // param.GetSet request (223); the largest message, RawIMU, is 120. 32 sessions x 386 bytes.
+  static constexpr std::size_t kMaxPayloadBytes = 384;
   // Spec 4.1 "Transfer ID timeout": a session silent this long restarts on any transfer id.
   static constexpr std::int64_t kDefaultTransferIdTimeoutNs = 2'000'000'000;
 
