@@ -395,22 +395,29 @@ TEST(ScenarioParams, TheServiceRunsOnItsOwnConfiguration) {
 // Label scenario_long: scenario A at the paper's timings (300 s each, ~2.5 min of CPU).
 INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioA,
                          ::testing::Values(Case{"a_standoff", 1}, Case{"a_standoff", 2},
-                                           Case{"a_standoff", 3}),
+                                           Case{"a_standoff", 3}, Case{"a_standoff_short", 2},
+                                           Case{"a_standoff_short", 3}),
                          caseName);
 // The far target (issue 16): ~1 min of CPU each, so not in the CI's scenario label.
 INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioF,
                          ::testing::Values(Case{"f_search_far", 1}, Case{"f_search_far", 2},
                                            Case{"f_search_far", 3}),
                          caseName);
-#else
-// Label scenario: A's short variant, B-E; three seeds each.
-INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioA,
-                         ::testing::Values(Case{"a_standoff_short", 1}, Case{"a_standoff_short", 2},
-                                           Case{"a_standoff_short", 3}),
-                         caseName);
+// The second and third seeds of the long-running B and E (CI's 75-minute budget: A-short's
+// two, B's and E's were 537 s of the scenario label's 1002 s of CPU in stop 24's run).
 INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioB,
-                         ::testing::Values(Case{"b_target_moves", 1}, Case{"b_target_moves", 2},
-                                           Case{"b_target_moves", 3}),
+                         ::testing::Values(Case{"b_target_moves", 2}, Case{"b_target_moves", 3}),
+                         caseName);
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioE,
+                         ::testing::Values(Case{"e_false_targets", 2}, Case{"e_false_targets", 3}),
+                         caseName);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ScenarioDock);  // label scenario only
+#else
+// Label scenario (CI): A's short variant, B and E on their first seed (the others are in
+// scenario_long), C and D (the docks: the hardest phase) on three seeds each.
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioA,
+                         ::testing::Values(Case{"a_standoff_short", 1}), caseName);
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioB, ::testing::Values(Case{"b_target_moves", 1}),
                          caseName);
 INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioDock,
                          ::testing::Values(Case{"c_dock", 1}, Case{"c_dock", 2}, Case{"c_dock", 3},
@@ -419,9 +426,7 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioDock,
                                            Case{"d_dock_current_turbid", 3}),
                          caseName);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ScenarioF);  // label scenario_long only
-INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioE,
-                         ::testing::Values(Case{"e_false_targets", 1}, Case{"e_false_targets", 2},
-                                           Case{"e_false_targets", 3}),
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioE, ::testing::Values(Case{"e_false_targets", 1}),
                          caseName);
 #endif
 
