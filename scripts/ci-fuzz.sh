@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 
 seconds="${SSL_FUZZ_SECONDS:-30}"
 read -r -a targets <<<"${SSL_FUZZ_TARGETS:-image_decode config_yaml calibration_yaml \
-dronecan_decode dronecan_transfer candump_log v4l2_frame}"
+dronecan_decode dronecan_transfer dronecan_services candump_log v4l2_frame}"
 
 cmake --preset fuzz
 # The fuzz build preset's targets are every fuzzer; SSL_FUZZ_TARGETS only picks which to run.

@@ -1,10 +1,16 @@
 # auv-homing: the homing service (app/auv_homing). ssl_homing_service holds everything but
 # main() so the integration tests can link it.
 find_package(Threads REQUIRED)
+# ssl::node_services: the DroneCAN services our node answers (a library of its own: the
+# services fuzzer links it without the rest of the service).
+add_library(ssl_node_services node_services.cpp node_identity.cpp)
+add_library(ssl::node_services ALIAS ssl_node_services)
+target_include_directories(ssl_node_services PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ssl_node_services PUBLIC ssl::dronecan ssl::control ssl::rt ssl::config
+  PRIVATE ssl::warnings)
+
 add_library(ssl_homing_service
   homing_service.cpp
-  node_services.cpp
-  node_identity.cpp
   liveness_monitor.cpp
   service_params.cpp
   service_runner.cpp
@@ -15,7 +21,8 @@ add_library(ssl::homing_service ALIAS ssl_homing_service)
 target_include_directories(ssl_homing_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # ServiceParams holds the configuration's sections (ssl::service_config's types).
 target_link_libraries(ssl_homing_service
-  PUBLIC ssl::detect ssl::geometry ssl::tracking ssl::control ssl::rt ssl::hal ssl::vehicle ssl::sim_hal ssl::sim
+  PUBLIC ssl::node_services ssl::detect ssl::geometry ssl::tracking ssl::control ssl::rt ssl::hal
+    ssl::vehicle ssl::sim_hal ssl::sim
     ssl::os_support ssl::service_config ssl::telemetry
   PRIVATE ssl::config Threads::Threads ssl::warnings)
 

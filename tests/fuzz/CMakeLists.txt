@@ -17,6 +17,8 @@ ssl_add_fuzzer(config_yaml_fuzzer SOURCES config_yaml_fuzzer.cpp
 ssl_add_fuzzer(calibration_yaml_fuzzer SOURCES calibration_yaml_fuzzer.cpp LIBS ssl::config)
 ssl_add_fuzzer(dronecan_decode_fuzzer SOURCES dronecan_decode_fuzzer.cpp LIBS ssl::dronecan)
 ssl_add_fuzzer(dronecan_transfer_fuzzer SOURCES dronecan_transfer_fuzzer.cpp LIBS ssl::dronecan)
+ssl_add_fuzzer(dronecan_services_fuzzer SOURCES dronecan_services_fuzzer.cpp
+  LIBS ssl::node_services ssl::hal_mock)
 ssl_add_fuzzer(candump_log_fuzzer SOURCES candump_log_fuzzer.cpp LIBS ssl::hal)
 ssl_add_fuzzer(v4l2_frame_fuzzer SOURCES v4l2_frame_fuzzer.cpp LIBS ssl::v4l2)
 
