@@ -52,3 +52,10 @@ ssl_add_test(ssl_config_security_cli_test
 add_dependencies(ssl_config_security_cli_test auv-homing)
 target_compile_definitions(ssl_config_security_cli_test PRIVATE
   SSL_AUV_HOMING="$<TARGET_FILE:auv-homing>")
+
+# The DroneCAN node services through the service on the simulator: a tool node on the bus
+# tunes the stand-off live, is refused the contact threshold while armed, saves.
+ssl_add_test(ssl_node_services_sim_test
+  SOURCES node_services_sim_test.cpp
+  LIBS ssl::homing_service ssl::hal_mock ssl::sim_io ssl::config
+  LABELS integration)
