@@ -432,11 +432,12 @@ void HomingService::logStateChange(std::int64_t now_ns) {
   char text[hal::dronecan::msg::LogMessage::kMaxText + 1];
   const bool safe = state == control::HomingState::kSafe;
   if (safe) {
-    std::snprintf(text, sizeof text, "state %s -> SAFE (%s)", control::stateName(logged_state_),
-                  control::reasonName(failsafe_cause_.load(std::memory_order_relaxed)));
+    (void)std::snprintf(text, sizeof text, "state %s -> SAFE (%s)",
+                        control::stateName(logged_state_),
+                        control::reasonName(failsafe_cause_.load(std::memory_order_relaxed)));
   } else {
-    std::snprintf(text, sizeof text, "state %s -> %s", control::stateName(logged_state_),
-                  control::stateName(state));
+    (void)std::snprintf(text, sizeof text, "state %s -> %s", control::stateName(logged_state_),
+                        control::stateName(state));
   }
   services_->log(safe ? hal::dronecan::msg::LogMessage::Level::kError
                       : hal::dronecan::msg::LogMessage::Level::kInfo,

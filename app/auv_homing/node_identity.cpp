@@ -1,7 +1,7 @@
 // nodeIdentity: parse the version, the commit and /etc/machine-id.
 #include "node_identity.hpp"
 
-#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 namespace ssl::auv_homing {
@@ -19,11 +19,17 @@ int hexDigit(char c) {
 NodeIdentity nodeIdentity(const std::string& version, const std::string& vcs_commit,
                           const std::string& machine_id_path) {
   NodeIdentity id;
-  unsigned major = 0;
-  unsigned minor = 0;
-  if (std::sscanf(version.c_str(), "%u.%u", &major, &minor) == 2 && major < 256 && minor < 256) {
-    id.software_major = static_cast<std::uint8_t>(major);
-    id.software_minor = static_cast<std::uint8_t>(minor);
+  // "MAJOR.MINOR[...]": each part 0..255, else 0.0 (unknown).
+  const char* s = version.c_str();
+  char* end = nullptr;
+  const unsigned long major = std::strtoul(s, &end, 10);
+  if (end != s && *end == '.' && major < 256) {
+    const char* m = end + 1;
+    const unsigned long minor = std::strtoul(m, &end, 10);
+    if (end != m && minor < 256) {
+      id.software_major = static_cast<std::uint8_t>(major);
+      id.software_minor = static_cast<std::uint8_t>(minor);
+    }
   }
   // The first 8 hex digits: SoftwareVersion.vcs_commit is 32 bits (the specification: "the
   // short git commit hash").

@@ -200,12 +200,12 @@ std::size_t NodeServices::getSet(const hal::dronecan::RxTransfer& request, std::
     if (refused == nullptr) refused = write(p, x);
     char text[msg::LogMessage::kMaxText + 1];
     if (refused != nullptr) {
-      std::snprintf(text, sizeof text, "param %.*s refused: %s", static_cast<int>(name.size()),
-                    name.data(), refused);
+      (void)std::snprintf(text, sizeof text, "param %.*s refused: %s",
+                          static_cast<int>(name.size()), name.data(), refused);
       log(Level::kWarning, text, now_ns);
     } else {
-      std::snprintf(text, sizeof text, "param %.*s = %.6g", static_cast<int>(name.size()),
-                    name.data(), x);
+      (void)std::snprintf(text, sizeof text, "param %.*s = %.6g", static_cast<int>(name.size()),
+                          name.data(), x);
       log(Level::kInfo, text, now_ns);
     }
   }

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
 #include "yaml/document.hpp"
@@ -27,12 +28,12 @@ std::string fullName(control::TunableParam p) {
 
 std::string number(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
+  (void)std::snprintf(buf, sizeof buf, "%.9g", v);
   return buf;
 }
 
 Status errnoError(const std::string& what, const std::string& path) {
-  return Error{path + ": " + what + ": " + std::strerror(errno)};
+  return Error{path + ": " + what + ": " + std::generic_category().message(errno)};
 }
 
 }  // namespace

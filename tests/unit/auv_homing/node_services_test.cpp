@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +21,7 @@
 #include "hal/dronecan/transfer_encoder.hpp"
 #include "hal/dronecan/transfer_receiver.hpp"
 #include "hal/mock/mock_can_bus.hpp"
+#include "node_identity.hpp"
 
 namespace ssl::auv_homing {
 namespace {
@@ -322,6 +325,30 @@ TEST_F(NodeServicesTest, MalformedRequestsGetNoAnswer) {
   (void)node_->poll(0);
   EXPECT_FALSE(collect(msg::RestartNode::kType).has_value());
   EXPECT_EQ(node_->counters().requests_malformed, 1u);
+}
+
+TEST(NodeIdentity, VersionCommitAndMachineId) {
+  const std::filesystem::path p =
+      std::filesystem::path(::testing::TempDir()) / "ssl_node_identity_machine_id";
+  std::ofstream(p) << "0123456789abcdefFEDCBA9876543210\n";
+  const NodeIdentity id = nodeIdentity("1.4.2", "deadbeef0123", p.string());
+  EXPECT_EQ(id.software_major, 1);
+  EXPECT_EQ(id.software_minor, 4);
+  EXPECT_TRUE(id.has_vcs_commit);
+  EXPECT_EQ(id.vcs_commit, 0xDEADBEEFu);  // the first 8 hex digits: 32 bits
+  EXPECT_EQ(id.unique_id[0], 0x01);
+  EXPECT_EQ(id.unique_id[7], 0xEF);
+  EXPECT_EQ(id.unique_id[8], 0xFE);
+  EXPECT_EQ(id.unique_id[15], 0x10);
+  // Malformed: unknown, never half-read.
+  std::ofstream(p) << "0123456789abcdefFEDCBA987654321x\n";
+  const NodeIdentity bad = nodeIdentity("x.4", "deadbee", p.string());
+  EXPECT_EQ(bad.software_major, 0);
+  EXPECT_EQ(bad.software_minor, 0);
+  EXPECT_FALSE(bad.has_vcs_commit);
+  EXPECT_EQ(bad.unique_id, (std::array<std::uint8_t, 16>{}));
+  EXPECT_EQ(nodeIdentity("300.1", "", "/nonexistent").software_major, 0);
+  std::filesystem::remove(p);
 }
 
 }  // namespace
