@@ -2,7 +2,7 @@
 # SCHED_FIFO threads. Installed as /etc/auv-homing/auv-homing.yaml, its sample paths then
 # pointing into /usr/share/auv-homing/. Loaded by ssl::config::loadServiceConfig
 # (app/config/service_config.hpp); relative paths are relative to this file's folder.
-# Check it with `auv-homing --check-config FILE`.
+# Check it with `auv-homing --config FILE --check-config`.
 hal: linux
 
 camera:
@@ -31,6 +31,8 @@ vision:
                            # frames); the same landmarks either way. float: its whole detection took
                            # 0.55-0.75 of int16's time on x86, 0.67 with the 4-lane build NEON shares
                            # (docs/measurements.md); not yet measured on the board: compare with int16
+  helper_threads: 1        # a full frame's search split with one more thread (threads.vision_helper);
+                           # not yet measured on the board: compare with 0 (auv-homing's summary)
 
 can:
   interface: can0          # bring it up with restart-ms set: ip link set can0 up type can
@@ -39,9 +41,14 @@ can:
   heartbeat_ms: 500
   receive_buffer_bytes: 0  # 0: the kernel's default (~1000 frames)
   bus_off_restart_ms: 200
+  # DroneCAN param.ExecuteOpcode SAVE writes the live-tuned parameters (param.GetSet) here;
+  # start-up reads them back over the controller section below, within the ranges it allows
+  # (core/control/tunable_param.hpp). The unit's StateDirectory; "" or absent: SAVE refused.
+  params_file: /var/lib/auv-homing/params.yaml
   thrusters:
     count: 5               # = controller.allocation (ESC indices 0..4)
     rate_hz: 100
+    send_on_new_setpoint: true  # a new demand goes out at once; the 100 Hz slots are the keep-alive
     priority: 8
     setpoint_timeout_ms: 200   # zero thrust if the controller stalls this long
     limit: [1.0, 1.0, 1.0, 1.0, 0.8]
@@ -85,6 +92,8 @@ threads:
   control: {sched: fifo, priority: 75, cpu: 1}
   tracker: {sched: fifo, priority: 60, cpu: 3}
   vision: {sched: fifo, priority: 50, cpu: 2}
+  # On the tracker's core: the tracker waits for the frame the helper works on.
+  vision_helper: {sched: fifo, priority: 50, cpu: 3}
   telemetry: {sched: other, cpu: -1}
 
 tracker:
@@ -93,11 +102,19 @@ tracker:
 
 controller:                # app/config/controller_yaml.hpp (data/config/controller-example.yaml)
   period_s: 0.05
-  target: {min_confidence: 0.5, max_age_s: 0.5}
-  search: {yaw_rate_rad_s: 0.2, depths_m: [1.0, 2.0, 3.0], depth_step: full_turn}
+  target: {min_confidence: 0.5, max_age_s: 0.5, lost_grace_s: 2.0}
+  # Open water: spin through the three depths at each stop, then an expanding square of
+  # 20 s legs; after 20 min without the target, give up (failsafe.abort_action: surface).
+  search: {yaw_rate_rad_s: 0.2, depths_m: [1.0, 2.0, 3.0], depth_step: full_turn,
+           pattern: expanding_square, spins_per_stop: 3, leg_s: 20.0, transit_surge_n: 5.0,
+           max_legs: 12, give_up_s: 1200.0}
   align: {tolerance_rad: 0.0873, dwell_s: 1.0}
-  home: {standoff_m: 2.0, axis_sigma_rad: 0.1}  # 0: dock
-  docked: {collision_threshold_adc: 300, action: hold, square_to_board: true}
+  # 0: dock. axis_sigma_rad: sway onto the target's axis once its face normal is known within
+  # 0.1 rad, so the stand-off holds the viewing angle and a dock arrives square to the board.
+  home: {standoff_m: 2.0, axis_sigma_rad: 0.1, axis_ki_n_per_m_s: 2.0}
+  # square_to_board: the press along the board's normal, the heading square to it.
+  docked: {collision_threshold_adc: 300, action: press, press_surge_n: 1.5, contact_loss_s: 2.0,
+           square_to_board: true}
   # LOST steers back to the dead-reckoned target (the current observer's), to 2 m from it,
   # crabbing into the current, instead of drifting away (issue 16: 8-16 m in 0.2-0.35 m/s).
   lost: {timeout_s: 10.0, return_range_m: 2.0, return_speed_m_s: 0.3}
@@ -121,10 +138,23 @@ controller:                # app/config/controller_yaml.hpp (data/config/control
     depth_timeout_s: 1.0
     camera_timeout_s: 1.0
     switch_timeout_s: 1.0
+    esc_timeout_s: 1.0     # every ESC reports esc.Status (10 Hz here); 0 if yours do not
     max_depth_m: 20.0
     mission_time_limit_s: 1800.0
     mission_time_action: surface
     sensor_silent_action: stop
+    # A stuck depth sensor: the reading within depth_stuck_epsilon_m for depth_stuck_s while
+    # the heave demand stays above depth_stuck_min_demand x the depth_pid limit, one way
+    # (still water at the set-point repeats values with a small demand: no trip). SAFE with
+    # sensor_silent_action, latched. 0 s: not watched.
+    depth_stuck_s: 3.0
+    depth_stuck_epsilon_m: 0.02
+    depth_stuck_min_demand: 0.5
+    # The control loop starved of CPU: this many 50 ms periods in a row without a step ->
+    # SAFE (deadline_misses; latched like a silent sensor). Meanwhile the thrusters already
+    # get zero from the CAN thread (can.thrusters.setpoint_timeout_ms, 200 ms) or, if it is
+    # starved too, stop on the ESCs' own command timeout. 0: not watched.
+    max_missed_deadlines: 5
 
 telemetry:
   path: /var/log/auv-homing/telemetry-%Y%m%d-%H%M%S.csv   # UTC start time: a restart keeps the last log
