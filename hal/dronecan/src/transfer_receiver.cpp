@@ -101,6 +101,15 @@ TransferReceiver::Session* TransferReceiver::findSession(const CanIdFields& id, 
   return s;
 }
 
+bool TransferReceiver::deliver(const CanIdFields& id, std::uint8_t priority,
+                               std::uint8_t transfer_id, std::int64_t t_ns,
+                               std::span<const std::uint8_t> payload, RxTransfer& out) {
+  out = RxTransfer{id.kind, id.data_type_id, id.source_node_id,     priority, transfer_id,
+                   t_ns,    payload,         id.destination_node_id};
+  ++counters_.transfers;
+  return true;
+}
+
 void TransferReceiver::abandon(Session& s) {
   // The rest of this transfer's frames carry the old transfer id: they are counted as stale.
   s.in_progress = false;
@@ -130,16 +139,8 @@ bool TransferReceiver::push(const CanFrame& frame, RxTransfer& out) {
 
   auto deliver_single = [&](std::uint8_t tid) {
     std::copy_n(frame.data.begin(), n, single_.begin());
-    out = RxTransfer{id.kind,
-                     id.data_type_id,
-                     id.source_node_id,
-                     id.priority,
-                     tid,
-                     t_ns,
-                     std::span<const std::uint8_t>(single_.data(), n),
-                     id.destination_node_id};
-    ++counters_.transfers;
-    return true;
+    return deliver(id, id.priority, tid, t_ns, std::span<const std::uint8_t>(single_.data(), n),
+                   out);
   };
 
   if (id.kind == TransferKind::kAnonymous) {
@@ -258,10 +259,7 @@ bool TransferReceiver::push(const CanFrame& frame, RxTransfer& out) {
   s->in_progress = false;
   s->toggle = false;
   s->transfer_id = static_cast<std::uint8_t>((tid + 1) % kTransferIdModulo);
-  out = RxTransfer{id.kind, id.data_type_id, id.source_node_id, s->priority,
-                   tid,     s->t_first_ns,   payload,           id.destination_node_id};
-  ++counters_.transfers;
-  return true;
+  return deliver(id, s->priority, tid, s->t_first_ns, payload, out);
 }
 
 }  // namespace ssl::hal::dronecan

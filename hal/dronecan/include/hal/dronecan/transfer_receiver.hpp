@@ -118,6 +118,9 @@ class TransferReceiver {
   bool lookUp(const CanIdFields& id, DataType& type);
   Session* findSession(const CanIdFields& id, std::int64_t t_ns);
   void abandon(Session& s);
+  // The one place a completed transfer is described and counted.
+  bool deliver(const CanIdFields& id, std::uint8_t priority, std::uint8_t transfer_id,
+               std::int64_t t_ns, std::span<const std::uint8_t> payload, RxTransfer& out);
 
   std::int64_t tid_timeout_ns_;
   std::array<DataType, kMaxTypes> types_{};
