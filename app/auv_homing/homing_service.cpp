@@ -354,6 +354,13 @@ void HomingService::canStep(std::int64_t now_ns) {
     kill_->poll(now_ns);
     sensors_.kill_switch = kill_->killed();
     sensors_.kill_switch_t_ns = now_ns;
+    // The kill switch stops the thrusters from this thread, in this period: waiting for the
+    // controller's next step (20 Hz) and its kill demand made the edge-to-zero-command time
+    // 20 ms of debounce plus up to a control period (70 ms measured in the VM, issue 18).
+    if (sensors_.kill_switch && thrusters_->armed()) {
+      thrusters_->disarm(now_ns);
+      ++stats_.kills_by_can_thread;
+    }
   }
   if (leak_) {
     leak_->poll(now_ns);
@@ -375,7 +382,8 @@ void HomingService::canStep(std::int64_t now_ns) {
 
   if (demand_.update().is_new) {
     const ThrusterDemand& d = demand_.read();
-    if (d.kill) {
+    // A demand the controller made before it saw the kill switch must not re-arm them.
+    if (d.kill || sensors_.kill_switch) {
       if (thrusters_->armed()) thrusters_->disarm(now_ns);
     } else {
       if (!thrusters_->armed()) thrusters_->arm();

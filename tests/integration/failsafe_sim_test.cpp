@@ -226,6 +226,13 @@ TEST_F(FailsafeSim, KillSwitchMidDockingStopsTheThrustersAtOnce) {
   EXPECT_FALSE(everIn(HomingState::kDocked, 0.0, kFaultS)) << "docked before the kill: no test";
   const double t = expectSafeStop(control::kReasonKillSwitch, 0.0, 14.0, 0.06);
   EXPECT_GT(t, 0.0);
+  // The CAN thread zeroes them in its own period, not at the controller's next step (up to
+  // 50 ms later): the ESCs apply zero within a few CAN periods of the edge.
+  EXPECT_GT(escMaxTicks(kFaultS - 0.5, kFaultS), 0.0) << "not thrusting before the kill";
+  const double zero_s = escZeroFrom(kFaultS, 14.0);
+  ASSERT_GE(zero_s, kFaultS);
+  std::printf("kill switch edge -> ESCs at zero after %.1f ms\n", 1e3 * (zero_s - kFaultS));
+  EXPECT_LE(zero_s - kFaultS, 0.01);  // the mock line has no debounce; CAN runs at 1 kHz
   EXPECT_FALSE(everIn(HomingState::kHome, kFaultS + 0.06, 14.0)) << "the kill did not latch";
   EXPECT_FALSE(service_->thrusters().armed());
 }

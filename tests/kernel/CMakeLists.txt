@@ -31,15 +31,20 @@ add_custom_target(ssl_tests_kernel)
 add_library(ssl_kernel_test_main STATIC kernel_test_main.cpp)
 target_link_libraries(ssl_kernel_test_main PUBLIC GTest::gtest PRIVATE ssl::warnings)
 
-# ssl_add_kernel_test(NAME SOURCES a.cpp LIBS ssl::x): a GoogleTest binary run in the VM.
+# ssl_add_kernel_test(NAME SOURCES a.cpp LIBS ssl::x [VM_TIMEOUT S]): a GoogleTest binary run
+# in the VM, which is stopped after VM_TIMEOUT seconds (default 300, run-in-vm.sh's).
 function(ssl_add_kernel_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "VM_TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_VM_TIMEOUT)
+    set(T_VM_TIMEOUT 300)
+  endif()
   add_executable(${name} ${T_SOURCES})
   add_dependencies(ssl_tests_kernel ${name})
   target_link_libraries(${name} PRIVATE ${T_LIBS} ssl_kernel_test_main ssl_test_support ssl::warnings)
   target_compile_definitions(${name} PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME kernel.${name}
-    COMMAND ${SSL_VM_DIR}/run-in-vm.sh --arch ${SSL_VM_ARCH} --share ${PROJECT_BINARY_DIR} --
+    COMMAND ${SSL_VM_DIR}/run-in-vm.sh --arch ${SSL_VM_ARCH} --share ${PROJECT_BINARY_DIR}
+      --timeout ${T_VM_TIMEOUT} --
       $<TARGET_FILE:${name}> --gtest_output=xml:${CMAKE_CURRENT_BINARY_DIR}/${name}.xml)
   set_tests_properties(kernel.${name} PROPERTIES
     LABELS kernel SKIP_RETURN_CODE 77 FIXTURES_REQUIRED ssl_vm TIMEOUT 600)
@@ -70,3 +75,21 @@ pkg_check_modules(TURBOJPEG_KTEST REQUIRED IMPORTED_TARGET libturbojpeg)
 ssl_add_kernel_test(ssl_v4l2_loopback_kernel_test
   SOURCES v4l2_loopback_kernel_test.cpp
   LIBS ssl::v4l2 PkgConfig::TURBOJPEG_KTEST)
+
+# The production binary in the loop (issue 18): auv-homing (hal: linux) against sim-bridge on
+# v4l2loopback, vcan0 and gpio-sim. amd64 guest only: under the arm64 guest's TCG the world
+# and the service cannot keep real time (docs/measurements.md, "The production binary in the
+# loop"). Two emulated CPUs (the bridge and the service run side by side), and a longer
+# timeout: its seven runs take about 4 min of simulated (= wall) time; alone (RUN_SERIAL), as
+# another guest beside it would take the CPU the world needs to keep real time.
+if(SSL_VM_ARCH STREQUAL "amd64")
+  ssl_add_kernel_test(ssl_closed_loop_kernel_test
+    SOURCES closed_loop_kernel_test.cpp
+    LIBS ssl::base
+    VM_TIMEOUT 800)
+  add_dependencies(ssl_closed_loop_kernel_test sim-bridge auv-homing)
+  target_compile_definitions(ssl_closed_loop_kernel_test PRIVATE
+    SSL_SIM_BRIDGE="$<TARGET_FILE:sim-bridge>" SSL_AUV_HOMING="$<TARGET_FILE:auv-homing>")
+  set_tests_properties(kernel.ssl_closed_loop_kernel_test PROPERTIES
+    TIMEOUT 900 ENVIRONMENT "SSL_VM_SMP=2" RUN_SERIAL TRUE)
+endif()

@@ -17,6 +17,7 @@
 
 #include "drivers/unique_fd.hpp"
 #include "drivers/v4l2_camera.hpp"
+#include "drivers/v4l2_output.hpp"
 #include "vm_env.hpp"
 
 namespace ssl::drivers {
@@ -176,6 +177,41 @@ TEST(V4l2Loopback, ShortRawFramesAreDroppedAndCounted) {
   producer.send(grey);
   ASSERT_EQ(cam.value()->acquire(2'000'000'000, f), IoResult::kOk);
   cam.value()->release(f);
+}
+
+// V4l2Output (sim-bridge's camera side) writes what V4l2Camera reads, bit for bit, from a view
+// with a row stride wider than the frame (repacked), and refuses a frame of the wrong size.
+TEST(V4l2Loopback, V4l2OutputFramesAreCapturedAsWritten) {
+  const auto nodes = loopbackNodes();
+  ASSERT_EQ(nodes.size(), 2u);
+  auto out = V4l2Output::open({nodes[1], kW, kH, 20.0});
+  ASSERT_TRUE(out.ok()) << out.error().message;
+  constexpr int kStride = kW + 64;
+  std::vector<std::uint8_t> padded(static_cast<std::size_t>(kStride * kH), 255);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) padded[static_cast<std::size_t>(y * kStride + x)] = sceneLuma(x, y, 1);
+  }
+  const ImageView<const std::uint8_t> view{padded.data(), kW, kH, kStride};
+  ASSERT_TRUE(out.value()->write(view).ok());
+  V4l2CameraConfig c;
+  c.device_path = nodes[1];
+  c.pixel_formats = {V4L2_PIX_FMT_GREY};
+  auto cam = V4l2Camera::create(c);
+  ASSERT_TRUE(cam.ok()) << cam.error().message;
+  CameraFrame f;
+  ASSERT_EQ(cam.value()->acquire(2'000'000'000, f), IoResult::kOk);
+  EXPECT_EQ(meanAbsError(f.image, 1), 0.0);
+  cam.value()->release(f);
+  ASSERT_TRUE(out.value()->write(view).ok());
+  ASSERT_EQ(cam.value()->acquire(2'000'000'000, f), IoResult::kOk);
+  EXPECT_EQ(meanAbsError(f.image, 1), 0.0);
+  cam.value()->release(f);
+  EXPECT_EQ(out.value()->counters().frames, 2u);
+
+  const Status wrong = out.value()->write(ImageView<const std::uint8_t>{padded.data(), kW / 2, kH, kStride});
+  ASSERT_FALSE(wrong.ok());
+  EXPECT_NE(wrong.error().message.find(nodes[1]), std::string::npos) << wrong.error().message;
+  EXPECT_EQ(out.value()->counters().write_errors, 1u);
 }
 
 }  // namespace

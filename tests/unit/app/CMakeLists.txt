@@ -86,3 +86,8 @@ ssl_add_test(ssl_sim_pacer_test
   SOURCES real_time_pacer_test.cpp
   LIBS ssl::sim_io
   LABELS unit)
+
+ssl_add_test(ssl_sim_bridge_test
+  SOURCES sim_bridge_test.cpp
+  LIBS ssl_sim_bridge_support
+  LABELS unit)

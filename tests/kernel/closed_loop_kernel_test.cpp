@@ -1,0 +1,494 @@
+// The production binary in the loop (issue 18): auv-homing with hal: linux, unmodified, against
+// sim-bridge on the VM's v4l2loopback, vcan0 and gpio-sim. Each test is one run of both
+// programs; the bridge's ground truth and event log are what is judged.
+//
+// The VM's camera is half the vehicle's (320x240, focal length 250 px) at 5 fps with no
+// supersampling, and the detector runs int16: under qemu's TCG (no KVM here) one emulated
+// 640x480 frame cost 220 ms of int16 detection and 800 ms of float, so the full-size camera
+// could not keep the world at real time (the real-time factor stays 1: see sim-bridge's
+// main.cpp for what a slower world would distort).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "vm_env.hpp"
+
+extern char** environ;
+
+namespace ssl::kernel_test {
+namespace {
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 240;
+constexpr double kFocalPx = 250.0;
+constexpr double kFps = 5.0;
+
+struct TruthRow {
+  double t_s = 0.0;
+  double wall_s = 0.0;
+  std::string state;
+  double z_m = 0.0;
+  double range_m = 0.0;
+  double bearing_deg = 0.0;
+  double nose_m = 0.0;
+  double compression_m = 0.0;
+  double into_board_m_s = 0.0;
+  double thrust = 0.0;
+};
+
+struct LogLine {
+  double t_s = 0.0;
+  double wall_s = 0.0;
+  std::string what;
+  std::string rest;
+};
+
+struct LoopRun {
+  std::vector<TruthRow> truth;
+  std::vector<LogLine> log;
+  std::string service_output;
+  int bridge_status = -1;
+  int service_status = -1;
+
+  [[nodiscard]] std::vector<const LogLine*> lines(const std::string& what) const {
+    std::vector<const LogLine*> out;
+    for (const LogLine& l : log) {
+      if (l.what == what) out.push_back(&l);
+    }
+    return out;
+  }
+  // The number after `key` in a log line's details ("after_fault_ms 12.3"), NaN if absent.
+  static double field(const LogLine& l, const std::string& key) {
+    std::istringstream in(l.rest);
+    std::string w;
+    while (in >> w) {
+      if (w == key && in >> w) return std::strtod(w.c_str(), nullptr);
+    }
+    return std::nan("");
+  }
+  [[nodiscard]] std::string describe() const {
+    std::string s = "bridge log:\n";
+    for (const LogLine& l : log) {
+      s += "  " + std::to_string(l.t_s) + " " + l.what + " " + l.rest + "\n";
+    }
+    return s + "service:\n" + service_output;
+  }
+};
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool writeFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  return static_cast<bool>(out);
+}
+
+std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+    s.replace(at, from.size(), to);
+  }
+  return s;
+}
+
+// The VM camera's calibration, ROS camera_info.
+std::string cameraInfo() {
+  const double cx = kWidth / 2.0 - 0.5;
+  const double cy = kHeight / 2.0 - 0.5;
+  char b[1024];
+  (void)std::snprintf(
+      b, sizeof b,
+      "image_width: %d\nimage_height: %d\ncamera_name: vm-half\n"
+      "camera_matrix: {rows: 3, cols: 3, data: [%.1f, 0.0, %.1f, 0.0, %.1f, %.1f, 0.0, 0.0, 1.0]}\n"
+      "distortion_model: plumb_bob\n"
+      "distortion_coefficients: {rows: 1, cols: 5, data: [0.0, 0.0, 0.0, 0.0, 0.0]}\n"
+      "rectification_matrix: {rows: 3, cols: 3, data: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, "
+      "1.0]}\n"
+      "projection_matrix: {rows: 3, cols: 4, data: [%.1f, 0.0, %.1f, 0.0, 0.0, %.1f, %.1f, 0.0, "
+      "0.0, 0.0, 1.0, 0.0]}\n",
+      kWidth, kHeight, kFocalPx, cx, kFocalPx, cy, kFocalPx, cx, kFocalPx, cy);
+  return b;
+}
+
+pid_t spawn(const std::vector<std::string>& argv, const std::string& output) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+// Waits for `pid` at most timeout_s; SIGKILL after that. Returns the wait status.
+int waitFor(pid_t pid, double timeout_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  int status = 0;
+  while (std::chrono::steady_clock::now() < end) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return status;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+struct RunSpec {
+  std::string world;        // relative to the source tree
+  double standoff_m = 2.0;
+  double duration_s = 30.0;
+  std::vector<std::string> events;  // "T:ACTION"
+  double sigkill_service_at_s = -1.0;  // wall seconds after the start
+};
+
+class ClosedLoop : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/ssl-closed-loop.XXXXXX";
+    ASSERT_NE(mkdtemp(tmpl), nullptr);
+    dir_ = tmpl;
+    umask(022);
+  }
+  void TearDown() override {
+    if (!HasFailure()) (void)shell("rm -rf '" + dir_ + "'");
+  }
+
+  LoopRun run(const RunSpec& spec) {
+    LoopRun r;
+    const std::string src = SSL_SOURCE_DIR;
+    EXPECT_TRUE(writeFile(dir_ + "/camera.yaml", cameraInfo()));
+    std::string cfg = readAll(src + "/tests/kernel/closed_loop/auv-homing-vm.yaml.in");
+    EXPECT_FALSE(cfg.empty());
+    const std::string loopback = vmEnv("SSL_VM_LOOPBACK");
+    const std::string video = loopback.substr(loopback.find(',') + 1);  // the second node
+    cfg = replaceAll(cfg, "@VIDEO@", video);
+    cfg = replaceAll(cfg, "@WIDTH@", std::to_string(kWidth));
+    cfg = replaceAll(cfg, "@HEIGHT@", std::to_string(kHeight));
+    cfg = replaceAll(cfg, "@FPS@", std::to_string(static_cast<int>(kFps)));
+    cfg = replaceAll(cfg, "@CALIBRATION@", dir_ + "/camera.yaml");
+    cfg = replaceAll(cfg, "@CAN@", vmEnv("SSL_VM_CAN"));
+    cfg = replaceAll(cfg, "@GPIOCHIP@", vmEnv("SSL_VM_GPIOCHIP"));
+    cfg = replaceAll(cfg, "@STANDOFF@", std::to_string(spec.standoff_m));
+    cfg = replaceAll(cfg, "@TELEMETRY@", dir_ + "/telemetry.csv");
+    EXPECT_TRUE(writeFile(dir_ + "/auv-homing.yaml", cfg));
+
+    std::vector<std::string> bridge = {SSL_SIM_BRIDGE,
+                                       "--world",
+                                       src + "/" + spec.world,
+                                       "--vehicle",
+                                       src + "/sim/config/starbug.yaml",
+                                       "--video",
+                                       video,
+                                       "--can",
+                                       vmEnv("SSL_VM_CAN"),
+                                       "--camera-scale",
+                                       "0.5",
+                                       "--fps",
+                                       std::to_string(kFps),
+                                       "--supersample",
+                                       "1",
+                                       "--gpio-sim",
+                                       vmEnv("SSL_VM_GPIO_SIM_SYSFS"),
+                                       "--duration",
+                                       std::to_string(spec.duration_s),
+                                       "--truth",
+                                       dir_ + "/truth.csv",
+                                       "--log",
+                                       dir_ + "/bridge.log"};
+    for (const std::string& e : spec.events) {
+      bridge.push_back("--event");
+      bridge.push_back(e);
+    }
+    const pid_t b = spawn(bridge, dir_ + "/bridge.out");
+    EXPECT_GT(b, 0);
+    // The bridge opens the output node first: v4l2loopback offers a reader no format until
+    // a writer has set one (and forgets it when the writer closes). Its log's first line
+    // comes once its devices are open.
+    const auto open_by = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (readAll(dir_ + "/bridge.log").find(" start ") == std::string::npos &&
+           std::chrono::steady_clock::now() < open_by) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    const pid_t s = spawn({SSL_AUV_HOMING, "--config", dir_ + "/auv-homing.yaml"},
+                          dir_ + "/service.out");
+    EXPECT_GT(s, 0);
+    if (spec.sigkill_service_at_s > 0.0) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(spec.sigkill_service_at_s));
+      kill(s, SIGKILL);
+    }
+    r.bridge_status = waitFor(b, spec.duration_s * 3.0 + 30.0);
+    kill(s, SIGTERM);
+    r.service_status = waitFor(s, 10.0);
+    r.service_output = readAll(dir_ + "/service.out") + readAll(dir_ + "/bridge.out");
+    parseLog(readAll(dir_ + "/bridge.log"), r);
+    parseTruth(dir_ + "/truth.csv", r);
+    return r;
+  }
+
+  static void parseLog(const std::string& text, LoopRun& r) {
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream ls(line);
+      LogLine l;
+      ls >> l.t_s >> l.wall_s >> l.what;
+      std::getline(ls, l.rest);
+      if (!l.what.empty()) r.log.push_back(l);
+    }
+  }
+
+  static void parseTruth(const std::string& path, LoopRun& r) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      std::string cell;
+      while (std::getline(ss, cell, ',')) f.push_back(cell);
+      if (f.size() < 14) continue;
+      TruthRow t;
+      t.t_s = std::stod(f[0]);
+      t.wall_s = std::stod(f[1]);
+      t.state = f[2];
+      t.z_m = std::stod(f[5]);
+      t.range_m = std::stod(f[7]);
+      t.bearing_deg = std::stod(f[8]);
+      t.nose_m = std::stod(f[9]);
+      t.compression_m = std::stod(f[10]);
+      t.into_board_m_s = std::stod(f[11]);
+      t.thrust = std::stod(f[12]);
+      r.truth.push_back(t);
+    }
+  }
+
+  // The run's summary line from the bridge, for the test log.
+  static void report(const LoopRun& r) {
+    for (const LogLine* l : r.lines("summary")) std::printf("bridge: %s\n", l->rest.c_str());
+  }
+
+  std::string dir_;
+};
+
+std::optional<double> firstTimeIn(const LoopRun& r, const std::string& state, double from_s = 0.0) {
+  for (const TruthRow& t : r.truth) {
+    if (t.t_s >= from_s && t.state == state) return t.t_s;
+  }
+  return std::nullopt;
+}
+
+// The stand-off of a short experiment A: search, align, home, hold 2 m.
+TEST_F(ClosedLoop, StandOffHeldThroughTheRealInterfaces) {
+  const LoopRun r = run({"tests/kernel/closed_loop/a_standoff_vm.yaml", 2.0, 60.0, {}, -1.0});
+  report(r);
+  ASSERT_FALSE(r.truth.empty()) << r.describe();
+  const std::optional<double> home = firstTimeIn(r, "HOME");
+  ASSERT_TRUE(home.has_value()) << r.describe();
+  std::printf("first HOME at %.1f s\n", *home);
+  // The last 15 s: in HOME, 2 m +- 0.25 m, facing the target within 10 degrees.
+  int held = 0;
+  int in_home = 0;
+  double worst = 0.0;
+  for (const TruthRow& t : r.truth) {
+    if (t.t_s < 45.0) continue;
+    ++held;
+    in_home += t.state == "HOME" ? 1 : 0;
+    worst = std::max(worst, std::abs(t.range_m - 2.0));
+    EXPECT_LT(std::abs(t.bearing_deg), 10.0) << "at " << t.t_s << " s";
+  }
+  std::printf("last 15 s: %d of %d samples in HOME, worst stand-off error %.3f m\n", in_home, held,
+              worst);
+  EXPECT_GT(held, 250);
+  EXPECT_EQ(in_home, held) << r.describe();
+  EXPECT_LT(worst, 0.25) << r.describe();
+  EXPECT_TRUE(r.lines("fault").empty());
+}
+
+// Scenario C: dock, and hold the bumper on the board for 10 s, the nose within 0.1 m.
+TEST_F(ClosedLoop, ScenarioCDocksThroughTheRealInterfaces) {
+  const LoopRun r = run({"sim/scenarios/c_dock.yaml", 0.0, 45.0, {}, -1.0});
+  report(r);
+  ASSERT_FALSE(r.truth.empty()) << r.describe();
+  const std::optional<double> docked = firstTimeIn(r, "DOCKED");
+  ASSERT_TRUE(docked.has_value()) << r.describe();
+  double touch_s = *docked;
+  for (const TruthRow& t : r.truth) {
+    if (t.compression_m > 0.0) {
+      touch_s = t.t_s;
+      break;
+    }
+  }
+  double contact_speed = 0.0;
+  int samples = 0;
+  int docked_in_contact = 0;
+  double worst_nose = 0.0;
+  for (const TruthRow& t : r.truth) {
+    if (t.t_s >= touch_s - 0.5 && t.t_s <= touch_s) {
+      contact_speed = std::max(contact_speed, t.into_board_m_s);
+    }
+    if (t.t_s < *docked || t.t_s > *docked + 10.0) continue;
+    ++samples;
+    docked_in_contact += t.state == "DOCKED" && t.compression_m > 0.0 ? 1 : 0;
+    worst_nose = std::max(worst_nose, t.nose_m);
+  }
+  std::printf(
+      "DOCKED at %.1f s; contact speed %.3f m/s; %d of %d samples docked in contact; worst nose "
+      "offset %.3f m\n",
+      *docked, contact_speed, docked_in_contact, samples, worst_nose);
+  EXPECT_LE(contact_speed, 0.3);
+  EXPECT_GT(samples, 150) << "the run ended less than 10 s after docking";
+  EXPECT_EQ(docked_in_contact, samples) << r.describe();
+  EXPECT_LE(worst_nose, 0.1);
+}
+
+// The faults start while the vehicle holds its stand-off (HOME from about 10 s).
+constexpr double kFaultAt = 14.0;
+
+bool homeBefore(const LoopRun& r, double t_s) {
+  const std::optional<double> home = firstTimeIn(r, "HOME");
+  return home && *home < t_s;
+}
+
+// Kill switch edge on gpio-sim -> a zero RawCommand on vcan0 within 50 ms, and SAFE.
+TEST_F(ClosedLoop, KillSwitchZeroesTheThrustersWithin50ms) {
+  const LoopRun r = run({"sim/scenarios/c_dock.yaml", 2.0, 20.0,
+                     {std::to_string(kFaultAt) + ":kill"}, -1.0});
+  report(r);
+  ASSERT_TRUE(homeBefore(r, kFaultAt)) << r.describe();
+  const auto zero = r.lines("zero_command");
+  ASSERT_EQ(zero.size(), 1U) << r.describe();
+  const double ms = LoopRun::field(*zero[0], "after_fault_ms");
+  std::printf("kill switch -> zero RawCommand: %.1f ms\n", ms);
+  EXPECT_LT(ms, 50.0);
+  // It was thrusting before, and is not after.
+  double before = 0.0;
+  double after = 0.0;
+  for (const TruthRow& t : r.truth) {
+    if (t.t_s > kFaultAt - 2.0 && t.t_s < kFaultAt) before = std::max(before, t.thrust);
+    if (t.t_s > kFaultAt + 0.2) after = std::max(after, t.thrust);
+  }
+  EXPECT_GT(before, 0.0);
+  EXPECT_EQ(after, 0.0);
+  bool safe = false;
+  for (const LogLine* l : r.lines("state")) {
+    if (l->rest.find("-> SAFE (kill_switch)") != std::string::npos) {
+      safe = true;
+      std::printf("SAFE heard %.1f ms after the edge\n", LoopRun::field(*l, "after_fault_ms"));
+    }
+  }
+  EXPECT_TRUE(safe) << r.describe();
+}
+
+// Leak line -> SAFE and surfacing.
+TEST_F(ClosedLoop, LeakSurfaces) {
+  const LoopRun r = run({"sim/scenarios/c_dock.yaml", 2.0, 24.0,
+                     {std::to_string(kFaultAt) + ":leak"}, -1.0});
+  report(r);
+  ASSERT_TRUE(homeBefore(r, kFaultAt)) << r.describe();
+  bool safe = false;
+  for (const LogLine* l : r.lines("state")) {
+    if (l->rest.find("-> SAFE (leak)") != std::string::npos) {
+      safe = true;
+      std::printf("SAFE (leak) heard %.1f ms after the edge\n", LoopRun::field(*l, "after_fault_ms"));
+    }
+  }
+  EXPECT_TRUE(safe) << r.describe();
+  double z_at_fault = 0.0;
+  double z_end = 0.0;
+  for (const TruthRow& t : r.truth) {
+    if (t.t_s <= kFaultAt) z_at_fault = t.z_m;
+    z_end = t.z_m;
+  }
+  std::printf("depth %.2f m at the leak, %.2f m 10 s later\n", z_at_fault, z_end);
+  EXPECT_LT(z_end, z_at_fault - 0.3) << "not surfacing";
+}
+
+// The camera's frames stop -> SAFE within the camera timeout; they return -> it recovers.
+TEST_F(ClosedLoop, CameraLossIsSafeAndRecovers) {
+  const LoopRun r = run({"sim/scenarios/c_dock.yaml", 2.0, 34.0,
+                     {std::to_string(kFaultAt) + ":camera_stop",
+                      std::to_string(kFaultAt + 6.0) + ":camera_start"},
+                     -1.0});
+  report(r);
+  ASSERT_TRUE(homeBefore(r, kFaultAt)) << r.describe();
+  std::optional<double> safe_s;
+  for (const LogLine* l : r.lines("state")) {
+    if (!safe_s && l->t_s > kFaultAt && l->rest.find("-> SAFE (camera") != std::string::npos) {
+      safe_s = l->t_s;
+    }
+  }
+  ASSERT_TRUE(safe_s.has_value()) << r.describe();
+  std::printf("camera stopped -> SAFE after %.2f s\n", *safe_s - kFaultAt);
+  EXPECT_LT(*safe_s - kFaultAt, 1.0 + 0.5);  // failsafe.camera_timeout_s, plus a frame or two
+  const std::optional<double> home_again = firstTimeIn(r, "HOME", kFaultAt + 6.0);
+  ASSERT_TRUE(home_again.has_value()) << r.describe();
+  std::printf("frames back -> HOME again after %.1f s\n", *home_again - (kFaultAt + 6.0));
+}
+
+// Every simulated node goes silent (sensors, heartbeats, ESCs) -> SAFE, zero commands.
+TEST_F(ClosedLoop, SilentBusIsSafe) {
+  const LoopRun r = run({"sim/scenarios/c_dock.yaml", 2.0, 20.0,
+                     {std::to_string(kFaultAt) + ":nodes_silent"}, -1.0});
+  report(r);
+  ASSERT_TRUE(homeBefore(r, kFaultAt)) << r.describe();
+  std::optional<double> safe_ms;
+  for (const LogLine* l : r.lines("state")) {
+    if (!safe_ms && l->t_s >= kFaultAt && l->rest.find("-> SAFE") != std::string::npos) {
+      safe_ms = LoopRun::field(*l, "after_fault_ms");
+      std::printf("nodes silent -> %s after %.1f ms\n", l->rest.c_str(), *safe_ms);
+    }
+  }
+  ASSERT_TRUE(safe_ms.has_value()) << r.describe();
+  EXPECT_LT(*safe_ms, 1000.0);  // failsafe.imu_timeout_s 0.5 s, plus margin
+  const auto zero = r.lines("zero_command");
+  ASSERT_FALSE(zero.empty()) << r.describe();
+  std::printf("nodes silent -> zero RawCommand after %.1f ms\n",
+              LoopRun::field(*zero[0], "after_fault_ms"));
+}
+
+// The service killed with SIGKILL -> the ESCs' own command timeout zeroes the thrust.
+TEST_F(ClosedLoop, SigkilledServiceLeavesTheEscsToTimeOut) {
+  const LoopRun r = run({"sim/scenarios/c_dock.yaml", 2.0, 20.0, {}, kFaultAt});
+  report(r);
+  ASSERT_TRUE(homeBefore(r, kFaultAt - 1.0)) << r.describe();
+  EXPECT_TRUE(WIFSIGNALED(r.service_status) && WTERMSIG(r.service_status) == SIGKILL);
+  const auto timeouts = r.lines("esc_timeout");
+  ASSERT_FALSE(timeouts.empty()) << r.describe();
+  const double ms = LoopRun::field(*timeouts[0], "after_last_command_ms");
+  std::printf("service killed -> ESCs stopped %.1f ms after its last RawCommand\n", ms);
+  // sim/hal SimNodesConfig::esc_command_timeout_ns, 500 ms, and one 2 ms slice of the bridge.
+  EXPECT_GE(ms, 450.0);
+  EXPECT_LT(ms, 700.0);
+  double after = 1.0;
+  for (const TruthRow& t : r.truth) {
+    if (t.t_s > timeouts[0]->t_s + 0.1) after = std::max(after == 1.0 ? 0.0 : after, t.thrust);
+  }
+  EXPECT_EQ(after, 0.0);
+}
+
+}  // namespace
+}  // namespace ssl::kernel_test
