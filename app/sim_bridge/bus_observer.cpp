@@ -39,7 +39,8 @@ bool BusObserver::push(const hal::CanFrame& frame) {
   last_change_.text = std::string(text.substr(kPrefix.size()));
   // "A -> B" or "A -> SAFE (reason)": the word after the arrow.
   const std::size_t arrow = last_change_.text.find("-> ");
-  std::string to = arrow == std::string::npos ? last_change_.text : last_change_.text.substr(arrow + 3);
+  std::string to =
+      arrow == std::string::npos ? last_change_.text : last_change_.text.substr(arrow + 3);
   to = to.substr(0, to.find(' '));
   last_change_.to = to;
   return true;

@@ -88,8 +88,17 @@ if(SSL_VM_ARCH STREQUAL "amd64")
     LIBS ssl::base
     VM_TIMEOUT 800)
   add_dependencies(ssl_closed_loop_kernel_test sim-bridge auv-homing)
+  set(SSL_CLOSED_LOOP_RECORD ${CMAKE_CURRENT_BINARY_DIR}/closed_loop_record)
   target_compile_definitions(ssl_closed_loop_kernel_test PRIVATE
-    SSL_SIM_BRIDGE="$<TARGET_FILE:sim-bridge>" SSL_AUV_HOMING="$<TARGET_FILE:auv-homing>")
+    SSL_SIM_BRIDGE="$<TARGET_FILE:sim-bridge>" SSL_AUV_HOMING="$<TARGET_FILE:auv-homing>"
+    SSL_CLOSED_LOOP_RECORD_DIR="${SSL_CLOSED_LOOP_RECORD}")
   set_tests_properties(kernel.ssl_closed_loop_kernel_test PROPERTIES
-    TIMEOUT 900 ENVIRONMENT "SSL_VM_SMP=2" RUN_SERIAL TRUE)
+    TIMEOUT 900 ENVIRONMENT "SSL_VM_SMP=2" RUN_SERIAL TRUE
+    FIXTURES_SETUP ssl_closed_loop_record)
+  # The record/replay round trip: the stand-off run's recording, replayed on the host.
+  add_test(NAME kernel.closed_loop_replay
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/replay_check.sh $<TARGET_FILE:auv-homing>
+      ${SSL_CLOSED_LOOP_RECORD})
+  set_tests_properties(kernel.closed_loop_replay PROPERTIES
+    LABELS kernel SKIP_RETURN_CODE 77 FIXTURES_REQUIRED ssl_closed_loop_record TIMEOUT 300)
 endif()

@@ -189,7 +189,8 @@ TEST(V4l2Loopback, V4l2OutputFramesAreCapturedAsWritten) {
   constexpr int kStride = kW + 64;
   std::vector<std::uint8_t> padded(static_cast<std::size_t>(kStride * kH), 255);
   for (int y = 0; y < kH; ++y) {
-    for (int x = 0; x < kW; ++x) padded[static_cast<std::size_t>(y * kStride + x)] = sceneLuma(x, y, 1);
+    for (int x = 0; x < kW; ++x)
+      padded[static_cast<std::size_t>(y * kStride + x)] = sceneLuma(x, y, 1);
   }
   const ImageView<const std::uint8_t> view{padded.data(), kW, kH, kStride};
   ASSERT_TRUE(out.value()->write(view).ok());
@@ -208,7 +209,8 @@ TEST(V4l2Loopback, V4l2OutputFramesAreCapturedAsWritten) {
   cam.value()->release(f);
   EXPECT_EQ(out.value()->counters().frames, 2u);
 
-  const Status wrong = out.value()->write(ImageView<const std::uint8_t>{padded.data(), kW / 2, kH, kStride});
+  const Status wrong =
+      out.value()->write(ImageView<const std::uint8_t>{padded.data(), kW / 2, kH, kStride});
   ASSERT_FALSE(wrong.ok());
   EXPECT_NE(wrong.error().message.find(nodes[1]), std::string::npos) << wrong.error().message;
   EXPECT_EQ(out.value()->counters().write_errors, 1u);

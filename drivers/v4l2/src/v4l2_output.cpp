@@ -61,9 +61,9 @@ Result<std::unique_ptr<V4l2Output>> V4l2Output::open(const V4l2OutputConfig& con
 Status V4l2Output::write(ImageView<const std::uint8_t> frame) {
   if (frame.width != config_.width || frame.height != config_.height) {
     ++counters_.write_errors;
-    return Error{"video output " + config_.device + ": frame " + std::to_string(frame.width) +
-                 "x" + std::to_string(frame.height) + ", the format is " +
-                 std::to_string(config_.width) + "x" + std::to_string(config_.height)};
+    return Error{"video output " + config_.device + ": frame " + std::to_string(frame.width) + "x" +
+                 std::to_string(frame.height) + ", the format is " + std::to_string(config_.width) +
+                 "x" + std::to_string(config_.height)};
   }
   const std::uint8_t* bytes = frame.data;
   const auto row = static_cast<std::size_t>(config_.width);
@@ -79,8 +79,8 @@ Status V4l2Output::write(ImageView<const std::uint8_t> frame) {
     ++counters_.write_errors;
     counters_.last_errno = n < 0 ? errno : 0;
     return Error{"video output " + config_.device + ": write: " +
-                 (n < 0 ? errnoText(errno) : "wrote " + std::to_string(n) + " of " +
-                                                 std::to_string(size) + " bytes")};
+                 (n < 0 ? errnoText(errno)
+                        : "wrote " + std::to_string(n) + " of " + std::to_string(size) + " bytes")};
   }
   ++counters_.frames;
   return {};

@@ -1,8 +1,10 @@
 # Scenario A, the VM's short version (tests/kernel/closed_loop_kernel_test.cpp): the vehicle
-# 3.5 m from the target, facing away, so the service searches (a half turn at 0.2 rad/s),
+# 2.5 m from the target, facing away, so the service searches (a half turn at 0.2 rad/s),
 # aligns, homes and holds the 2 m stand-off, all through sim-bridge and the real interfaces.
 # a_standoff_short.yaml starts 9 m away: the VM's half-resolution camera (320x240, 250 px
-# focal length) finds the target to about 4.1 m (from 4.5 m it searched for 60 s unseen).
+# focal length) finds the target to about 4.1-4.3 m, and the spin drifts the vehicle about 1 m
+# back (from 3.5 m it saw the target at 4.25 m, lost it and searched again in one run of three;
+# from 4.5 m it never saw it in 60 s).
 # World frame NED (x north, y east, z down, origin at the surface). A target with heading h
 # shows its printed face to a vehicle with the same heading in front of it.
 # Loaded by ssl::sim_io::loadWorldYaml (app/sim_io/sim_yaml.hpp).
@@ -20,7 +22,7 @@ current:
   gust_period_s: 8.0
 
 start:
-  position_m: [6.0, 0.3, 1.0]
+  position_m: [7.0, 0.3, 1.0]
   heading_deg: 180                           # facing away from the target
 
 target:

@@ -18,8 +18,8 @@ namespace {
 namespace dc = hal::dronecan;
 
 ParseOutcome parse(std::vector<std::string_view> extra) {
-  std::vector<std::string_view> a = {"--world", "w.yaml", "--vehicle", "v.yaml",
-                                     "--video", "/dev/video11", "--can", "vcan0"};
+  std::vector<std::string_view> a = {"--world", "w.yaml",       "--vehicle", "v.yaml",
+                                     "--video", "/dev/video11", "--can",     "vcan0"};
   a.insert(a.end(), extra.begin(), extra.end());
   return parseBridgeOptions(a);
 }
@@ -34,8 +34,8 @@ TEST(SimBridgeOptions, TheRequiredOnesAndTheDefaults) {
   EXPECT_FALSE(p.options->fps.has_value());
   EXPECT_TRUE(p.options->events.empty());
 
-  const std::vector<std::string_view> missing = {"--world", "w.yaml", "--vehicle", "v.yaml",
-                                                 "--video", "/dev/video11"};
+  const std::vector<std::string_view> missing = {"--world", "w.yaml",  "--vehicle",
+                                                 "v.yaml",  "--video", "/dev/video11"};
   const ParseOutcome m = parseBridgeOptions(missing);
   EXPECT_FALSE(m.options.has_value());
   EXPECT_EQ(m.message, "--can is required");
@@ -57,7 +57,8 @@ TEST(SimBridgeOptions, EventsAreSortedAndCheckedByName) {
     EXPECT_STREQ(actionName(*a), name);
   }
 
-  EXPECT_EQ(parse({"--event", "3:explode"}).message, "--event '3:explode': unknown action (see --help)");
+  EXPECT_EQ(parse({"--event", "3:explode"}).message,
+            "--event '3:explode': unknown action (see --help)");
   EXPECT_EQ(parse({"--event", "kill"}).message, "--event 'kill': not T:ACTION");
   EXPECT_EQ(parse({"--event", "-1:kill"}).message,
             "--event '-1:kill': the time is not a number >= 0");
@@ -87,9 +88,9 @@ bool pushMessage(BusObserver& o, const Msg& m, std::uint8_t node, std::uint8_t t
   std::array<std::uint8_t, 256> buf{};
   const std::size_t n = m.encode(buf);
   std::array<hal::CanFrame, 40> frames{};
-  const std::size_t k = dc::encodeTransfer({16, Msg::kType.id, Msg::kType.signature, node, tid},
-                                           std::span<const std::uint8_t>(buf.data(), n), frames,
-                                           t_ns);
+  const std::size_t k =
+      dc::encodeTransfer({16, Msg::kType.id, Msg::kType.signature, node, tid},
+                         std::span<const std::uint8_t>(buf.data(), n), frames, t_ns);
   EXPECT_GT(k, 0U);
   bool completed = false;
   for (std::size_t i = 0; i < k; ++i) completed = o.push(frames[i]) || completed;
