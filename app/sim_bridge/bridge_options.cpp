@@ -15,7 +15,7 @@ constexpr std::string_view kUsage =
                   [--duration S] [--rtf F] [--camera-scale F] [--fps F] [--supersample N]
                   [--gpio-sim DIR [--kill-line N] [--leak-line N] [--lights-line N]]
                   [--event T:ACTION]... [--truth CSV] [--truth-period S] [--log FILE]
-                  [--rt-priority P] [--quiet] [--help]
+                  [--quiet] [--help]
 
 The simulator on the vehicle's real interfaces, for auv-homing with hal: linux: it runs the
 world and writes its camera frames into a v4l2loopback device (GREY), plays the vehicle's
@@ -38,8 +38,6 @@ switch and the leak sensor and reads the lights line.
                     nodes_silent, nodes_resume (repeatable)
   --truth CSV       ground truth every --truth-period S (default 0.05)
   --log FILE        the event log (default: standard output)
-  --rt-priority P   SCHED_FIFO priority P (1..99) for the world's thread (not the renderer):
-                    the world and its nodes keep time when they share the CPU with the service
   --quiet           no progress lines
 )";
 
@@ -54,14 +52,14 @@ constexpr std::array<std::pair<Action, const char*>, 8> kActions{{
     {Action::kNodesResume, "nodes_resume"},
 }};
 
-constexpr std::array<cli::OptionSpec, 21> kOptions{{
+constexpr std::array<cli::OptionSpec, 20> kOptions{{
     {"--world", true},       {"--vehicle", true},      {"--video", true},
     {"--can", true},         {"--seed", true},         {"--duration", true},
     {"--rtf", true},         {"--camera-scale", true}, {"--fps", true},
     {"--supersample", true}, {"--gpio-sim", true},     {"--kill-line", true},
     {"--leak-line", true},   {"--lights-line", true},  {"--event", true},
     {"--truth", true},       {"--truth-period", true}, {"--log", true},
-    {"--rt-priority", true}, {"--quiet", false},       {"--help", false},
+    {"--quiet", false},      {"--help", false},
 }};
 
 std::string bad(std::string_view option, const std::string& value, std::string_view why) {
@@ -144,10 +142,6 @@ ParseOutcome parseBridgeOptions(std::span<const std::string_view> args) {
       const std::optional<int> n = cli::parseInt(v);
       if (!n || *n < 1 || *n > 8) return bad(a, v, "not 1..8");
       o.supersample = *n;
-    } else if (a == "--rt-priority") {
-      const std::optional<int> n = cli::parseInt(v);
-      if (!n || *n < 1 || *n > 99) return bad(a, v, "not a SCHED_FIFO priority (1..99)");
-      o.rt_priority = *n;
     } else if (a == "--kill-line") {
       return line(a, v, o.kill_line);
     } else if (a == "--leak-line") {
@@ -192,8 +186,8 @@ ParseOutcome parseBridgeOptions(std::span<const std::string_view> args) {
     }
   }
   const bool uses_gpio = std::any_of(o.events.begin(), o.events.end(), [](const Event& e) {
-    return e.action == Action::kKill || e.action == Action::kUnkill || e.action == Action::kLeak ||
-           e.action == Action::kDry;
+    return e.action == Action::kKill || e.action == Action::kUnkill ||
+           e.action == Action::kLeak || e.action == Action::kDry;
   });
   if (uses_gpio && o.gpio_sim.empty()) {
     out.message = "a kill or leak --event needs --gpio-sim";

@@ -14,14 +14,14 @@ namespace ssl::sim_bridge {
 
 // What a scheduled event does (--event T:ACTION).
 enum class Action : std::uint8_t {
-  kKill,         // the kill switch line goes active (gpio-sim pull-up)
-  kUnkill,       // and back
-  kLeak,         // the leak line goes active
-  kDry,          // and back
-  kCameraStop,   // no more frames are written (the camera's cable is pulled)
-  kCameraStart,  // frames again
-  kNodesSilent,  // every simulated node stops: no sensor data, no heartbeats, ESCs deaf
-  kNodesResume,  // and back
+  kKill,          // the kill switch line goes active (gpio-sim pull-up)
+  kUnkill,        // and back
+  kLeak,          // the leak line goes active
+  kDry,           // and back
+  kCameraStop,    // no more frames are written (the camera's cable is pulled)
+  kCameraStart,   // frames again
+  kNodesSilent,   // every simulated node stops: no sensor data, no heartbeats, ESCs deaf
+  kNodesResume,   // and back
 };
 
 struct Event {
@@ -46,19 +46,16 @@ struct BridgeOptions {
   double camera_scale = 1.0;
   std::optional<double> fps;
   std::optional<int> supersample;
-  std::string video;     // the v4l2loopback node written to ("/dev/video11")
-  std::string can;       // the SocketCAN interface of the vehicle's bus ("vcan0")
-  std::string gpio_sim;  // /sys/devices/platform/gpio-sim.0/gpiochipN ("": no GPIO)
-  int kill_line = 0;     // gpio-sim offsets
+  std::string video;          // the v4l2loopback node written to ("/dev/video11")
+  std::string can;            // the SocketCAN interface of the vehicle's bus ("vcan0")
+  std::string gpio_sim;       // /sys/devices/platform/gpio-sim.0/gpiochipN ("": no GPIO)
+  int kill_line = 0;          // gpio-sim offsets
   int leak_line = 1;
   int lights_line = 2;
   std::vector<Event> events;  // in time order
   std::string truth;          // ground truth CSV, every truth_period_s ("": none)
   double truth_period_s = 0.05;
-  std::string log;  // event log (faults applied, states heard, ESC timeouts); "": stdout
-  // SCHED_FIFO priority of the world's thread (not the renderer's); 0: the normal scheduler.
-  // On a machine shared with the service, so that the world and its CAN nodes keep time.
-  int rt_priority = 0;
+  std::string log;            // event log (faults applied, states heard, ESC timeouts); "": stdout
   bool quiet = false;
 };
 

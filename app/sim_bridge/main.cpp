@@ -14,10 +14,9 @@
 // terms and its current observer's model out by that factor): a test of the plumbing, not of
 // the closed loop's tuning. The summary line says how often the world fell behind anyway.
 #include <fcntl.h>
-#include <pthread.h>
-#include <sched.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -29,7 +28,6 @@
 #include <memory>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <vector>
 
 #include "bridge_options.hpp"
@@ -38,7 +36,6 @@
 #include "drivers/sys_error.hpp"
 #include "drivers/v4l2_output.hpp"
 #include "hal/clock.hpp"
-#include "rt/spsc_ring.hpp"
 #include "sim/hal/sim_hal.hpp"
 #include "sim/sim_world.hpp"
 #include "sim_io/real_time_pacer.hpp"
@@ -77,26 +74,10 @@ int readSysfsBit(const std::string& path) {
   return n == 1 && (c == '0' || c == '1') ? c - '0' : -1;
 }
 
-// SCHED_FIFO for the calling thread; the error text, or "" when it took.
-std::string setFifo(int priority) {
-  sched_param sp{};
-  sp.sched_priority = priority;
-  const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
-  return rc == 0 ? std::string() : drivers::errnoText(rc);
-}
-
 double headingOf(const Eigen::Quaterniond& q) {
   const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
   return std::atan2(x.y(), x.x());
 }
-
-// A queued frame event. SpscRing builds its slots up front with a noexcept default
-// constructor, which Eigen's Isometry3d does not declare (it cannot throw).
-struct QueuedFrame {
-  QueuedFrame() noexcept {}  // NOLINT(modernize-use-equals-default): = default is not noexcept
-  explicit QueuedFrame(const sim::FrameEvent& e) : event(e) {}
-  sim::FrameEvent event;
-};
 
 class Bridge {
  public:
@@ -111,30 +92,23 @@ class Bridge {
     std::size_t next_event = 0;
     std::int64_t next_truth_ns = 0;
     std::uint64_t esc_timeouts = 0;
-    // Frames are rendered and written in their own thread: under an emulator one render takes
-    // tens of milliseconds, which in this loop would stall the world and the CAN relay.
-    sim_->setFrameHook([this](const sim::FrameEvent& f) {
-      if (!frames_.tryPush(QueuedFrame(f))) ++frames_dropped_;
-    });
-    // The renderer stays on the normal scheduler: a camera's frames competing with the
-    // service's vision for the CPU come late (as a slow camera's), where a real-time renderer
-    // starved the service's vision thread into its camera timeout (measured in the VM).
-    std::thread renderer([this] { renderLoop(); });
-    if (o_.rt_priority > 0) {
-      if (const std::string e = setFifo(o_.rt_priority); !e.empty()) {
-        std::fprintf(stderr, "sim-bridge: SCHED_FIFO %d: %s (the normal scheduler, then)\n",
-                     o_.rt_priority, e.c_str());
-      }
-    }
     logLine("start", "world " + o_.world + ", rtf " + std::to_string(o_.rtf));
     while (!g_stop.load(std::memory_order_relaxed) && world_->timeNs() < end_ns) {
       while (next_event < o_.events.size() &&
              o_.events[next_event].t_s * 1e9 <= static_cast<double>(world_->timeNs())) {
         apply(o_.events[next_event++]);
       }
+      // Frames are rendered here, in the world's thread, while the world waits. A render
+      // thread (tried) let the world run on during a render (150-500 ms under TCG), so each
+      // frame showed the world that long ago beside current IMU data: the VM's stand-off run
+      // failed 4 times in 4 that way, and passed 3 in 3 rendered here. A render here stalls
+      // the world, its sensors and its frame alike; the pacer then catches up.
+      const std::int64_t t_step = monotonicNs();
       sim_->advance(kSliceNs);
+      writeFrames();
+      step_max_ns_ = std::max(step_max_ns_, monotonicNs() - t_step);
       relay();
-      if (!first_frame_logged_ && first_frame_written_.load(std::memory_order_acquire)) {
+      if (!first_frame_logged_ && video_->counters().frames > 0) {
         // v4l2loopback offers its readers a format only once a frame was written: the
         // service can open the camera from here on (the VM test waits for this line).
         first_frame_logged_ = true;
@@ -153,20 +127,17 @@ class Bridge {
       }
       (void)pacer.waitUntil(world_->timeNs());
     }
-    render_stop_.store(true);
-    renderer.join();
     const sim_io::RealTimePacer::Stats& ps = pacer.stats();
     const drivers::V4l2OutputCounters& vc = video_->counters();
     logLine("summary",
             "sim_s " + std::to_string(1e-9 * static_cast<double>(world_->timeNs())) + " wall_s " +
                 std::to_string(1e-9 * static_cast<double>(monotonicNs() - t0_wall_ns_)) +
                 " frames " + std::to_string(vc.frames) + " frame_errors " +
-                std::to_string(vc.write_errors) + " frames_dropped " +
-                std::to_string(frames_dropped_) + " render_max_ms " + ms(render_max_ns_.load()) +
-                " can_out " + std::to_string(can_out_) + " can_out_refused " +
-                std::to_string(can_out_refused_) + " can_in " + std::to_string(can_in_) +
-                " raw_commands " + std::to_string(observer_.rawCommands()) + " late_waits " +
-                std::to_string(ps.late) + " of " + std::to_string(ps.waits) + " re_anchored " +
+                std::to_string(vc.write_errors) + " step_max_ms " + ms(step_max_ns_) + " can_out " +
+                std::to_string(can_out_) + " can_out_refused " + std::to_string(can_out_refused_) +
+                " can_in " + std::to_string(can_in_) + " raw_commands " +
+                std::to_string(observer_.rawCommands()) + " late_waits " + std::to_string(ps.late) +
+                " of " + std::to_string(ps.waits) + " re_anchored " +
                 std::to_string(ps.re_anchored) + " max_lag_ms " + ms(ps.max_lag_ns) +
                 " last_state " + observer_.state());
     if (truth_ != nullptr) std::fclose(truth_);
@@ -280,10 +251,10 @@ class Bridge {
         ok = setLine(o_.leak_line, false);
         break;
       case Action::kCameraStop:
-        camera_on_.store(false);
+        camera_on_ = false;
         break;
       case Action::kCameraStart:
-        camera_on_.store(true);
+        camera_on_ = true;
         break;
       case Action::kNodesSilent:
       case Action::kNodesResume: {
@@ -328,25 +299,15 @@ class Bridge {
     }
   }
 
-  // The render thread: each due frame rendered (a pure function of its event) and written.
-  // The world's thread only queues events; a full queue drops the frame (counted), as a
-  // camera whose reader is slow.
-  void renderLoop() {
-    QueuedFrame q;
-    while (!render_stop_.load(std::memory_order_relaxed)) {
-      if (!frames_.tryPop(&q)) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-        continue;
+  void writeFrames() {
+    hal::CameraFrame frame;
+    while (sim_->camera().acquire(0, frame) == hal::IoResult::kOk) {
+      if (camera_on_) {
+        if (Status s = video_->write(frame.image); !s && video_->counters().write_errors == 1) {
+          logLine("video_error", s.error().message);
+        }
       }
-      if (!camera_on_.load(std::memory_order_relaxed)) continue;
-      const std::int64_t t0 = monotonicNs();
-      const Image<std::uint8_t> img = world_->renderFrame(q.event);
-      if (Status s = video_->write(img.view()); !s && video_->counters().write_errors == 1) {
-        std::fprintf(stderr, "sim-bridge: %s\n", s.error().message.c_str());
-      }
-      first_frame_written_.store(true, std::memory_order_release);
-      const std::int64_t took = monotonicNs() - t0;
-      if (took > render_max_ns_.load(std::memory_order_relaxed)) render_max_ns_.store(took);
+      sim_->camera().release(frame);
     }
   }
 
@@ -388,13 +349,9 @@ class Bridge {
   BusObserver observer_;
   std::FILE* truth_ = nullptr;
   std::FILE* log_ = nullptr;
-  std::atomic<bool> camera_on_{true};
-  rt::SpscRing<QueuedFrame, 8> frames_;
-  std::uint64_t frames_dropped_ = 0;
-  std::atomic<bool> render_stop_{false};
-  std::atomic<std::int64_t> render_max_ns_{0};
-  std::atomic<bool> first_frame_written_{false};
+  bool camera_on_ = true;
   bool first_frame_logged_ = false;
+  std::int64_t step_max_ns_ = 0;  // the longest advance() with its frame written
   Eigen::Vector3d nose_body_m_ = Eigen::Vector3d::Zero();
   std::int64_t t0_wall_ns_ = 0;
   std::int64_t fault_ns_ = -1;

@@ -19,11 +19,7 @@ void SimHal::advance(std::int64_t dt_ns) {
 }
 
 void SimHal::onFrame(const FrameEvent& f) {
-  if (frame_hook_) {
-    frame_hook_(f);
-  } else if (render_frames_) {
-    (void)camera_.deliver(f, world_);
-  }
+  if (render_frames_) (void)camera_.deliver(f, world_);
 }
 
 }  // namespace ssl::sim

@@ -2,8 +2,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
-#include <utility>
 
 #include "hal/camera.hpp"
 #include "hal/can_bus.hpp"
@@ -57,13 +55,6 @@ class SimHal final : public SampleSink {
   // camera's sequence gaps), e.g. for a fast lock-step run that does not use the camera.
   void setRenderFrames(bool render) { render_frames_ = render; }
 
-  // Due frames go to `hook` instead of the camera (null: the camera again), so a caller can
-  // render them in another thread (SimWorld::renderFrame is const and a pure function of the
-  // event): sim-bridge does, so that a render does not stall the world and the CAN relay.
-  // Called in advance()'s thread; must not block.
-  using FrameHook = std::function<void(const FrameEvent&)>;
-  void setFrameHook(FrameHook hook) { frame_hook_ = std::move(hook); }
-
   void onImu(const ImuSample& s) override { nodes_.onImu(s); }
   void onDepth(const DepthSample& s) override { nodes_.onDepth(s); }
   void onCollision(const CollisionSample& s) override { nodes_.onCollision(s); }
@@ -76,7 +67,6 @@ class SimHal final : public SampleSink {
   SimVehicleNodes nodes_;
   SimCameraDevice camera_;
   bool render_frames_ = true;
-  FrameHook frame_hook_;
 };
 
 }  // namespace ssl::sim
