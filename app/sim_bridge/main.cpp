@@ -140,8 +140,9 @@ class Bridge {
                 " of " + std::to_string(ps.waits) + " re_anchored " +
                 std::to_string(ps.re_anchored) + " max_lag_ms " + ms(ps.max_lag_ns) +
                 " last_state " + observer_.state());
-    if (truth_ != nullptr) std::fclose(truth_);
-    if (log_ != nullptr && log_ != stdout) std::fclose(log_);
+    // Both written as they went (the log flushed per line): nothing left to report at close.
+    if (truth_ != nullptr) (void)std::fclose(truth_);
+    if (log_ != nullptr && log_ != stdout) (void)std::fclose(log_);
     return 0;
   }
 
@@ -206,7 +207,7 @@ class Bridge {
     if (!o_.truth.empty()) {
       truth_ = std::fopen(o_.truth.c_str(), "w");
       if (truth_ == nullptr) return fail(o_.truth + ": " + drivers::errnoText(errno));
-      std::fputs(
+      (void)std::fputs(
           "t_s,wall_s,state,x_m,y_m,z_m,heading_deg,range_m,bearing_deg,nose_to_target_m,"
           "compression_m,nose_speed_into_board_m_s,thrust_abs_sum,lights\n",
           truth_);
@@ -216,8 +217,8 @@ class Bridge {
       log_ = std::fopen(o_.log.c_str(), "w");
       if (log_ == nullptr) return fail(o_.log + ": " + drivers::errnoText(errno));
     }
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
+    (void)std::signal(SIGINT, onSignal);
+    (void)std::signal(SIGTERM, onSignal);
     return 0;
   }
 
@@ -228,10 +229,10 @@ class Bridge {
 
   // One line: simulated time, wall time since the start, what, details.
   void logLine(std::string_view what, const std::string& details) {
-    std::fprintf(log_, "%.3f %.3f %.*s %s\n", 1e-9 * static_cast<double>(world_->timeNs()),
-                 1e-9 * static_cast<double>(monotonicNs() - t0_wall_ns_),
-                 static_cast<int>(what.size()), what.data(), details.c_str());
-    std::fflush(log_);
+    (void)std::fprintf(log_, "%.3f %.3f %.*s %s\n", 1e-9 * static_cast<double>(world_->timeNs()),
+                       1e-9 * static_cast<double>(monotonicNs() - t0_wall_ns_),
+                       static_cast<int>(what.size()), what.data(), details.c_str());
+    (void)std::fflush(log_);
   }
 
   void apply(const Event& e) {
@@ -331,13 +332,13 @@ class Bridge {
         o_.gpio_sim.empty()
             ? -1
             : readSysfsBit(o_.gpio_sim + "/sim_gpio" + std::to_string(o_.lights_line) + "/value");
-    std::fprintf(truth_, "%.3f,%.3f,%s,%.4f,%.4f,%.4f,%.2f,%.4f,%.2f,%.4f,%.4f,%.4f,%.4f,%d\n",
-                 1e-9 * static_cast<double>(t.t_ns),
-                 1e-9 * static_cast<double>(monotonicNs() - t0_wall_ns_), observer_.state().c_str(),
-                 p.x(), p.y(), p.z(), heading * 180.0 / M_PI,
-                 t.target.present ? std::hypot(d.x(), d.y()) : -1.0, bearing * 180.0 / M_PI,
-                 t.target.present ? t.nose_to_target_m : -1.0, t.contact.compression_m, into_board,
-                 thrust, lights);
+    (void)std::fprintf(
+        truth_, "%.3f,%.3f,%s,%.4f,%.4f,%.4f,%.2f,%.4f,%.2f,%.4f,%.4f,%.4f,%.4f,%d\n",
+        1e-9 * static_cast<double>(t.t_ns), 1e-9 * static_cast<double>(monotonicNs() - t0_wall_ns_),
+        observer_.state().c_str(), p.x(), p.y(), p.z(), heading * 180.0 / M_PI,
+        t.target.present ? std::hypot(d.x(), d.y()) : -1.0, bearing * 180.0 / M_PI,
+        t.target.present ? t.nose_to_target_m : -1.0, t.contact.compression_m, into_board, thrust,
+        lights);
   }
 
   const BridgeOptions& o_;

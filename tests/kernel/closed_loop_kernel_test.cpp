@@ -445,9 +445,9 @@ TEST_F(ClosedLoop, StandOffHeldThroughTheRealInterfaces) {
 // Scenario C: the dock, judged on the bridge's ground truth: DOCKED, the bumper's first touch
 // within 0.1 m of the target's centre. The scenario tests on the host also require the touch
 // at no more than 0.3 m/s and the contact held for 10 s with the nose within 0.1 m; in this
-// VM, over 7 runs, the touch came at 0.25-0.33 m/s (over 0.3 in 2) and the hold was met in 3
-// (the vehicle rebounded or the nose slid off), with frame-to-command latencies of 65-100 ms
-// p50 and 230-480 ms p99 under TCG against 7/17 ms natively. So those two are measured and
+// VM, over 7 runs, the touch came at 0.25-0.33 m/s (over 0.3 in 2) and the hold was met in 2
+// (the vehicle rebounded or the nose slid off), with frame-to-command latencies of 64-164 ms
+// p50 and 214-483 ms p99 under TCG against 7/17 ms natively. So those two are measured and
 // printed here, not asserted (docs/measurements.md, "The production binary in the loop").
 TEST_F(ClosedLoop, ScenarioCReachesTheDockThroughTheRealInterfaces) {
   const LoopRun r = run({"sim/scenarios/c_dock.yaml", 0.0, 45.0, {}, -1.0, "", false});
