@@ -495,15 +495,29 @@ bool homeBefore(const LoopRun& r, double t_s) {
   return home && *home < t_s;
 }
 
+// The first state change the bridge heard at or after the fault whose text holds `what`
+// ("-> SAFE (leak)"), and the time from the fault to it (its after_fault_ms, kernel stamps).
+struct Heard {
+  std::string text;
+  double after_fault_ms = 0.0;
+};
+std::optional<Heard> heardAfterFault(const LoopRun& r, const std::string& what) {
+  for (const LogLine* l : r.lines("state")) {
+    if (l->t_s >= kFaultAt && l->rest.find(what) != std::string::npos) {
+      return Heard{l->rest, LoopRun::field(*l, "after_fault_ms")};
+    }
+  }
+  return std::nullopt;
+}
+
+// A fault run: the stand-off in scenario C's world, HOME from about 10 s, the fault at 14 s.
+RunSpec faultRun(double duration_s, std::vector<std::string> events) {
+  return {"sim/scenarios/c_dock.yaml", 2.0, duration_s, std::move(events), -1.0, "", false};
+}
+
 // Kill switch edge on gpio-sim -> a zero RawCommand on vcan0 within 50 ms, and SAFE.
 TEST_F(ClosedLoop, KillSwitchZeroesTheThrustersWithin50ms) {
-  const LoopRun r = run({"sim/scenarios/c_dock.yaml",
-                         2.0,
-                         20.0,
-                         {std::to_string(kFaultAt) + ":kill"},
-                         -1.0,
-                         "",
-                         false});
+  const LoopRun r = run(faultRun(20.0, {std::to_string(kFaultAt) + ":kill"}));
   report(r);
   ASSERT_TRUE(homeBefore(r, kFaultAt)) << r.describe();
   const auto zero = r.lines("zero_command");
@@ -520,36 +534,19 @@ TEST_F(ClosedLoop, KillSwitchZeroesTheThrustersWithin50ms) {
   }
   EXPECT_GT(before, 0.0);
   EXPECT_EQ(after, 0.0);
-  bool safe = false;
-  for (const LogLine* l : r.lines("state")) {
-    if (l->rest.find("-> SAFE (kill_switch)") != std::string::npos) {
-      safe = true;
-      std::printf("SAFE heard %.1f ms after the edge\n", LoopRun::field(*l, "after_fault_ms"));
-    }
-  }
-  EXPECT_TRUE(safe) << r.describe();
+  const std::optional<Heard> safe = heardAfterFault(r, "-> SAFE (kill_switch)");
+  ASSERT_TRUE(safe.has_value()) << r.describe();
+  std::printf("SAFE heard %.1f ms after the edge\n", safe->after_fault_ms);
 }
 
 // Leak line -> SAFE and surfacing.
 TEST_F(ClosedLoop, LeakSurfaces) {
-  const LoopRun r = run({"sim/scenarios/c_dock.yaml",
-                         2.0,
-                         24.0,
-                         {std::to_string(kFaultAt) + ":leak"},
-                         -1.0,
-                         "",
-                         false});
+  const LoopRun r = run(faultRun(24.0, {std::to_string(kFaultAt) + ":leak"}));
   report(r);
   ASSERT_TRUE(homeBefore(r, kFaultAt)) << r.describe();
-  bool safe = false;
-  for (const LogLine* l : r.lines("state")) {
-    if (l->rest.find("-> SAFE (leak)") != std::string::npos) {
-      safe = true;
-      std::printf("SAFE (leak) heard %.1f ms after the edge\n",
-                  LoopRun::field(*l, "after_fault_ms"));
-    }
-  }
-  EXPECT_TRUE(safe) << r.describe();
+  const std::optional<Heard> safe = heardAfterFault(r, "-> SAFE (leak)");
+  ASSERT_TRUE(safe.has_value()) << r.describe();
+  std::printf("SAFE (leak) heard %.1f ms after the edge\n", safe->after_fault_ms);
   double z_at_fault = 0.0;
   double z_end = 0.0;
   for (const TruthRow& t : r.truth) {
@@ -562,25 +559,15 @@ TEST_F(ClosedLoop, LeakSurfaces) {
 
 // The camera's frames stop -> SAFE within the camera timeout; they return -> it recovers.
 TEST_F(ClosedLoop, CameraLossIsSafeAndRecovers) {
-  const LoopRun r = run({"sim/scenarios/c_dock.yaml",
-                         2.0,
-                         34.0,
-                         {std::to_string(kFaultAt) + ":camera_stop",
-                          std::to_string(kFaultAt + 6.0) + ":camera_start"},
-                         -1.0,
-                         "",
-                         false});
+  const LoopRun r = run(faultRun(34.0, {std::to_string(kFaultAt) + ":camera_stop",
+                                        std::to_string(kFaultAt + 6.0) + ":camera_start"}));
   report(r);
   ASSERT_TRUE(homeBefore(r, kFaultAt)) << r.describe();
-  std::optional<double> safe_s;
-  for (const LogLine* l : r.lines("state")) {
-    if (!safe_s && l->t_s > kFaultAt && l->rest.find("-> SAFE (camera") != std::string::npos) {
-      safe_s = l->t_s;
-    }
-  }
-  ASSERT_TRUE(safe_s.has_value()) << r.describe();
-  std::printf("camera stopped -> SAFE after %.2f s\n", *safe_s - kFaultAt);
-  EXPECT_LT(*safe_s - kFaultAt, 1.0 + 0.5);  // failsafe.camera_timeout_s, plus a frame or two
+  // From the frames' stop to the service's LogMessage, both on the guest's monotonic clock.
+  const std::optional<Heard> safe = heardAfterFault(r, "-> SAFE (camera");
+  ASSERT_TRUE(safe.has_value()) << r.describe();
+  std::printf("camera stopped -> SAFE after %.2f s\n", 1e-3 * safe->after_fault_ms);
+  EXPECT_LT(safe->after_fault_ms, 1000.0 + 500.0);  // camera_timeout_s, plus a frame or two
   const std::optional<double> home_again = firstTimeIn(r, "HOME", kFaultAt + 6.0);
   ASSERT_TRUE(home_again.has_value()) << r.describe();
   std::printf("frames back -> HOME again after %.1f s\n", *home_again - (kFaultAt + 6.0));
@@ -588,24 +575,13 @@ TEST_F(ClosedLoop, CameraLossIsSafeAndRecovers) {
 
 // Every simulated node goes silent (sensors, heartbeats, ESCs) -> SAFE, zero commands.
 TEST_F(ClosedLoop, SilentBusIsSafe) {
-  const LoopRun r = run({"sim/scenarios/c_dock.yaml",
-                         2.0,
-                         20.0,
-                         {std::to_string(kFaultAt) + ":nodes_silent"},
-                         -1.0,
-                         "",
-                         false});
+  const LoopRun r = run(faultRun(20.0, {std::to_string(kFaultAt) + ":nodes_silent"}));
   report(r);
   ASSERT_TRUE(homeBefore(r, kFaultAt)) << r.describe();
-  std::optional<double> safe_ms;
-  for (const LogLine* l : r.lines("state")) {
-    if (!safe_ms && l->t_s >= kFaultAt && l->rest.find("-> SAFE") != std::string::npos) {
-      safe_ms = LoopRun::field(*l, "after_fault_ms");
-      std::printf("nodes silent -> %s after %.1f ms\n", l->rest.c_str(), *safe_ms);
-    }
-  }
-  ASSERT_TRUE(safe_ms.has_value()) << r.describe();
-  EXPECT_LT(*safe_ms, 1000.0);  // failsafe.imu_timeout_s 0.5 s, plus margin
+  const std::optional<Heard> safe = heardAfterFault(r, "-> SAFE");
+  ASSERT_TRUE(safe.has_value()) << r.describe();
+  std::printf("nodes silent -> %s after %.1f ms\n", safe->text.c_str(), safe->after_fault_ms);
+  EXPECT_LT(safe->after_fault_ms, 1000.0);  // failsafe.imu_timeout_s 0.5 s, plus margin
   const auto zero = r.lines("zero_command");
   ASSERT_FALSE(zero.empty()) << r.describe();
   std::printf("nodes silent -> zero RawCommand after %.1f ms\n",
@@ -622,9 +598,11 @@ TEST_F(ClosedLoop, SigkilledServiceLeavesTheEscsToTimeOut) {
   ASSERT_FALSE(timeouts.empty()) << r.describe();
   const double ms = LoopRun::field(*timeouts[0], "after_last_command_ms");
   std::printf("service killed -> ESCs stopped %.1f ms after its last RawCommand\n", ms);
-  // sim/hal SimNodesConfig::esc_command_timeout_ns, 500 ms, and one 2 ms slice of the bridge.
+  // sim/hal SimNodesConfig::esc_command_timeout_ns, 500 ms, noticed at the bridge's next
+  // step: a step that renders a frame took up to 375 ms under TCG (step_max_ms), and one of
+  // 7 runs read 680 ms.
   EXPECT_GE(ms, 450.0);
-  EXPECT_LT(ms, 700.0);
+  EXPECT_LT(ms, 500.0 + 400.0);
   double after = 1.0;
   for (const TruthRow& t : r.truth) {
     if (t.t_s > timeouts[0]->t_s + 0.1) after = std::max(after == 1.0 ? 0.0 : after, t.thrust);
