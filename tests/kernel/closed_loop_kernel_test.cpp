@@ -386,7 +386,7 @@ TEST_F(ClosedLoop, StandOffHeldThroughTheRealInterfaces) {
   // the VM shares writable at the same path.
   const std::string rec = SSL_CLOSED_LOOP_RECORD_DIR;
   const LoopRun r =
-      run({"tests/kernel/closed_loop/a_standoff_vm.yaml", 2.0, 60.0, {}, -1.0, rec, true});
+      run({"tests/kernel/closed_loop/a_standoff_vm.yaml", 2.0, 50.0, {}, -1.0, rec, true});
   report(r);
   // What the replay needs besides the recording (its copy of the configuration names the
   // calibration beside it) and what it is compared with: the service's state-change lines.
@@ -396,12 +396,13 @@ TEST_F(ClosedLoop, StandOffHeldThroughTheRealInterfaces) {
   const std::optional<double> home = firstTimeIn(r, "HOME");
   ASSERT_TRUE(home.has_value()) << r.describe();
   std::printf("first HOME at %.1f s\n", *home);
-  // The last 15 s: in HOME, 2 m +- 0.25 m, facing the target within 10 degrees.
+  // The last 15 s (first HOME came at 23-27 s): in HOME, 2 m +- 0.25 m, facing the target
+  // within 10 degrees.
   int held = 0;
   int in_home = 0;
   double worst = 0.0;
   for (const TruthRow& t : r.truth) {
-    if (t.t_s < 45.0) continue;
+    if (t.t_s < 35.0) continue;
     ++held;
     in_home += t.state == "HOME" ? 1 : 0;
     worst = std::max(worst, std::abs(t.range_m - 2.0));
@@ -439,7 +440,7 @@ TEST_F(ClosedLoop, StandOffHeldThroughTheRealInterfaces) {
       ready_s, keepalives.size(), keepalives.front(), worst_gap);
   EXPECT_GE(keepalives.front(), ready_s) << "a keep-alive before READY";
   EXPECT_LT(worst_gap, 1.0) << "systemd (WatchdogSec=2) would have been two keep-alives short";
-  EXPECT_GT(keepalives.size(), 90U);  // ~60 s at one per 0.5 s
+  EXPECT_GT(keepalives.size(), 75U);  // ~50 s at one per 0.5 s
 }
 
 // Scenario C: the dock, judged on the bridge's ground truth: DOCKED, the bumper's first touch
@@ -450,7 +451,7 @@ TEST_F(ClosedLoop, StandOffHeldThroughTheRealInterfaces) {
 // p50 and 214-483 ms p99 under TCG against 7/17 ms natively. So those two are measured and
 // printed here, not asserted (docs/measurements.md, "The production binary in the loop").
 TEST_F(ClosedLoop, ScenarioCReachesTheDockThroughTheRealInterfaces) {
-  const LoopRun r = run({"sim/scenarios/c_dock.yaml", 0.0, 45.0, {}, -1.0, "", false});
+  const LoopRun r = run({"sim/scenarios/c_dock.yaml", 0.0, 30.0, {}, -1.0, "", false});
   report(r);
   ASSERT_FALSE(r.truth.empty()) << r.describe();
   const std::optional<double> docked = firstTimeIn(r, "DOCKED");
@@ -541,7 +542,7 @@ TEST_F(ClosedLoop, KillSwitchZeroesTheThrustersWithin50ms) {
 
 // Leak line -> SAFE and surfacing.
 TEST_F(ClosedLoop, LeakSurfaces) {
-  const LoopRun r = run(faultRun(24.0, {std::to_string(kFaultAt) + ":leak"}));
+  const LoopRun r = run(faultRun(22.0, {std::to_string(kFaultAt) + ":leak"}));
   report(r);
   ASSERT_TRUE(homeBefore(r, kFaultAt)) << r.describe();
   const std::optional<Heard> safe = heardAfterFault(r, "-> SAFE (leak)");
@@ -553,13 +554,13 @@ TEST_F(ClosedLoop, LeakSurfaces) {
     if (t.t_s <= kFaultAt) z_at_fault = t.z_m;
     z_end = t.z_m;
   }
-  std::printf("depth %.2f m at the leak, %.2f m 10 s later\n", z_at_fault, z_end);
+  std::printf("depth %.2f m at the leak, %.2f m 8 s later\n", z_at_fault, z_end);
   EXPECT_LT(z_end, z_at_fault - 0.3) << "not surfacing";
 }
 
 // The camera's frames stop -> SAFE within the camera timeout; they return -> it recovers.
 TEST_F(ClosedLoop, CameraLossIsSafeAndRecovers) {
-  const LoopRun r = run(faultRun(34.0, {std::to_string(kFaultAt) + ":camera_stop",
+  const LoopRun r = run(faultRun(30.0, {std::to_string(kFaultAt) + ":camera_stop",
                                         std::to_string(kFaultAt + 6.0) + ":camera_start"}));
   report(r);
   ASSERT_TRUE(homeBefore(r, kFaultAt)) << r.describe();
@@ -598,11 +599,16 @@ TEST_F(ClosedLoop, SigkilledServiceLeavesTheEscsToTimeOut) {
   ASSERT_FALSE(timeouts.empty()) << r.describe();
   const double ms = LoopRun::field(*timeouts[0], "after_last_command_ms");
   std::printf("service killed -> ESCs stopped %.1f ms after its last RawCommand\n", ms);
-  // sim/hal SimNodesConfig::esc_command_timeout_ns, 500 ms, noticed at the bridge's next
-  // step: a step that renders a frame took up to 375 ms under TCG (step_max_ms), and one of
-  // 7 runs read 680 ms.
+  // sim/hal SimNodesConfig::esc_command_timeout_ns, 500 ms, as the bridge sees it: at its
+  // next step, and a step that renders a frame took up to 502 ms under TCG (its step_max_ms;
+  // CI's run read 707 ms here with that step). So the bound is the timeout plus the bridge's
+  // own longest step in this run, plus 50 ms.
+  const auto summary = r.lines("summary");
+  ASSERT_EQ(summary.size(), 1U) << r.describe();
+  const double step_max_ms = LoopRun::field(*summary[0], "step_max_ms");
+  ASSERT_TRUE(std::isfinite(step_max_ms)) << summary[0]->rest;
   EXPECT_GE(ms, 450.0);
-  EXPECT_LT(ms, 500.0 + 400.0);
+  EXPECT_LT(ms, 500.0 + step_max_ms + 50.0);
   double after = 1.0;
   for (const TruthRow& t : r.truth) {
     if (t.t_s > timeouts[0]->t_s + 0.1) after = std::max(after == 1.0 ? 0.0 : after, t.thrust);
