@@ -8,10 +8,12 @@ target_link_libraries(soak-run PRIVATE ssl::scenario_runner ssl::homing_service 
   ssl::sim_io ssl::warnings)
 target_compile_definitions(soak-run PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Eight simulated minutes (four occlusion cycles; ~3 min wall on an idle 2-core machine, the
-# simulator's rendering is half of it): no heap growth after the one-cycle warm-up, no lost
-# handoffs, every occlusion recovered, never SAFE.
-add_test(NAME ssl_soak_short COMMAND soak-run 480)
+# Six simulated minutes (three occlusion cycles: the one-cycle warm-up and two measured; ~2.3
+# min wall on an idle 2-core machine, the simulator's rendering is half of it): no heap growth
+# after the warm-up, no lost handoffs, every occlusion recovered, never SAFE. It was eight
+# minutes (four cycles) until the VM closed loop (issue 18) took CI's time; ssl_soak_2h below
+# is the long one.
+add_test(NAME ssl_soak_short COMMAND soak-run 360)
 set_tests_properties(ssl_soak_short PROPERTIES LABELS integration TIMEOUT 900)
 
 # Two simulated hours (~45 min wall idle, ~60 with a build beside it): label soak_long,
