@@ -357,10 +357,7 @@ void HomingService::canStep(std::int64_t now_ns) {
     // The kill switch stops the thrusters from this thread, in this period: waiting for the
     // controller's next step (20 Hz) and its kill demand made the edge-to-zero-command time
     // 20 ms of debounce plus up to a control period (70 ms measured in the VM, issue 18).
-    if (sensors_.kill_switch && thrusters_->armed()) {
-      thrusters_->disarm(now_ns);
-      ++stats_.kills_by_can_thread;
-    }
+    if (sensors_.kill_switch && thrusters_->armed()) thrusters_->disarm(now_ns);
   }
   if (leak_) {
     leak_->poll(now_ns);

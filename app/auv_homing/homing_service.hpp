@@ -70,9 +70,6 @@ struct ServiceStats {
   std::uint64_t pose_errors = 0;
   std::uint64_t observations_dropped = 0;  // vision -> tracker ring full
   std::uint64_t attitude_dropped = 0;
-  // Kill switch edges on which the CAN thread zeroed the thrusters before the controller
-  // stepped (CAN thread).
-  std::uint64_t kills_by_can_thread = 0;
   std::uint64_t records_dropped = 0;
   std::uint64_t tracker_errors = 0;
   std::uint64_t control_steps = 0;

@@ -7,5 +7,5 @@ target_link_libraries(ssl_sim_bridge_support PUBLIC ssl::base ssl::dronecan
   PRIVATE ssl::cli ssl::warnings)
 
 add_executable(sim-bridge main.cpp)
-target_link_libraries(sim-bridge PRIVATE ssl_sim_bridge_support ssl::sim_hal ssl::sim
+target_link_libraries(sim-bridge PRIVATE ssl_sim_bridge_support ssl::sim_hal ssl::sim ssl::control
   ssl::sim_io ssl::v4l2 ssl::socketcan ssl::hal ssl::warnings)

@@ -37,7 +37,6 @@ class BusObserver {
   [[nodiscard]] std::int64_t firstZeroNs() const { return first_zero_ns_; }
   [[nodiscard]] const StateChange& lastChange() const { return last_change_; }
   [[nodiscard]] const std::string& state() const { return last_change_.to; }
-  [[nodiscard]] const hal::dronecan::RxCounters& rxCounters() const { return rx_.counters(); }
 
  private:
   std::uint8_t service_node_id_;

@@ -32,6 +32,8 @@
 
 #include "bridge_options.hpp"
 #include "bus_observer.hpp"
+#include "control/angle.hpp"
+#include "control/euler_attitude.hpp"
 #include "drivers/socketcan_bus.hpp"
 #include "drivers/sys_error.hpp"
 #include "drivers/v4l2_output.hpp"
@@ -49,12 +51,6 @@ extern "C" void onSignal(int /*sig*/) { g_stop.store(true); }
 
 constexpr std::int64_t kSliceNs = 2'000'000;  // the world's step, and the relay's period
 constexpr std::uint8_t kServiceNodeId = 1;    // the service's can.node_id (the configs' 1)
-
-std::int64_t monotonicNs() {
-  timespec ts{};
-  (void)clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 // Writes `text` to a sysfs attribute (gpio-sim's pull, read back by value).
 bool writeSysfs(const std::string& path, std::string_view text) {
@@ -74,11 +70,6 @@ int readSysfsBit(const std::string& path) {
   return n == 1 && (c == '0' || c == '1') ? c - '0' : -1;
 }
 
-double headingOf(const Eigen::Quaterniond& q) {
-  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
-  return std::atan2(x.y(), x.x());
-}
-
 class Bridge {
  public:
   explicit Bridge(const BridgeOptions& o) : o_(o), observer_(kServiceNodeId) {}
@@ -87,7 +78,7 @@ class Bridge {
     if (const int rc = setUp(); rc != 0) return rc;
     sim_io::RealTimePacer pacer(o_.rtf);
     pacer.start(world_->timeNs());
-    t0_wall_ns_ = monotonicNs();
+    t0_wall_ns_ = clock_.nowNs();
     const auto end_ns = static_cast<std::int64_t>(o_.duration_s * 1e9);
     std::size_t next_event = 0;
     std::int64_t next_truth_ns = 0;
@@ -103,10 +94,10 @@ class Bridge {
       // frame showed the world that long ago beside current IMU data: the VM's stand-off run
       // failed 4 times in 4 that way, and passed 3 in 3 rendered here. A render here stalls
       // the world, its sensors and its frame alike; the pacer then catches up.
-      const std::int64_t t_step = monotonicNs();
+      const std::int64_t t_step = clock_.nowNs();
       sim_->advance(kSliceNs);
       writeFrames();
-      step_max_ns_ = std::max(step_max_ns_, monotonicNs() - t_step);
+      step_max_ns_ = std::max(step_max_ns_, clock_.nowNs() - t_step);
       relay();
       if (!first_frame_logged_ && video_->counters().frames > 0) {
         // v4l2loopback offers its readers a format only once a frame was written: the
@@ -119,7 +110,7 @@ class Bridge {
         const std::int64_t last = observer_.lastCommandNs();
         logLine("esc_timeout", "escs_timed_out " + std::to_string(esc_timeouts) +
                                    " after_last_command_ms " +
-                                   (last < 0 ? std::string("-1") : ms(monotonicNs() - last)));
+                                   (last < 0 ? std::string("-1") : ms(clock_.nowNs() - last)));
       }
       if (world_->timeNs() >= next_truth_ns) {
         writeTruth();
@@ -131,7 +122,7 @@ class Bridge {
     const drivers::V4l2OutputCounters& vc = video_->counters();
     logLine("summary",
             "sim_s " + std::to_string(1e-9 * static_cast<double>(world_->timeNs())) + " wall_s " +
-                std::to_string(1e-9 * static_cast<double>(monotonicNs() - t0_wall_ns_)) +
+                std::to_string(1e-9 * static_cast<double>(clock_.nowNs() - t0_wall_ns_)) +
                 " frames " + std::to_string(vc.frames) + " frame_errors " +
                 std::to_string(vc.write_errors) + " step_max_ms " + ms(step_max_ns_) + " can_out " +
                 std::to_string(can_out_) + " can_out_refused " + std::to_string(can_out_refused_) +
@@ -230,7 +221,7 @@ class Bridge {
   // One line: simulated time, wall time since the start, what, details.
   void logLine(std::string_view what, const std::string& details) {
     (void)std::fprintf(log_, "%.3f %.3f %.*s %s\n", 1e-9 * static_cast<double>(world_->timeNs()),
-                       1e-9 * static_cast<double>(monotonicNs() - t0_wall_ns_),
+                       1e-9 * static_cast<double>(clock_.nowNs() - t0_wall_ns_),
                        static_cast<int>(what.size()), what.data(), details.c_str());
     (void)std::fflush(log_);
   }
@@ -266,7 +257,7 @@ class Bridge {
       }
     }
     // The reaction is timed from here: the first all-zero RawCommand the service sends after.
-    const std::int64_t now = monotonicNs();
+    const std::int64_t now = clock_.nowNs();
     observer_.watchZeroFrom(now);
     fault_ns_ = now;
     zero_reported_ = false;
@@ -318,9 +309,9 @@ class Bridge {
     const Eigen::Quaterniond& q = t.vehicle.q_world_body;
     const Eigen::Vector3d& p = t.vehicle.p_world_m;
     const Eigen::Vector3d d = t.target.T_world_target.translation() - p;
-    const double heading = headingOf(q);
-    double bearing = std::atan2(d.y(), d.x()) - heading;
-    bearing = std::atan2(std::sin(bearing), std::cos(bearing));
+    // The controller's own ZYX yaw and wrap: the truth reads in the service's convention.
+    const double heading = control::attitudeOf(q, Eigen::Vector3d::Zero(), 0).yaw_rad;
+    const double bearing = control::wrapPi(std::atan2(d.y(), d.x()) - heading);
     // The nose's speed along the board's normal (into it), as the scenario tests measure it.
     const Eigen::Vector3d& nose_body = nose_body_m_;
     const Eigen::Vector3d nose_v_world =
@@ -334,11 +325,11 @@ class Bridge {
             : readSysfsBit(o_.gpio_sim + "/sim_gpio" + std::to_string(o_.lights_line) + "/value");
     (void)std::fprintf(
         truth_, "%.3f,%.3f,%s,%.4f,%.4f,%.4f,%.2f,%.4f,%.2f,%.4f,%.4f,%.4f,%.4f,%d\n",
-        1e-9 * static_cast<double>(t.t_ns), 1e-9 * static_cast<double>(monotonicNs() - t0_wall_ns_),
-        observer_.state().c_str(), p.x(), p.y(), p.z(), heading * 180.0 / M_PI,
-        t.target.present ? std::hypot(d.x(), d.y()) : -1.0, bearing * 180.0 / M_PI,
-        t.target.present ? t.nose_to_target_m : -1.0, t.contact.compression_m, into_board, thrust,
-        lights);
+        1e-9 * static_cast<double>(t.t_ns),
+        1e-9 * static_cast<double>(clock_.nowNs() - t0_wall_ns_), observer_.state().c_str(), p.x(),
+        p.y(), p.z(), heading * 180.0 / M_PI, t.target.present ? std::hypot(d.x(), d.y()) : -1.0,
+        bearing * 180.0 / M_PI, t.target.present ? t.nose_to_target_m : -1.0,
+        t.contact.compression_m, into_board, thrust, lights);
   }
 
   const BridgeOptions& o_;

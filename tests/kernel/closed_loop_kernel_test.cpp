@@ -11,9 +11,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/socket.h>
 #include <sys/stat.h>
-#include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,6 +28,7 @@
 #include <thread>
 #include <vector>
 
+#include "notify_socket.hpp"
 #include "vm_env.hpp"
 
 extern char** environ;
@@ -44,7 +43,6 @@ constexpr double kFps = 5.0;
 
 struct TruthRow {
   double t_s = 0.0;
-  double wall_s = 0.0;
   std::string state;
   double z_m = 0.0;
   double range_m = 0.0;
@@ -57,7 +55,6 @@ struct TruthRow {
 
 struct LogLine {
   double t_s = 0.0;
-  double wall_s = 0.0;
   std::string what;
   std::string rest;
 };
@@ -67,7 +64,6 @@ struct LoopRun {
   std::vector<std::pair<double, std::string>> notifications;  // (s since the service's start)
   std::vector<LogLine> log;
   std::string service_output;
-  int bridge_status = -1;
   int service_status = -1;
 
   [[nodiscard]] std::vector<const LogLine*> lines(const std::string& what) const {
@@ -170,33 +166,20 @@ int waitFor(pid_t pid, double timeout_s) {
 // is pointed at (NOTIFY_SOCKET), read in a thread that stamps each message on arrival.
 class NotifyListener {
  public:
-  explicit NotifyListener(const std::string& path) : path_(path) {
-    fd_ = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    sockaddr_un a{};
-    a.sun_family = AF_UNIX;
-    std::snprintf(a.sun_path, sizeof a.sun_path, "%s", path.c_str());
-    unlink(path.c_str());
-    EXPECT_EQ(bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a), 0) << path;
-    timeval tv{0, 100'000};
-    setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-    t0_ = std::chrono::steady_clock::now();
+  // Binds the socket and sets NOTIFY_SOCKET for the programs spawned while it lives.
+  NotifyListener() : t0_(std::chrono::steady_clock::now()) {
+    EXPECT_TRUE(socket_.bound());
     reader_ = std::thread([this] {
-      char buf[512];
       while (!stop_.load()) {
-        const ssize_t n = recv(fd_, buf, sizeof buf, 0);
-        if (n <= 0) continue;
+        const std::optional<std::string> m = socket_.receive(std::chrono::milliseconds(100));
+        if (!m) continue;
         const double t =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-        messages_.emplace_back(t, std::string(buf, static_cast<std::size_t>(n)));
+        messages_.emplace_back(t, *m);
       }
     });
   }
-  ~NotifyListener() {
-    stop_.store(true);
-    if (reader_.joinable()) reader_.join();
-    close(fd_);
-    unlink(path_.c_str());
-  }
+  ~NotifyListener() { (void)stop(); }
   NotifyListener(const NotifyListener&) = delete;
   NotifyListener& operator=(const NotifyListener&) = delete;
   // (seconds since the listener opened, the message), after stop().
@@ -207,8 +190,7 @@ class NotifyListener {
   }
 
  private:
-  std::string path_;
-  int fd_ = -1;
+  test::NotifySocket socket_;
   std::chrono::steady_clock::time_point t0_;
   std::atomic<bool> stop_{false};
   std::thread reader_;
@@ -308,9 +290,9 @@ class ClosedLoop : public ::testing::Test {
     std::optional<NotifyListener> notify;
     std::vector<std::string> env;
     if (spec.notify) {
-      notify.emplace(dir_ + "/notify.sock");
+      notify.emplace();
       // WatchdogSec=2: keep-alives every 0.5 s (a quarter), as the unit's would come.
-      env = {"NOTIFY_SOCKET=" + dir_ + "/notify.sock", "WATCHDOG_USEC=2000000"};
+      env = {"WATCHDOG_USEC=2000000"};  // NOTIFY_SOCKET: the listener set it
     }
     const pid_t s = spawn(service, dir_ + "/service.out", env);
     EXPECT_GT(s, 0);
@@ -318,7 +300,7 @@ class ClosedLoop : public ::testing::Test {
       std::this_thread::sleep_for(std::chrono::duration<double>(spec.sigkill_service_at_s));
       kill(s, SIGKILL);
     }
-    r.bridge_status = waitFor(b, spec.duration_s * 3.0 + 30.0);
+    (void)waitFor(b, spec.duration_s * 3.0 + 30.0);  // judged on its files, not its status
     kill(s, SIGTERM);
     r.service_status = waitFor(s, 10.0);
     if (notify) r.notifications = notify->stop();
@@ -334,7 +316,8 @@ class ClosedLoop : public ::testing::Test {
     while (std::getline(in, line)) {
       std::istringstream ls(line);
       LogLine l;
-      ls >> l.t_s >> l.wall_s >> l.what;
+      double wall_s = 0.0;  // the bridge's wall clock: not judged
+      ls >> l.t_s >> wall_s >> l.what;
       std::getline(ls, l.rest);
       if (!l.what.empty()) r.log.push_back(l);
     }
@@ -352,7 +335,6 @@ class ClosedLoop : public ::testing::Test {
       if (f.size() < 14) continue;
       TruthRow t;
       t.t_s = std::stod(f[0]);
-      t.wall_s = std::stod(f[1]);
       t.state = f[2];
       t.z_m = std::stod(f[5]);
       t.range_m = std::stod(f[7]);

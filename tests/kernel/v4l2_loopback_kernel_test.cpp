@@ -98,6 +98,14 @@ std::vector<std::string> loopbackNodes() {
   return {both.substr(0, comma), both.substr(comma + 1)};
 }
 
+// The service's camera on a loopback node, GREY only.
+Result<std::unique_ptr<V4l2Camera>> greyCamera(const std::string& node) {
+  V4l2CameraConfig c;
+  c.device_path = node;
+  c.pixel_formats = {V4L2_PIX_FMT_GREY};
+  return V4l2Camera::create(c);
+}
+
 double meanAbsError(const ImageView<const std::uint8_t>& im, int k) {
   double sum = 0.0;
   for (int y = 0; y < kH; ++y) {
@@ -161,10 +169,7 @@ TEST(V4l2Loopback, ShortRawFramesAreDroppedAndCounted) {
   Producer producer(nodes[1], V4L2_PIX_FMT_GREY, kW * kH);
   const auto grey = greyScene(0);
   producer.send(grey);
-  V4l2CameraConfig c;
-  c.device_path = nodes[1];
-  c.pixel_formats = {V4L2_PIX_FMT_GREY};
-  auto cam = V4l2Camera::create(c);
+  auto cam = greyCamera(nodes[1]);
   ASSERT_TRUE(cam.ok()) << cam.error().message;
   CameraFrame f;
   ASSERT_EQ(cam.value()->acquire(2'000'000'000, f), IoResult::kOk);  // written before opening
@@ -194,10 +199,7 @@ TEST(V4l2Loopback, V4l2OutputFramesAreCapturedAsWritten) {
   }
   const ImageView<const std::uint8_t> view{padded.data(), kW, kH, kStride};
   ASSERT_TRUE(out.value()->write(view).ok());
-  V4l2CameraConfig c;
-  c.device_path = nodes[1];
-  c.pixel_formats = {V4L2_PIX_FMT_GREY};
-  auto cam = V4l2Camera::create(c);
+  auto cam = greyCamera(nodes[1]);
   ASSERT_TRUE(cam.ok()) << cam.error().message;
   CameraFrame f;
   ASSERT_EQ(cam.value()->acquire(2'000'000'000, f), IoResult::kOk);
